@@ -1,0 +1,1 @@
+# DART-backed plant. DART is linked here and nowhere else.
