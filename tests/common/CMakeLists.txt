@@ -1,0 +1,20 @@
+vtol_executable(vtol-bus-peer SOURCES bus_peer.cpp DEPS vtol_common_dds)
+
+vtol_gtest(test_common_config
+  SOURCES test_config.cpp
+  DEPS vtol_common_dds
+  LABELS common)
+
+vtol_gtest(test_common_bus
+  SOURCES test_bus.cpp
+  DEPS vtol_common_dds vtol_test_support
+  LABELS common integration
+  TIMEOUT 180)
+add_dependencies(test_common_bus vtol-bus-peer)
+
+vtol_gtest(test_common_topic_tool
+  SOURCES test_topic_tool.cpp
+  DEPS vtol_test_support
+  LABELS common integration
+  TIMEOUT 120)
+add_dependencies(test_common_topic_tool vtol-bus-peer vtol-topic)

@@ -1,0 +1,52 @@
+// A reader for a topic whose type is known only at run time (from config/qos.yaml and the
+// generated field tables): what the topic tool needs to echo, count and record any topic.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+
+#include "vtol/common/endpoint.hpp"
+
+namespace vtol::topic_tool {
+
+class UntypedReader : public bus::Endpoint {
+ public:
+  UntypedReader(bus::Participant& p, const std::string& topic, const reflect::TypeInfo& type)
+      : Endpoint(bus::create_reader(p, topic, type, bus::observer_profile(p.qos().profile(p.qos().topic(topic).profile))),
+                 topic),
+        type_(type) {}
+
+  const reflect::TypeInfo& type() const { return type_; }
+
+  // Calls fn(sample pointer) for each valid sample available, oldest first.
+  int take_each(const std::function<void(const void*)>& fn) {
+    int handled = 0;
+    for (;;) {
+      std::array<void*, 32> samples{};
+      std::array<dds_sample_info_t, 32> infos{};
+      const dds_return_t n = bus::check(dds_take(entity_, samples.data(), infos.data(), 32, 32), "take " + topic_);
+      if (n == 0) return handled;
+      struct LoanGuard {
+        dds_entity_t reader;
+        void** buf;
+        int32_t n;
+        ~LoanGuard() { dds_return_loan(reader, buf, n); }
+      } guard{entity_, samples.data(), n};
+      for (int i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        fn(samples[i]);
+        ++handled;
+      }
+      if (n < 32) return handled;
+    }
+  }
+
+ private:
+  const reflect::TypeInfo& type_;
+};
+
+// The field table of a topic of the catalog; ConfigError if the topic or its type is unknown.
+const reflect::TypeInfo& type_of_topic(const bus::Participant& p, const std::string& topic);
+
+}  // namespace vtol::topic_tool
