@@ -3,10 +3,12 @@
 //   vtol-bus-peer publish TOPIC --count N [--rate HZ] [--wait-readers K] [--hold]
 //   vtol-bus-peer subscribe TOPIC --count N [--timeout S]
 //   vtol-bus-peer member --id NAME --expect K [--timeout S]
+//   vtol-bus-peer pong
 //
 // publish writes samples whose header.step counts 0..N-1 (ActuatorCommand, FaultReport,
 // VehicleState); subscribe prints `step K` per sample; member announces itself on
-// ComponentStatus and reports when it has seen K distinct members (itself included).
+// ComponentStatus and reports when it has seen K distinct members (itself included);
+// pong answers every SimStep with a StepAck of the same step (round-trip benchmark).
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -103,16 +105,68 @@ int member(bus::Participant& p, const CommandLine& args) {
   return static_cast<long>(seen.size()) >= expect ? 0 : 1;
 }
 
+struct PongContext {
+  bus::Writer<vtol_msg_StepAck>* ack;
+  vtol_msg_StepAck reply;
+};
+
+void on_ping(dds_entity_t reader, void* arg) {
+  auto* ctx = static_cast<PongContext*>(arg);
+  void* samples[16] = {nullptr};
+  dds_sample_info_t infos[16];
+  const int n = dds_take(reader, samples, infos, 16, 16);
+  for (int i = 0; i < n; ++i) {
+    if (!infos[i].valid_data) continue;
+    ctx->reply.header.step = static_cast<const vtol_msg_SimStep*>(samples[i])->header.step;
+    ctx->ack->write(ctx->reply);
+  }
+  if (n > 0) dds_return_loan(reader, samples, n);
+}
+
+int pong(bus::Participant& p, bool listener) {
+  bus::Reader<vtol_msg_SimStep> ping(p, "SimStep");
+  bus::Writer<vtol_msg_StepAck> ack(p, "StepAck");
+  if (listener) {
+    PongContext ctx{&ack, {}};
+    fill(ctx.reply, 0);
+    dds_listener_t* l = dds_create_listener(&ctx);
+    dds_lset_data_available(l, on_ping);
+    dds_set_listener(ping.handle(), l);
+    std::printf("ready\n");
+    std::fflush(stdout);
+    while (!ShutdownSignal::requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    dds_set_listener(ping.handle(), nullptr);
+    dds_delete_listener(l);
+    return 0;
+  }
+  bus::WaitSet ws(p);
+  ws.attach(ping);
+  std::printf("ready\n");
+  std::fflush(stdout);
+  vtol_msg_StepAck reply;
+  fill(reply, 0);
+  std::snprintf(reply.component, sizeof reply.component, "pong");
+  while (!ShutdownSignal::requested()) {
+    ws.wait(0.2);
+    ping.take_each([&](const vtol_msg_SimStep& s) {
+      reply.header.step = s.header.step;
+      ack.write(reply);
+    });
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   ShutdownSignal::install();
   return run_main("vtol-bus-peer", [&] {
-    const CommandLine args(argc, argv, {"count", "rate", "wait-readers", "timeout", "id", "expect"}, {"hold"});
+    const CommandLine args(argc, argv, {"count", "rate", "wait-readers", "timeout", "id", "expect"}, {"hold", "listener"});
     if (args.positional().empty()) throw UsageError("publish|subscribe|member");
     bus::Participant p;
     const std::string& mode = args.positional()[0];
     if (mode == "member") return member(p, args);
+    if (mode == "pong") return pong(p, args.has("listener"));
     if (args.positional().size() != 2) throw UsageError(mode + " needs a TOPIC");
     const std::string& topic = args.positional()[1];
     const bool pub = mode == "publish";
