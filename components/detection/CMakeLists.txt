@@ -1,0 +1,15 @@
+# Per-pair anomaly detection. vtol_detection is the DDS-free core (RLS, ARX, Z-score, pair
+# detector, detector bank fed one SignalFrame at a time); vtol_detection_config turns
+# config/detection/*.yaml into the core's plain structs.
+vtol_library(vtol_detection
+  SOURCES
+    src/recursive_least_squares.cpp
+    src/arx_model.cpp
+    src/zscore_monitor.cpp
+    src/pair_detector.cpp
+    src/detector_bank.cpp
+  DEPS Eigen3::Eigen)
+
+vtol_library(vtol_detection_config
+  SOURCES src/detection_config.cpp
+  DEPS vtol_detection vtol_common_config)

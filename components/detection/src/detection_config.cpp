@@ -1,0 +1,157 @@
+// YAML -> DetectorBankConfig, with defaults, unit conversion (s -> samples) and range checks.
+#include "vtol/detection/detection_config.hpp"
+
+#include <cmath>
+#include <optional>
+
+namespace vtol::detection {
+
+namespace {
+
+// A key is read from the pair when present, else from `defaults` (when given).
+class PairFields {
+ public:
+  PairFields(const ConfigNode& pair, const std::optional<ConfigNode>& defaults, double rate_hz)
+      : pair_(pair), defaults_(defaults), rate_hz_(rate_hz) {}
+
+  bool has(const std::string& key) const { return pair_.has(key) || (defaults_ && defaults_->has(key)); }
+  ConfigNode node(const std::string& key) const {
+    if (pair_.has(key) || !defaults_ || !defaults_->has(key)) return pair_[key];
+    return (*defaults_)[key];
+  }
+  const ConfigNode& owner(const std::string& key) const {
+    return (pair_.has(key) || !defaults_ || !defaults_->has(key)) ? pair_ : *defaults_;
+  }
+  double number_in(const std::string& key, double lo, double hi) const { return owner(key).get_double_in(key, lo, hi); }
+  double number_in_or(const std::string& key, double lo, double hi, double fallback) const {
+    return has(key) ? number_in(key, lo, hi) : fallback;
+  }
+  long integer_in(const std::string& key, long lo, long hi) const { return owner(key).get_int_in(key, lo, hi); }
+  long integer_in_or(const std::string& key, long lo, long hi, long fallback) const {
+    return has(key) ? integer_in(key, lo, hi) : fallback;
+  }
+  bool flag_or(const std::string& key, bool fallback) const { return has(key) ? node(key).as_bool() : fallback; }
+  // Seconds -> samples, at least `minimum`.
+  int samples(const std::string& key, int minimum, double fallback_s) const {
+    const double s = number_in_or(key, 0.0, 1e6, fallback_s);
+    return std::max(minimum, static_cast<int>(std::lround(s * rate_hz_)));
+  }
+
+ private:
+  ConfigNode pair_;
+  std::optional<ConfigNode> defaults_;
+  double rate_hz_;
+};
+
+AlarmDirection parse_direction(const ConfigNode& n) {
+  const std::string s = n.as_string();
+  if (s == "both") return AlarmDirection::both;
+  if (s == "above") return AlarmDirection::above;
+  if (s == "below") return AlarmDirection::below;
+  n.fail("expected both, above or below, got '" + s + "'");
+}
+
+PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigNode>& defaults, double rate_hz) {
+  const PairFields f(pair, defaults, rate_hz);
+  PairDetectorConfig c;
+  c.name = pair.get_string("name");
+  if (c.name.empty() || c.name.size() > 23) pair.fail("name", "must have 1..23 characters (Alarm.pair is string<23>)");
+  c.output = parse_signal_ref(pair["output"]);
+  const ConfigNode inputs = pair["inputs"];
+  if (!inputs.is_sequence()) inputs.fail("expected a list of {signal, nb, delay}");
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const ConfigNode in = inputs.at(i);
+    c.inputs.push_back(parse_signal_ref(in["signal"]));
+    ArxInputSpec spec;
+    spec.nb = static_cast<int>(in.get_int_in("nb", 1, kMaxRegressors));
+    spec.delay = static_cast<int>(in.get_int_or("delay", 0));
+    if (spec.delay < 0 || spec.delay > 1000) in.fail("delay", "must be in 0..1000 samples");
+    c.arx.inputs.push_back(spec);
+  }
+  c.arx.na = static_cast<int>(f.integer_in("na", 0, kMaxRegressors));
+  c.arx.bias = f.flag_or("bias", false);
+  c.arx.horizon_samples = f.samples("horizon_s", 1, 0.0);
+  int size = c.arx.na + (c.arx.bias ? 1 : 0);
+  for (const ArxInputSpec& in : c.arx.inputs) size += in.nb;
+  if (size < 1 || size > kMaxRegressors) {
+    pair.fail("na", "regressor size " + std::to_string(size) + " outside 1.." + std::to_string(kMaxRegressors));
+  }
+
+  c.rls.forgetting = f.number_in("forgetting", 0.5, 1.0);
+  c.rls.initial_covariance = f.number_in_or("initial_covariance", 1e-12, 1e12, c.rls.initial_covariance);
+  c.rls.max_covariance_trace = f.number_in_or("max_covariance_trace", 1e-12, 1e15, c.rls.max_covariance_trace);
+  if (c.rls.max_covariance_trace < c.rls.initial_covariance * size) {
+    f.owner("max_covariance_trace").fail("max_covariance_trace", "must be >= initial_covariance * regressor size");
+  }
+  c.settle_samples = f.samples("settle_s", 0, 0.0);
+
+  ZScoreConfig& m = c.monitor;
+  m.stabilisation_samples = f.samples("stabilisation_s", 0, 0.0);
+  m.threshold = f.number_in("threshold", 1e-6, 1e6);
+  m.persistence_samples = f.samples("persistence_s", 1, 0.0);
+  m.window_samples = f.samples("window_s", 1, 0.0);
+  m.scale_samples = f.samples("scale_memory_s", 0, 0.0);
+  m.clip_sigma = f.number_in_or("clip_sigma", 0.0, 1e6, 0.0);
+  m.min_sigma = f.number_in_or("min_sigma", 1e-12, 1e12, m.min_sigma);
+  m.direction = f.has("direction") ? parse_direction(f.node("direction")) : AlarmDirection::both;
+  m.freeze_when_alarmed = f.flag_or("freeze_when_alarmed", false);
+  return c;
+}
+
+}  // namespace
+
+SignalRef parse_signal_ref(const ConfigNode& where) {
+  const std::string text = where.as_string();
+  const std::size_t dot = text.rfind('.');
+  if (dot == std::string::npos || dot == 0) where.fail("expected <signal>.<commanded|measured|error>, got '" + text + "'");
+  SignalRef ref;
+  ref.signal = text.substr(0, dot);
+  const std::string field = text.substr(dot + 1);
+  if (field == "commanded") {
+    ref.field = SignalField::commanded;
+  } else if (field == "measured") {
+    ref.field = SignalField::measured;
+  } else if (field == "error") {
+    ref.field = SignalField::error;
+  } else {
+    where.fail("field must be commanded, measured or error, got '" + field + "'");
+  }
+  return ref;
+}
+
+DetectorSetup load_detector_setup(const ConfigNode& detector) {
+  DetectorSetup setup;
+  setup.frame_rate_hz = detector.get_double_in("frame_rate_hz", 0.1, 1e5);
+  if (detector.has("angles")) {
+    const ConfigNode angles = detector["angles"];
+    for (const std::string& name : angles.keys()) {
+      const ConfigNode unit = angles[name];
+      const std::string u = unit.as_string();
+      AngleSignal a;
+      a.signal = name;
+      if (u == "deg") {
+        a.period = 360.0;
+      } else if (u == "rad") {
+        a.period = 2.0 * M_PI;
+      } else {
+        unit.fail("expected deg or rad, got '" + u + "'");
+      }
+      setup.bank.angles.push_back(a);
+    }
+  }
+  std::optional<ConfigNode> defaults;
+  if (detector.has("defaults")) defaults = detector["defaults"];
+  const ConfigNode pairs = detector["pairs"];
+  if (!pairs.is_sequence() || pairs.size() == 0) pairs.fail("expected a non-empty list of pairs");
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const ConfigNode p = pairs.at(i);
+    PairDetectorConfig c = load_pair(p, defaults, setup.frame_rate_hz);
+    for (const PairDetectorConfig& other : setup.bank.pairs) {
+      if (other.name == c.name) p.fail("name", "pair '" + c.name + "' defined twice");
+    }
+    setup.bank.pairs.push_back(std::move(c));
+  }
+  return setup;
+}
+
+}  // namespace vtol::detection
