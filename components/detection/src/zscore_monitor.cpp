@@ -16,7 +16,7 @@ ZScoreMonitor::ZScoreMonitor(const ZScoreConfig& config)
   }
 }
 
-double ZScoreMonitor::sigma() const { return std::max(std::sqrt(variance_), config_.min_sigma); }
+double ZScoreMonitor::RunningMoments::sigma(double floor) const { return std::max(std::sqrt(variance), floor); }
 
 bool ZScoreMonitor::beyond(double statistic) const {
   switch (config_.direction) {
@@ -27,18 +27,18 @@ bool ZScoreMonitor::beyond(double statistic) const {
   return std::abs(statistic) > config_.threshold;
 }
 
-void ZScoreMonitor::learn(double error) {
-  if (config_.clip_sigma > 0.0 && samples_ > 1) {
-    const double bound = config_.clip_sigma * sigma();
-    error = std::clamp(error, mean_ - bound, mean_ + bound);
+void ZScoreMonitor::RunningMoments::learn(double value, long samples, const ZScoreConfig& config) {
+  // `samples` counts this value. Clipping starts once a spread exists.
+  if (config.clip_sigma > 0.0 && samples > 2) {
+    const double bound = config.clip_sigma * sigma(config.min_sigma);
+    value = std::clamp(value, mean - bound, mean + bound);
   }
-  ++samples_;
   // Weight 1/n (Welford) until the memory is reached, then exponential with 1/memory.
-  double weight = 1.0 / static_cast<double>(samples_);
-  if (config_.scale_samples > 0) weight = std::max(weight, 1.0 / config_.scale_samples);
-  const double delta = error - mean_;
-  mean_ += weight * delta;
-  variance_ = (1.0 - weight) * (variance_ + weight * delta * delta);
+  double weight = 1.0 / static_cast<double>(samples);
+  if (config.scale_samples > 0) weight = std::max(weight, 1.0 / config.scale_samples);
+  const double delta = value - mean;
+  mean += weight * delta;
+  variance = (1.0 - weight) * (variance + weight * delta * delta);
 }
 
 ZScoreStep ZScoreMonitor::step(std::int64_t stamp_ns, double error) {
@@ -49,17 +49,20 @@ ZScoreStep ZScoreMonitor::step(std::int64_t stamp_ns, double error) {
     out.stabilised = samples_ >= config_.stabilisation_samples;
     return out;
   }
-  out.z = samples_ > 1 ? (error - mean_) / sigma() : 0.0;
+  out.z = samples_ > 1 ? (error - error_.mean) / error_.sigma(config_.min_sigma) : 0.0;
 
-  // Windowed mean of z; the running sum is rebuilt once per window length to stop drift.
+  // Window mean of the error; the running sum is rebuilt once per window length (no drift).
   if (window_.count() == window_.capacity()) window_sum_ -= window_.ago(window_.capacity() - 1);
-  window_.push(out.z);
-  window_sum_ += out.z;
+  window_.push(error);
+  window_sum_ += error;
   if (window_.count() == window_.capacity() && ++window_pushes_ % static_cast<long>(window_.capacity()) == 0) {
     window_sum_ = 0.0;
     for (std::size_t k = 0; k < window_.count(); ++k) window_sum_ += window_.ago(k);
   }
-  out.statistic = window_sum_ / static_cast<double>(window_.count());
+  const double window_mean = window_sum_ / static_cast<double>(window_.count());
+  out.statistic = window_.capacity() == 1 ? out.z
+                  : samples_ > 1          ? (window_mean - windowed_.mean) / windowed_.sigma(config_.min_sigma)
+                                          : 0.0;
 
   out.stabilised = samples_ >= config_.stabilisation_samples;
   out.beyond = out.stabilised && beyond(out.statistic);
@@ -86,7 +89,11 @@ ZScoreStep ZScoreMonitor::step(std::int64_t stamp_ns, double error) {
   }
   out.alarm = alarm_;
   out.onset_stamp_ns = onset_ns_;
-  if (!(alarm_ && config_.freeze_when_alarmed)) learn(error);
+  if (!(alarm_ && config_.freeze_when_alarmed)) {
+    ++samples_;
+    error_.learn(error, samples_, config_);
+    windowed_.learn(window_mean, samples_, config_);
+  }
   return out;
 }
 

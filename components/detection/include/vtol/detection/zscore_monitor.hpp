@@ -1,13 +1,17 @@
 // Z-score monitor of a prediction error: running mean and variance, a stabilisation gate,
 // a threshold with persistence, and the statistic compared with it.
 //
-//   z(t) = (e(t) - mean(t-1)) / max(sigma(t-1), min_sigma)     (scored before e(t) is learnt)
-//   s(t) = mean of z over the last `window_samples` samples     (window 1: the classic score)
+//   z(t) = (e(t) - mean_e(t-1)) / max(sigma_e(t-1), min_sigma)  (scored before e(t) is learnt)
+//   m(t) = mean of e over the last `window_samples` samples
+//   s(t) = (m(t) - mean_m(t-1)) / max(sigma_m(t-1), min_sigma)  (window 1: s = z, the classic)
+// The windowed statistic is scored against its own running distribution, so a threshold
+// means the same number of standard deviations whatever the window and the error's
+// autocorrelation; a persistent bias of a fraction of the noise shows within a window.
 // An alarm is raised when s is beyond `threshold` (in the configured direction) for
 // `persistence_samples` consecutive samples after the gate has opened, and cleared after
 // as many consecutive samples within it.
 //
-// Mean and variance are exponentially weighted with memory `scale_samples` (cumulative
+// Means and variances are exponentially weighted with memory `scale_samples` (cumulative
 // Welford statistics until that many samples were seen, and throughout when 0). With
 // `clip_sigma` > 0 the error is clipped to mean +- clip_sigma * sigma before it updates the
 // statistics (a robust scale: a fault or a spike cannot inflate sigma by much); errors while
@@ -54,20 +58,26 @@ class ZScoreMonitor {
   // nothing.
   ZScoreStep step(std::int64_t stamp_ns, double error);
 
-  double mean() const { return mean_; }
-  double sigma() const;
+  double mean() const { return error_.mean; }
+  double sigma() const { return error_.sigma(config_.min_sigma); }
   long samples() const { return samples_; }
   long rejected() const { return rejected_; }
   bool alarm() const { return alarm_; }
   const ZScoreConfig& config() const { return config_; }
 
  private:
-  void learn(double error);
+  // Running mean and variance of one series (raw error or its window mean).
+  struct RunningMoments {
+    double mean = 0.0;
+    double variance = 0.0;
+    double sigma(double floor) const;
+    void learn(double value, long samples, const ZScoreConfig& config);
+  };
   bool beyond(double statistic) const;
 
   ZScoreConfig config_;
-  double mean_ = 0.0;
-  double variance_ = 0.0;
+  RunningMoments error_;
+  RunningMoments windowed_;
   long samples_ = 0;
   long rejected_ = 0;
   SampleHistory window_;

@@ -1,0 +1,79 @@
+# ALFA, our best detector: a few physically motivated channels, each an online RLS-fitted
+# linear model whose error is scored by a robust, windowed Z-score. One configuration and
+# one warm-up for every flight; only the reduced signals of ../shared/alfa are used (no
+# servo outputs, no throttle, no failure_status).
+#
+# Channels (why each exists):
+#   thrust    body-x specific force (IMU, = (T - D)/m) explained by what the autopilot's
+#             energy controller reacts to: vertical specific force (lift, hence induced
+#             drag), airspeed and altitude errors, the pitch command and the bank angle. An
+#             engine that quits removes T at once: f_x falls below the model. One-sided.
+#   sideforce lateral specific force explained by yaw and roll rates. A stuck rudder
+#             produces sideslip, hence a side force no turn explains.
+#   pitch_oe  measured pitch simulated 1 s ahead from the pitch commands with the
+#             parameters held (output error): a stuck elevator makes pitch stop following
+#             its command, which a one-step model would absorb within samples.
+# Scoring: errors are averaged over 1 s (a fault is a persistent bias, sensor noise is
+# not), the average is Z-scored against its own running mean and spread over 60 s, and the
+# statistics learn only errors clipped at 3 sigma, so a fault cannot hide by inflating the
+# spread. Model memory: forgetting 0.998 (~25 s at 20 Hz), slow against a failure, fast
+# against changes of flight condition. Warm-up: 10 s of model fitting, then 10 s of
+# statistics, before any alarm.
+#
+# Thresholds differ per channel because their error distributions differ (the pitch
+# channel's error has heavy tails from the 2.5 Hz attitude updates); they were chosen as
+# round values above the largest healthy excursion seen on these flights, which is tuning
+# on this data: see docs/DETECTION.md for the margins and what that means for other flights.
+frames:
+  clock_topic: mavros-nav_info-roll      # ~20 Hz, one frame per message
+  max_age_s: 1.0
+  signals:
+    roll:       {topic: mavros-nav_info-roll,   commanded: field.commanded, measured: field.measured}
+    pitch:      {topic: mavros-nav_info-pitch,  commanded: field.commanded, measured: field.measured}
+    alt_error:  {topic: mavros-nav_info-errors, measured: field.alt_error}
+    aspd_error: {topic: mavros-nav_info-errors, measured: field.aspd_error, scale: 0.01}   # cm/s -> m/s
+    accel_x:    {topic: mavros-imu-data_raw,    measured: field.linear_acceleration.x}
+    accel_y:    {topic: mavros-imu-data_raw,    measured: field.linear_acceleration.y}
+    accel_z:    {topic: mavros-imu-data_raw,    measured: field.linear_acceleration.z}
+    gyro_x:     {topic: mavros-imu-data_raw,    measured: field.angular_velocity.x}
+    gyro_z:     {topic: mavros-imu-data_raw,    measured: field.angular_velocity.z}
+
+detector:
+  frame_rate_hz: 20
+  defaults:
+    na: 0
+    bias: true
+    forgetting: 0.998
+    initial_covariance: 100
+    max_covariance_trace: 1.0e5
+    settle_s: 10
+    stabilisation_s: 10
+    persistence_s: 0.25
+    window_s: 1.0
+    scale_memory_s: 60
+    clip_sigma: 3.0
+    min_sigma: 1.0e-6
+    direction: both
+  pairs:
+    - name: thrust
+      output: accel_x.measured
+      inputs:
+        - {signal: accel_z.measured, nb: 1}
+        - {signal: aspd_error.measured, nb: 1}
+        - {signal: pitch.commanded, nb: 1}
+        - {signal: alt_error.measured, nb: 1}
+        - {signal: roll.measured, nb: 1}
+      direction: below
+      threshold: 4.5
+    - name: sideforce
+      output: accel_y.measured
+      inputs:
+        - {signal: gyro_z.measured, nb: 2}
+        - {signal: gyro_x.measured, nb: 2}
+      threshold: 7.0
+    - name: pitch_oe
+      output: pitch.measured
+      na: 2
+      inputs: [{signal: pitch.commanded, nb: 3}]
+      horizon_s: 1.0
+      threshold: 7.0

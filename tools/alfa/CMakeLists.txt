@@ -1,0 +1,15 @@
+# ALFA dataset tools: CSV reading, frame assembly and the dataset's evaluation protocol
+# (library vtol_alfa, no DDS), and the `vtol-alfa` executable (eval subcommand).
+vtol_library(vtol_alfa
+  SOURCES
+    src/topic_csv.cpp
+    src/manifest.cpp
+    src/frame_assembly.cpp
+    src/protocol.cpp
+    src/evaluation.cpp
+    src/report.cpp
+  DEPS vtol_detection_config vtol_common_config)
+
+vtol_executable(vtol-alfa
+  SOURCES main.cpp
+  DEPS vtol_alfa)

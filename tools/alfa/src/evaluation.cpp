@@ -1,0 +1,175 @@
+// Offline ALFA evaluation through the streaming detector API, with optional traces.
+#include "vtol/alfa/evaluation.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <set>
+
+#include "vtol/common/errors.hpp"
+
+namespace vtol::alfa {
+
+EvalConfig load_eval_config(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  EvalConfig c;
+  c.file = path;
+  c.frames = load_frame_spec(root["frames"]);
+  const ConfigNode detector = root["detector"];
+  try {
+    c.detector = detection::load_detector_setup(detector);
+  } catch (const std::invalid_argument& e) {
+    detector.fail(e.what());
+  }
+  std::set<std::string> carried;
+  for (const SignalSource& s : c.frames.signals) carried.insert(s.name);
+  const ConfigNode pairs = detector["pairs"];
+  for (std::size_t i = 0; i < c.detector.bank.pairs.size(); ++i) {
+    const detection::PairDetectorConfig& p = c.detector.bank.pairs[i];
+    std::vector<std::string> used{p.output.signal};
+    for (const auto& in : p.inputs) used.push_back(in.signal);
+    for (const std::string& s : used) {
+      if (!carried.count(s)) pairs.at(i).fail("signal '" + s + "' is not in frames.signals");
+    }
+  }
+  try {
+    detection::DetectorBank check(c.detector.bank);
+  } catch (const std::invalid_argument& e) {
+    detector.fail(e.what());
+  }
+  return c;
+}
+
+namespace {
+
+class TraceWriter {
+ public:
+  TraceWriter(const std::string& path, const FrameSpec& frames, const detection::DetectorBank& bank)
+      : out_(path) {
+    if (!out_) throw InputError(path, 0, "cannot write trace");
+    out_ << std::setprecision(10) << "stamp_ns";
+    for (const SignalSource& s : frames.signals) out_ << ',' << s.name << ".commanded," << s.name << ".measured";
+    for (std::size_t p = 0; p < bank.pair_count(); ++p) {
+      const std::string& n = bank.pair_name(p);
+      out_ << ',' << n << ".prediction," << n << ".measured," << n << ".error," << n << ".z," << n
+           << ".statistic," << n << ".alarm";
+    }
+    out_ << '\n';
+  }
+  void row(const detection::SignalFrame& f, const detection::FrameResult& r) {
+    out_ << f.stamp_ns;
+    for (const detection::SignalSample& s : f.signals) {
+      if (s.valid) {
+        out_ << ',' << s.commanded << ',' << s.measured;
+      } else {
+        out_ << ",nan,nan";
+      }
+    }
+    for (const detection::PairResidual& p : r.residuals) {
+      if (p.valid) {
+        out_ << ',' << p.prediction << ',' << p.measured << ',' << p.error << ',' << p.z_score << ',' << p.statistic;
+      } else {
+        out_ << ",nan,nan,nan,nan,nan";
+      }
+      out_ << ',' << (p.alarm ? 1 : 0);
+    }
+    out_ << '\n';
+  }
+
+ private:
+  std::ofstream out_;
+};
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+void write_trace_meta(const std::string& path, const SequenceResult& r, const EvalConfig& config) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path, 0, "cannot write trace");
+  out << std::setprecision(12) << "{\"sequence\": " << json_string(r.entry.sequence)
+      << ", \"failed\": " << json_string(r.entry.failed) << ", \"first_stamp_ns\": " << r.first_stamp_ns
+      << ", \"onset_ns\": ";
+  if (r.entry.onset_ns) {
+    out << *r.entry.onset_ns;
+  } else {
+    out << "null";
+  }
+  out << ", \"outcome\": \"" << outcome_name(r.verdict.outcome) << "\", \"first_detection_ns\": ";
+  if (r.verdict.first_detection_ns) {
+    out << *r.verdict.first_detection_ns;
+  } else {
+    out << "null";
+  }
+  out << ", \"first_alarm_pair\": " << json_string(r.first_alarm_pair) << ", \"pairs\": [";
+  for (std::size_t i = 0; i < config.detector.bank.pairs.size(); ++i) {
+    const auto& p = config.detector.bank.pairs[i];
+    const char* dir = p.monitor.direction == detection::AlarmDirection::above   ? "above"
+                      : p.monitor.direction == detection::AlarmDirection::below ? "below"
+                                                                                : "both";
+    out << (i ? ", " : "") << "{\"name\": " << json_string(p.name) << ", \"output\": " << json_string(p.output.signal)
+        << ", \"threshold\": " << p.monitor.threshold << ", \"direction\": \"" << dir << "\"}";
+  }
+  out << "], \"alarms\": [";
+  for (std::size_t i = 0; i < r.alarms.size(); ++i) {
+    out << (i ? ", " : "") << "{\"pair\": " << json_string(r.alarms[i].pair) << ", \"stamp_ns\": " << r.alarms[i].stamp_ns
+        << ", \"raised\": " << (r.alarms[i].raised ? "true" : "false") << "}";
+  }
+  out << "]}\n";
+}
+
+}  // namespace
+
+SequenceResult evaluate_sequence(const std::string& data_dir, const ManifestEntry& entry, const EvalConfig& config,
+                                 double timeout_s, const std::string& trace_dir) {
+  SequenceResult result;
+  result.entry = entry;
+  SequenceFrames frames = assemble_frames(data_dir + "/" + entry.sequence, config.frames);
+  result.topics = frames.topics;
+  result.stale_samples = frames.stale_samples;
+  result.first_stamp_ns = frames.frames.front().stamp_ns;
+
+  detection::DetectorBank bank(config.detector.bank);
+  std::unique_ptr<TraceWriter> trace;
+  if (!trace_dir.empty()) trace = std::make_unique<TraceWriter>(trace_dir + "/" + entry.sequence + ".csv", config.frames, bank);
+  std::vector<std::int64_t> detections;
+  for (const detection::SignalFrame& frame : frames.frames) {
+    const detection::FrameResult& r = bank.step(frame);
+    for (const detection::AlarmEvent& e : r.events) {
+      result.alarms.push_back({bank.pair_name(e.pair), e.stamp_ns, e.raised});
+      if (e.raised) {
+        if (detections.empty()) result.first_alarm_pair = bank.pair_name(e.pair);
+        detections.push_back(e.stamp_ns);
+      }
+    }
+    if (trace) trace->row(frame, r);
+  }
+  result.frames = bank.frames();
+  result.verdict = judge_sequence(entry.onset_ns, detections, timeout_s);
+  if (!trace_dir.empty()) write_trace_meta(trace_dir + "/" + entry.sequence + ".json", result, config);
+  return result;
+}
+
+EvaluationReport evaluate(const std::string& data_dir, const std::vector<ManifestEntry>& manifest,
+                          const EvalConfig& config, double timeout_s, const std::string& trace_dir) {
+  EvaluationReport report;
+  report.timeout_s = timeout_s;
+  std::vector<Verdict> all;
+  std::map<std::string, std::vector<Verdict>> grouped;
+  for (const ManifestEntry& entry : manifest) {
+    report.sequences.push_back(evaluate_sequence(data_dir, entry, config, timeout_s, trace_dir));
+    all.push_back(report.sequences.back().verdict);
+    grouped[entry.failed].push_back(report.sequences.back().verdict);
+  }
+  report.total = summarize(all);
+  for (const auto& [type, verdicts] : grouped) report.by_failure[type] = summarize(verdicts);
+  return report;
+}
+
+}  // namespace vtol::alfa

@@ -1,0 +1,96 @@
+// Table and JSON output of the ALFA evaluation.
+#include "vtol/alfa/report.hpp"
+
+#include <cstdio>
+#include <string>
+
+namespace vtol::alfa {
+
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string optional_s(const std::optional<double>& v, int digits = 2) { return v ? fixed(*v, digits) : "-"; }
+std::string json_optional(const std::optional<double>& v) { return v ? fixed(*v, 4) : "null"; }
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+void metrics_row(std::ostream& out, const std::string& name, const Metrics& m) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-16s %3d %3d %3d %3d %3d  %6.1f %6.1f %6.1f  %6s %6s\n", name.c_str(),
+                m.sequences, m.tp, m.fp, m.tn, m.fn, 100.0 * m.accuracy, 100.0 * m.precision, 100.0 * m.recall,
+                optional_s(m.mean_detection_s).c_str(), optional_s(m.max_detection_s).c_str());
+  out << buf;
+}
+
+void json_metrics(std::ostream& out, const Metrics& m) {
+  out << "\"accuracy\": " << fixed(m.accuracy, 6) << ", \"precision\": " << fixed(m.precision, 6)
+      << ", \"recall\": " << fixed(m.recall, 6) << ", \"mean_detection_s\": " << json_optional(m.mean_detection_s)
+      << ", \"max_detection_s\": " << json_optional(m.max_detection_s) << ", \"tp\": " << m.tp << ", \"fp\": " << m.fp
+      << ", \"tn\": " << m.tn << ", \"fn\": " << m.fn << ", \"count\": " << m.sequences;
+}
+
+double seconds_between(std::int64_t later, std::int64_t earlier) { return static_cast<double>(later - earlier) * 1e-9; }
+
+}  // namespace
+
+void print_table(std::ostream& out, const EvaluationReport& report) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%-66s %-14s %7s %4s %8s %8s  %s\n", "sequence", "failed", "onset_s", "out",
+                "first_s", "delay_s", "first alarm");
+  out << buf;
+  for (const SequenceResult& r : report.sequences) {
+    const std::string onset = r.entry.onset_ns ? fixed(seconds_between(*r.entry.onset_ns, r.first_stamp_ns), 2) : "-";
+    const std::string first =
+        r.verdict.first_detection_ns ? fixed(seconds_between(*r.verdict.first_detection_ns, r.first_stamp_ns), 2) : "-";
+    std::snprintf(buf, sizeof buf, "%-66s %-14s %7s %4s %8s %8s  %s\n", r.entry.sequence.c_str(),
+                  r.entry.failed.c_str(), onset.c_str(), outcome_name(r.verdict.outcome), first.c_str(),
+                  optional_s(r.verdict.detection_s).c_str(), r.first_alarm_pair.c_str());
+    out << buf;
+  }
+  out << "\ntimeout " << (report.timeout_s > 0 ? fixed(report.timeout_s, 1) + " s" : std::string("none")) << "\n";
+  std::snprintf(buf, sizeof buf, "%-16s %3s %3s %3s %3s %3s  %6s %6s %6s  %6s %6s\n", "failure", "n", "tp", "fp",
+                "tn", "fn", "acc%", "prec%", "rec%", "mean_s", "max_s");
+  out << buf;
+  for (const auto& [type, m] : report.by_failure) metrics_row(out, type, m);
+  metrics_row(out, "total", report.total);
+}
+
+void print_json(std::ostream& out, const EvaluationReport& report) {
+  out << "{";
+  json_metrics(out, report.total);
+  out << ", \"timeout_s\": " << fixed(report.timeout_s, 3) << ", \"sequences\": [";
+  for (std::size_t i = 0; i < report.sequences.size(); ++i) {
+    const SequenceResult& r = report.sequences[i];
+    out << (i ? ", " : "") << "{\"sequence\": " << quoted(r.entry.sequence) << ", \"failed\": " << quoted(r.entry.failed)
+        << ", \"outcome\": \"" << outcome_name(r.verdict.outcome) << "\", \"detection_s\": "
+        << json_optional(r.verdict.detection_s) << ", \"onset_s\": "
+        << (r.entry.onset_ns ? fixed(seconds_between(*r.entry.onset_ns, r.first_stamp_ns), 3) : "null")
+        << ", \"first_detection_s\": "
+        << (r.verdict.first_detection_ns ? fixed(seconds_between(*r.verdict.first_detection_ns, r.first_stamp_ns), 3)
+                                         : "null")
+        << ", \"first_alarm_pair\": " << quoted(r.first_alarm_pair) << ", \"frames\": " << r.frames << "}";
+  }
+  out << "], \"by_failure\": {";
+  bool first = true;
+  for (const auto& [type, m] : report.by_failure) {
+    out << (first ? "" : ", ") << quoted(type) << ": {";
+    json_metrics(out, m);
+    out << "}";
+    first = false;
+  }
+  out << "}}\n";
+}
+
+}  // namespace vtol::alfa
