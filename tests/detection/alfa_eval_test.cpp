@@ -1,0 +1,80 @@
+// The detector on the real ALFA flights (../shared/alfa from the source root): alfa.yaml
+// must keep the accuracy and detection time it achieved, and stay ahead of the faithful
+// baseline; the command line rejects bad flags and configs with exit code 2.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "vtol/alfa/evaluation.hpp"
+
+namespace vtol::alfa {
+namespace {
+
+const std::string kSource = VTOL_SOURCE_DIR;
+const std::string kData = kSource + "/../shared/alfa";
+
+bool have_data() { return std::filesystem::exists(kData + "/manifest.csv"); }
+
+EvaluationReport run(const std::string& config, double timeout_s) {
+  return evaluate(kData, read_manifest(kData + "/manifest.csv"), load_eval_config(kSource + "/" + config), timeout_s, "");
+}
+
+TEST(AlfaEvaluation, OurDetectorKeepsItsAccuracyOnTheRealFlights) {
+  if (!have_data()) GTEST_SKIP() << "ALFA data not found at " << kData << " (the dataset is not in the repository)";
+  const EvaluationReport r = run("config/detection/alfa.yaml", 5.0);
+  ASSERT_EQ(r.total.sequences, 22);
+  // Achieved: 15 of 22 (68.2 %); a regression in any channel fails here.
+  EXPECT_GE(r.total.tp + r.total.tn, 15);
+  ASSERT_TRUE(r.total.mean_detection_s.has_value());
+  EXPECT_LE(*r.total.mean_detection_s, 2.0);
+  EXPECT_EQ(r.by_failure.at("none").fp, 0) << "a no-failure flight raised an alarm";
+  EXPECT_EQ(r.by_failure.at("rudder").tp, 3);
+  EXPECT_GE(r.by_failure.at("engines").tp, 6);
+}
+
+TEST(AlfaEvaluation, FaithfulBaselineRunsAndIsBeaten) {
+  if (!have_data()) GTEST_SKIP() << "ALFA data not found at " << kData << " (the dataset is not in the repository)";
+  const EvaluationReport faithful = run("config/detection/alfa_faithful.yaml", 5.0);
+  const EvaluationReport ours = run("config/detection/alfa.yaml", 5.0);
+  EXPECT_EQ(faithful.total.sequences, 22);
+  EXPECT_GT(ours.total.accuracy, faithful.total.accuracy);
+}
+
+int run_cli(const std::string& args, std::string& stderr_text) {
+  const std::string err = (std::filesystem::temp_directory_path() / "vtol_alfa_cli_err.txt").string();
+  const std::string cmd = std::string(VTOL_BIN_DIR) + "/vtol-alfa " + args + " >/dev/null 2>" + err;
+  const int status = std::system(cmd.c_str());
+  std::FILE* f = std::fopen(err.c_str(), "r");
+  stderr_text.clear();
+  if (f != nullptr) {
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, f) != nullptr) stderr_text += buf;
+    std::fclose(f);
+  }
+  return WEXITSTATUS(status);
+}
+
+TEST(AlfaCommandLine, BadFlagsAndConfigsExitTwoWithOneClearLine) {
+  if (!std::filesystem::exists(std::string(VTOL_BIN_DIR) + "/vtol-alfa")) GTEST_SKIP() << "vtol-alfa not built";
+  std::string err;
+  EXPECT_EQ(run_cli("eval --config config/detection/alfa.yaml --timeout soon", err), 2);
+  EXPECT_NE(err.find("--timeout"), std::string::npos) << err;
+  EXPECT_EQ(run_cli("eval --bogus", err), 2);
+  EXPECT_NE(err.find("unknown flag '--bogus'"), std::string::npos) << err;
+  EXPECT_EQ(run_cli("eval --config config/detection/missing.yaml", err), 2);
+  EXPECT_NE(err.find("missing.yaml"), std::string::npos) << err;
+  const std::string bad = (std::filesystem::temp_directory_path() / "vtol_alfa_bad.yaml").string();
+  std::FILE* f = std::fopen(bad.c_str(), "w");
+  std::fputs("frames: {clock_topic: a, max_age_s: 1, signals: {x: {topic: a, measured: b}}}\n"
+             "detector: {frame_rate_hz: 20, pairs: [{name: p, output: y.measured, inputs: [], na: 1, forgetting: 0.99, threshold: 3}]}\n",
+             f);
+  std::fclose(f);
+  EXPECT_EQ(run_cli("eval --data /nonexistent --config " + bad, err), 2);
+  EXPECT_NE(err.find("signal 'y' is not in frames.signals"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace vtol::alfa
