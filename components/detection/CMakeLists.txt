@@ -13,3 +13,7 @@ vtol_library(vtol_detection
 vtol_library(vtol_detection_config
   SOURCES src/detection_config.cpp
   DEPS vtol_detection vtol_common_config)
+
+vtol_benchmark(detection_benchmark
+  SOURCES bench/rls_benchmark.cpp
+  DEPS vtol_detection)

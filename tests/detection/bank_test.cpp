@@ -126,3 +126,20 @@ pairs: [{name: a, output: a.measured, inputs: [], na: 1, forgetting: 0.99}]
 
 }  // namespace
 }  // namespace vtol::detection
+
+namespace vtol::detection {
+namespace {
+
+TEST(DetectionConfig, RepositoryConfigurationsLoadAndBuildABank) {
+  for (const char* name : {"config/detection/tiltrotor.yaml", "config/detection/alfa.yaml",
+                           "config/detection/alfa_faithful.yaml"}) {
+    SCOPED_TRACE(name);
+    const ConfigNode root = ConfigNode::load_file(std::string(VTOL_SOURCE_DIR) + "/" + name);
+    const DetectorSetup s = load_detector_setup(root["detector"]);
+    EXPECT_GE(s.bank.pairs.size(), 3u);
+    EXPECT_NO_THROW(DetectorBank bank(s.bank));
+  }
+}
+
+}  // namespace
+}  // namespace vtol::detection

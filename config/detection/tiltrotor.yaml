@@ -1,0 +1,41 @@
+# Tiltrotor simulation: one commanded/measured pair per controlled quantity, as the sensing
+# component pairs ControlSetpoint with SensorData in SignalFrame (idl/sensing.idl). Units:
+# angles rad, rates rad/s, velocities m/s (NED), airspeed m/s (0 commanded in multirotor
+# phases). frame_rate_hz must be the rate at which SignalFrames are published; seconds below
+# are converted to samples at that rate.
+#
+# Channel choices: attitude and rate pairs carry the actuator faults most directly (a lost
+# rotor or stuck surface shows as the attitude or rate no longer following its command);
+# velocity and airspeed pairs catch loss of thrust. The scoring is the one validated on real
+# flights in config/detection/alfa.yaml: 0.5 s window mean of the one-step error, Z-scored
+# against a robust running spread (clipped at 3 sigma, 60 s memory), threshold 5 held for
+# 0.2 s, after 5 s of model fitting and 5 s of statistics.
+detector:
+  frame_rate_hz: 50
+  angles: {yaw: rad}
+  defaults:
+    na: 2
+    bias: true
+    forgetting: 0.998
+    initial_covariance: 100
+    max_covariance_trace: 1.0e5
+    settle_s: 5
+    stabilisation_s: 5
+    threshold: 5.0
+    persistence_s: 0.2
+    window_s: 0.5
+    scale_memory_s: 60
+    clip_sigma: 3.0
+    min_sigma: 1.0e-6
+    direction: both
+  pairs:
+    - {name: roll,       output: roll.measured,       inputs: [{signal: roll.commanded,       nb: 3}]}
+    - {name: pitch,      output: pitch.measured,      inputs: [{signal: pitch.commanded,      nb: 3}]}
+    - {name: yaw,        output: yaw.measured,        inputs: [{signal: yaw.commanded,        nb: 3}]}
+    - {name: roll_rate,  output: roll_rate.measured,  inputs: [{signal: roll_rate.commanded,  nb: 3}]}
+    - {name: pitch_rate, output: pitch_rate.measured, inputs: [{signal: pitch_rate.commanded, nb: 3}]}
+    - {name: yaw_rate,   output: yaw_rate.measured,   inputs: [{signal: yaw_rate.commanded,   nb: 3}]}
+    - {name: velocity_x, output: velocity_x.measured, inputs: [{signal: velocity_x.commanded, nb: 3}]}
+    - {name: velocity_y, output: velocity_y.measured, inputs: [{signal: velocity_y.commanded, nb: 3}]}
+    - {name: velocity_z, output: velocity_z.measured, inputs: [{signal: velocity_z.commanded, nb: 3}]}
+    - {name: airspeed,   output: airspeed.measured,   inputs: [{signal: airspeed.commanded,   nb: 3}]}
