@@ -7,6 +7,7 @@
 #include <memory>
 #include <set>
 
+#include "vtol/alfa/report.hpp"
 #include "vtol/common/errors.hpp"
 
 namespace vtol::alfa {
@@ -81,20 +82,11 @@ class TraceWriter {
   std::ofstream out_;
 };
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 void write_trace_meta(const std::string& path, const SequenceResult& r, const EvalConfig& config) {
   std::ofstream out(path);
   if (!out) throw InputError(path, 0, "cannot write trace");
-  out << std::setprecision(12) << "{\"sequence\": " << json_string(r.entry.sequence)
-      << ", \"failed\": " << json_string(r.entry.failed) << ", \"first_stamp_ns\": " << r.first_stamp_ns
+  out << std::setprecision(12) << "{\"sequence\": " << json_quoted(r.entry.sequence)
+      << ", \"failed\": " << json_quoted(r.entry.failed) << ", \"first_stamp_ns\": " << r.first_stamp_ns
       << ", \"onset_ns\": ";
   if (r.entry.onset_ns) {
     out << *r.entry.onset_ns;
@@ -107,18 +99,18 @@ void write_trace_meta(const std::string& path, const SequenceResult& r, const Ev
   } else {
     out << "null";
   }
-  out << ", \"first_alarm_pair\": " << json_string(r.first_alarm_pair) << ", \"pairs\": [";
+  out << ", \"first_alarm_pair\": " << json_quoted(r.first_alarm_pair) << ", \"pairs\": [";
   for (std::size_t i = 0; i < config.detector.bank.pairs.size(); ++i) {
     const auto& p = config.detector.bank.pairs[i];
     const char* dir = p.monitor.direction == detection::AlarmDirection::above   ? "above"
                       : p.monitor.direction == detection::AlarmDirection::below ? "below"
                                                                                 : "both";
-    out << (i ? ", " : "") << "{\"name\": " << json_string(p.name) << ", \"output\": " << json_string(p.output.signal)
+    out << (i ? ", " : "") << "{\"name\": " << json_quoted(p.name) << ", \"output\": " << json_quoted(p.output.signal)
         << ", \"threshold\": " << p.monitor.threshold << ", \"direction\": \"" << dir << "\"}";
   }
   out << "], \"alarms\": [";
   for (std::size_t i = 0; i < r.alarms.size(); ++i) {
-    out << (i ? ", " : "") << "{\"pair\": " << json_string(r.alarms[i].pair) << ", \"stamp_ns\": " << r.alarms[i].stamp_ns
+    out << (i ? ", " : "") << "{\"pair\": " << json_quoted(r.alarms[i].pair) << ", \"stamp_ns\": " << r.alarms[i].stamp_ns
         << ", \"raised\": " << (r.alarms[i].raised ? "true" : "false") << "}";
   }
   out << "]}\n";

@@ -17,15 +17,6 @@ std::string fixed(double v, int digits) {
 std::string optional_s(const std::optional<double>& v, int digits = 2) { return v ? fixed(*v, digits) : "-"; }
 std::string json_optional(const std::optional<double>& v) { return v ? fixed(*v, 4) : "null"; }
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 void metrics_row(std::ostream& out, const std::string& name, const Metrics& m) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "%-16s %3d %3d %3d %3d %3d  %6.1f %6.1f %6.1f  %6s %6s\n", name.c_str(),
@@ -44,6 +35,15 @@ void json_metrics(std::ostream& out, const Metrics& m) {
 double seconds_between(std::int64_t later, std::int64_t earlier) { return static_cast<double>(later - earlier) * 1e-9; }
 
 }  // namespace
+
+std::string json_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
 
 void print_table(std::ostream& out, const EvaluationReport& report) {
   char buf[512];
@@ -73,19 +73,19 @@ void print_json(std::ostream& out, const EvaluationReport& report) {
   out << ", \"timeout_s\": " << fixed(report.timeout_s, 3) << ", \"sequences\": [";
   for (std::size_t i = 0; i < report.sequences.size(); ++i) {
     const SequenceResult& r = report.sequences[i];
-    out << (i ? ", " : "") << "{\"sequence\": " << quoted(r.entry.sequence) << ", \"failed\": " << quoted(r.entry.failed)
+    out << (i ? ", " : "") << "{\"sequence\": " << json_quoted(r.entry.sequence) << ", \"failed\": " << json_quoted(r.entry.failed)
         << ", \"outcome\": \"" << outcome_name(r.verdict.outcome) << "\", \"detection_s\": "
         << json_optional(r.verdict.detection_s) << ", \"onset_s\": "
         << (r.entry.onset_ns ? fixed(seconds_between(*r.entry.onset_ns, r.first_stamp_ns), 3) : "null")
         << ", \"first_detection_s\": "
         << (r.verdict.first_detection_ns ? fixed(seconds_between(*r.verdict.first_detection_ns, r.first_stamp_ns), 3)
                                          : "null")
-        << ", \"first_alarm_pair\": " << quoted(r.first_alarm_pair) << ", \"frames\": " << r.frames << "}";
+        << ", \"first_alarm_pair\": " << json_quoted(r.first_alarm_pair) << ", \"frames\": " << r.frames << "}";
   }
   out << "], \"by_failure\": {";
   bool first = true;
   for (const auto& [type, m] : report.by_failure) {
-    out << (first ? "" : ", ") << quoted(type) << ": {";
+    out << (first ? "" : ", ") << json_quoted(type) << ": {";
     json_metrics(out, m);
     out << "}";
     first = false;

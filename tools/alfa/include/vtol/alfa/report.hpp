@@ -4,10 +4,14 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 
 #include "vtol/alfa/evaluation.hpp"
 
 namespace vtol::alfa {
+
+// A JSON string literal for `s` (quotes and backslashes escaped).
+std::string json_quoted(const std::string& s);
 
 void print_table(std::ostream& out, const EvaluationReport& report);
 void print_json(std::ostream& out, const EvaluationReport& report);
