@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     if (args[0] != "eval") throw vtol::UsageError("unknown subcommand '" + args[0] + "' (expected eval)");
     return run_eval(parse_eval({args.begin() + 1, args.end()}));
   } catch (const vtol::UsageError& e) {
-    std::cerr << "vtol-alfa: " << e.what() << "\n" << kUsage << "\n";
+    std::cerr << "vtol-alfa: " << e.what() << " (vtol-alfa --help for usage)\n";
     return vtol::kExitBadInput;
   } catch (const vtol::ConfigError& e) {
     std::cerr << "vtol-alfa: config error: " << e.what() << "\n";
