@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "vtol/common/endpoint.hpp"
+#include "vtol/common/lockstep.hpp"
 #include "vtol/common/waitset.hpp"
 #include "vtol/testing/child_process.hpp"
 
@@ -148,4 +149,21 @@ TEST_F(Bus, WaitSetWakesOnDataAndOnWake) {
   EXPECT_FALSE(ws.wait(5.0));
   EXPECT_LT(Clock::now() - t0, 2s);
   waker.join();
+}
+
+TEST_F(Bus, LockstepBarrierWaitsForEveryComponentOfTheStep) {
+  vtol::bus::Participant p;
+  vtol::bus::LockstepBarrier barrier(p, {"sensing", "controller"});
+  vtol::bus::StepAcknowledger sensing(p, "sensing");
+  vtol::bus::StepAcknowledger controller(p, "controller");
+  ASSERT_TRUE(barrier.wait_discovered(5.0));
+  sensing.ack(0);
+  const auto missing = barrier.wait_all(0, 0.2);
+  ASSERT_EQ(missing, std::vector<std::string>{"controller"});
+  controller.ack(1);  // an ack for a later step does not complete step 0
+  EXPECT_EQ(barrier.wait_all(0, 0.2), std::vector<std::string>{"controller"});
+  controller.ack(0);
+  EXPECT_TRUE(barrier.wait_all(0, 2.0).empty());
+  sensing.ack(1);
+  EXPECT_TRUE(barrier.wait_all(1, 2.0).empty());  // the early ack of step 1 was kept
 }

@@ -1,0 +1,65 @@
+// The lockstep handshake (docs/ARCHITECTURE.md, "Time and lockstep").
+//
+// The plant is the clock. For control step k it writes its truth samples with
+// header.step = k. Every component on the control path is data-triggered: it waits for its
+// inputs of step k (each sample names its step), computes, writes its outputs with
+// header.step = k, then acknowledges k on StepAck. In lockstep mode the plant integrates
+// step k -> k+1 only after every expected component has acknowledged k, so a run is
+// deterministic however slow the machine; in realtime mode it does not wait and the same
+// components simply keep up. SimStep announces each step (and the final one) for observers.
+//
+// StepAcknowledger is the component side; LockstepBarrier the plant side.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "vtol/common/endpoint.hpp"
+#include "vtol/common/waitset.hpp"
+
+namespace vtol::bus {
+
+// Fills the common header of any sample.
+template <typename T>
+void stamp(T& sample, uint64_t step, int64_t stamp_ns, const std::string& source) {
+  sample.header.step = step;
+  sample.header.stamp_ns = stamp_ns;
+  std::snprintf(sample.header.source, sizeof sample.header.source, "%s", source.c_str());
+}
+
+class StepAcknowledger {
+ public:
+  StepAcknowledger(Participant& p, std::string component);
+  void ack(uint64_t step);
+  const std::string& component() const { return component_; }
+
+ private:
+  std::string component_;
+  Writer<vtol_msg_StepAck> writer_;
+  vtol_msg_StepAck sample_{};
+};
+
+class LockstepBarrier {
+ public:
+  LockstepBarrier(Participant& p, std::vector<std::string> expected_components);
+
+  // Blocks until every expected component has acknowledged `step`, or the timeout passes.
+  // Returns the components still missing (empty on success). Acks for other steps are kept.
+  std::vector<std::string> wait_all(uint64_t step, double timeout_s);
+  // Blocks until a StepAck writer of every expected component is matched (discovery done).
+  bool wait_discovered(double timeout_s);
+  const std::vector<std::string>& expected() const { return expected_; }
+
+ private:
+  void drain();
+  std::vector<std::string> expected_;
+  Reader<vtol_msg_StepAck> reader_;
+  WaitSet waitset_;
+  std::map<uint64_t, std::set<std::string>> acks_;
+};
+
+}  // namespace vtol::bus
