@@ -1,0 +1,66 @@
+// What sensing produces and consumes, as plain C++ types: the sensor sample a flight
+// computer sees (idl/sensing.idl SensorData), the controller's commanded motion it pairs
+// with measurements (idl/control.idl ControlSetpoint), and the commanded/measured pairs
+// for the detectors (idl/sensing.idl SignalFrame). Headers of the topics are the node's.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+
+#include "vtol/plant/truth.hpp"
+
+namespace vtol::sensing {
+
+using plant::ActuatorValues;
+using plant::kMaxActuators;
+
+// As SensorData: body FRD, world NED, SI units.
+struct SensorSample {
+  std::uint64_t physics_step = 0;       // of the truth it was made from
+  double time_s = 0.0;
+  Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  // specific force
+  Eigen::Vector3d gyro_body_radps = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond attitude_body_to_ned = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d euler_rpy_rad = Eigen::Vector3d::Zero();
+  bool airspeed_valid = false;
+  double airspeed_mps = 0.0;
+  bool gnss_valid = false;
+  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_ned_mps = Eigen::Vector3d::Zero();
+  int actuator_count = 0;
+  std::array<bool, kMaxActuators> actuator_feedback_valid{};
+  ActuatorValues actuator_feedback = ActuatorValues::Zero();  // rotor thrust estimate N, angles rad
+};
+
+// As FlightPhase of idl/common.idl.
+enum class FlightPhase { kGround, kMultirotor, kTransitionToFixedWing, kFixedWing, kTransitionToMultirotor, kLanding };
+
+// As ControlSetpoint: what the controller commands.
+struct CommandedSetpoint {
+  FlightPhase phase = FlightPhase::kGround;
+  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_ned_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d euler_rpy_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector3d body_rate_radps = Eigen::Vector3d::Zero();
+  double airspeed_mps = 0.0;            // 0 in multirotor phases
+  double altitude_m = 0.0;
+};
+
+// As SignalPair / SignalFrame. Names are static strings (at most 23 characters).
+constexpr int kMaxSignalPairs = 16;
+struct SignalPair {
+  const char* name = "";
+  double commanded = 0.0;
+  double measured = 0.0;
+  bool valid = false;
+};
+struct SignalFrame {
+  std::uint64_t physics_step = 0;
+  double time_s = 0.0;
+  int count = 0;
+  std::array<SignalPair, kMaxSignalPairs> pairs{};
+};
+
+}  // namespace vtol::sensing

@@ -1,0 +1,26 @@
+// Pairs the controller's commanded motion with the matching measurement, one named pair per
+// signal, for the per-pair anomaly detectors (idl/sensing.idl SignalFrame). ALFA replay
+// publishes the same names, so a detector cannot tell simulation from a flight log.
+//
+// Pairs, in this order (rad, m/s, rad/s):
+//   roll, pitch, yaw            commanded Euler angles vs the attitude estimate; measured
+//                               yaw is unwrapped to within pi of the commanded yaw
+//   velocity_x, _y, _z          commanded NED velocity vs GNSS velocity (valid with GNSS)
+//   airspeed                    commanded vs measured airspeed, valid only with a fitted
+//                               airspeed sensor in the phases that command airspeed
+//                               (transitions and fixed-wing)
+//   roll_rate, pitch_rate, yaw_rate  commanded body rates vs gyro
+// A pair with a non-finite commanded or measured value is marked invalid, never passed on.
+#pragma once
+
+#include "vtol/sensing/sensor_types.hpp"
+
+namespace vtol::sensing {
+
+constexpr int kSignalPairCount = 10;
+// Names in frame order.
+extern const char* const kSignalPairNames[kSignalPairCount];
+
+SignalFrame pair_signals(const CommandedSetpoint& setpoint, const SensorSample& sample);
+
+}  // namespace vtol::sensing

@@ -1,0 +1,45 @@
+#include "vtol/sensing/signal_pairing.hpp"
+
+#include <cmath>
+
+namespace vtol::sensing {
+
+const char* const kSignalPairNames[kSignalPairCount] = {"roll",       "pitch",      "yaw",      "velocity_x", "velocity_y",
+                                                        "velocity_z", "airspeed",   "roll_rate", "pitch_rate", "yaw_rate"};
+
+namespace {
+
+bool commands_airspeed(FlightPhase phase) {
+  return phase == FlightPhase::kTransitionToFixedWing || phase == FlightPhase::kFixedWing ||
+         phase == FlightPhase::kTransitionToMultirotor;
+}
+
+}  // namespace
+
+SignalFrame pair_signals(const CommandedSetpoint& sp, const SensorSample& s) {
+  SignalFrame frame;
+  frame.physics_step = s.physics_step;
+  frame.time_s = s.time_s;
+  const double yaw_measured = sp.euler_rpy_rad.z() + std::remainder(s.euler_rpy_rad.z() - sp.euler_rpy_rad.z(), 2.0 * M_PI);
+  const double commanded[kSignalPairCount] = {sp.euler_rpy_rad.x(),   sp.euler_rpy_rad.y(),   sp.euler_rpy_rad.z(),   sp.velocity_ned_mps.x(),
+                                              sp.velocity_ned_mps.y(), sp.velocity_ned_mps.z(), sp.airspeed_mps,        sp.body_rate_radps.x(),
+                                              sp.body_rate_radps.y(),  sp.body_rate_radps.z()};
+  const double measured[kSignalPairCount] = {s.euler_rpy_rad.x(),   s.euler_rpy_rad.y(),   yaw_measured,          s.velocity_ned_mps.x(),
+                                             s.velocity_ned_mps.y(), s.velocity_ned_mps.z(), s.airspeed_mps,        s.gyro_body_radps.x(),
+                                             s.gyro_body_radps.y(),  s.gyro_body_radps.z()};
+  const bool available[kSignalPairCount] = {true,         true,         true,
+                                            s.gnss_valid, s.gnss_valid, s.gnss_valid,
+                                            s.airspeed_valid && commands_airspeed(sp.phase),
+                                            true,         true,         true};
+  frame.count = kSignalPairCount;
+  for (int i = 0; i < kSignalPairCount; ++i) {
+    SignalPair& pair = frame.pairs[i];
+    pair.name = kSignalPairNames[i];
+    pair.valid = available[i] && std::isfinite(commanded[i]) && std::isfinite(measured[i]);
+    pair.commanded = pair.valid ? commanded[i] : 0.0;
+    pair.measured = pair.valid ? measured[i] : 0.0;
+  }
+  return frame;
+}
+
+}  // namespace vtol::sensing

@@ -1,0 +1,115 @@
+// Commanded/measured pairs: names, order, the right signal in each, validity rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "vtol/sensing/signal_pairing.hpp"
+
+namespace vtol::sensing {
+namespace {
+
+CommandedSetpoint distinct_setpoint() {
+  CommandedSetpoint sp;
+  sp.phase = FlightPhase::kFixedWing;
+  sp.euler_rpy_rad = Eigen::Vector3d(0.11, 0.12, 0.13);
+  sp.velocity_ned_mps = Eigen::Vector3d(17.1, 1.2, -0.3);
+  sp.body_rate_radps = Eigen::Vector3d(0.01, 0.02, 0.03);
+  sp.airspeed_mps = 18.0;
+  return sp;
+}
+
+SensorSample distinct_sample() {
+  SensorSample s;
+  s.physics_step = 400;
+  s.time_s = 0.4;
+  s.euler_rpy_rad = Eigen::Vector3d(0.21, 0.22, 0.23);
+  s.velocity_ned_mps = Eigen::Vector3d(16.5, 1.4, -0.2);
+  s.gyro_body_radps = Eigen::Vector3d(0.04, 0.05, 0.06);
+  s.airspeed_mps = 17.6;
+  s.airspeed_valid = true;
+  s.gnss_valid = true;
+  return s;
+}
+
+const SignalPair& pair_named(const SignalFrame& f, const std::string& name) {
+  for (int i = 0; i < f.count; ++i) {
+    if (name == f.pairs[i].name) return f.pairs[i];
+  }
+  throw std::runtime_error("no pair " + name);
+}
+
+TEST(SignalPairing, PairsCarryTheRightSignals) {
+  const CommandedSetpoint sp = distinct_setpoint();
+  const SensorSample s = distinct_sample();
+  const SignalFrame f = pair_signals(sp, s);
+  ASSERT_EQ(f.count, 10);
+  EXPECT_EQ(f.physics_step, 400u);
+  const char* expected_names[] = {"roll",       "pitch",    "yaw",       "velocity_x", "velocity_y",
+                                  "velocity_z", "airspeed", "roll_rate", "pitch_rate", "yaw_rate"};
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_STREQ(f.pairs[i].name, expected_names[i]);
+    EXPECT_LE(std::string(f.pairs[i].name).size(), 23u);  // the topic's string bound
+    EXPECT_TRUE(f.pairs[i].valid) << f.pairs[i].name;
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_EQ(f.pairs[axis].commanded, sp.euler_rpy_rad[axis]);
+    EXPECT_EQ(f.pairs[axis].measured, s.euler_rpy_rad[axis]);
+    EXPECT_EQ(f.pairs[3 + axis].commanded, sp.velocity_ned_mps[axis]);
+    EXPECT_EQ(f.pairs[3 + axis].measured, s.velocity_ned_mps[axis]);
+    EXPECT_EQ(f.pairs[7 + axis].commanded, sp.body_rate_radps[axis]);
+    EXPECT_EQ(f.pairs[7 + axis].measured, s.gyro_body_radps[axis]);
+  }
+  EXPECT_EQ(pair_named(f, "airspeed").commanded, 18.0);
+  EXPECT_EQ(pair_named(f, "airspeed").measured, 17.6);
+}
+
+TEST(SignalPairing, MeasuredYawIsUnwrappedNextToTheCommand) {
+  CommandedSetpoint sp = distinct_setpoint();
+  SensorSample s = distinct_sample();
+  sp.euler_rpy_rad.z() = 3.1;
+  s.euler_rpy_rad.z() = -3.1;  // 0.083 rad away across the +-pi seam
+  const SignalPair yaw = pair_named(pair_signals(sp, s), "yaw");
+  EXPECT_NEAR(yaw.measured - yaw.commanded, 2.0 * M_PI - 6.2, 1e-12);
+}
+
+TEST(SignalPairing, AirspeedPairOnlyWhereAirspeedIsCommandedAndMeasured) {
+  CommandedSetpoint sp = distinct_setpoint();
+  SensorSample s = distinct_sample();
+  for (FlightPhase phase : {FlightPhase::kGround, FlightPhase::kMultirotor, FlightPhase::kLanding}) {
+    sp.phase = phase;
+    EXPECT_FALSE(pair_named(pair_signals(sp, s), "airspeed").valid);
+  }
+  for (FlightPhase phase : {FlightPhase::kTransitionToFixedWing, FlightPhase::kFixedWing, FlightPhase::kTransitionToMultirotor}) {
+    sp.phase = phase;
+    EXPECT_TRUE(pair_named(pair_signals(sp, s), "airspeed").valid);
+  }
+  s.airspeed_valid = false;
+  EXPECT_FALSE(pair_named(pair_signals(sp, s), "airspeed").valid);
+}
+
+TEST(SignalPairing, VelocityPairsNeedGnss) {
+  SensorSample s = distinct_sample();
+  s.gnss_valid = false;
+  const SignalFrame f = pair_signals(distinct_setpoint(), s);
+  for (const char* name : {"velocity_x", "velocity_y", "velocity_z"}) EXPECT_FALSE(pair_named(f, name).valid) << name;
+  EXPECT_TRUE(pair_named(f, "roll").valid);
+}
+
+TEST(SignalPairing, NonFiniteValuesMakeThePairInvalidNotNan) {
+  CommandedSetpoint sp = distinct_setpoint();
+  sp.body_rate_radps.y() = std::numeric_limits<double>::quiet_NaN();
+  SensorSample s = distinct_sample();
+  s.euler_rpy_rad.x() = std::numeric_limits<double>::infinity();
+  const SignalFrame f = pair_signals(sp, s);
+  for (const char* name : {"pitch_rate", "roll"}) {
+    const SignalPair& p = pair_named(f, name);
+    EXPECT_FALSE(p.valid) << name;
+    EXPECT_TRUE(std::isfinite(p.commanded) && std::isfinite(p.measured)) << name;
+  }
+  EXPECT_TRUE(pair_named(f, "pitch").valid);
+}
+
+}  // namespace
+}  // namespace vtol::sensing
