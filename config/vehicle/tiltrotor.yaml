@@ -17,10 +17,18 @@ name: tiltrotor
 mass_kg: 5.0                       # reference airframe mass
 gravity_mps2: 9.80665
 air_density_kgpm3: 1.225
-inertia_kgm2:                      # reference Ixx, Iyy, Izz; products of inertia neglected
-  xx: 0.197563
-  yy: 0.1458929
-  zz: 0.1477
+# Changed from the reference (Ixx, Iyy, Izz = 0.197563, 0.1458929, 0.1477): those cannot
+# hold four 45 N rotor units 0.49 m from the centre of gravity (4 x 0.15 kg there alone give
+# Izz = 0.147) plus a 2 m wing. Now from a mass breakdown of the 5 kg:
+#   4 tilting rotor units 0.15 kg at the rotor hubs (config/sim/plant.yaml arms.mass_kg),
+#   wing 0.6 kg (2.0 m x 0.5 m plate, 5 cm above the CG), tail group 0.3 kg at x = -0.6 m,
+#   fuselage, battery, avionics and booms 3.5 kg (0.7 x 0.16 x 0.16 m box, placed to put
+#   the CG at the origin): Ixx 0.293, Iyy 0.359, Izz 0.630; the product Ixz (0.013) is
+#   neglected.
+inertia_kgm2:
+  xx: 0.293
+  yy: 0.359
+  zz: 0.630
   xy: 0.0
   xz: 0.0
   yz: 0.0
@@ -160,7 +168,10 @@ aerodynamics:
 # Operating envelope the flight code may rely on.
 envelope:
   cruise_airspeed_mps: 18.0         # paper cruise
-  stall_airspeed_mps: 9.0           # conservative; the plates' CL_max gives ~6.5 m/s
+  # Changed from 9.0: the lowest speed the wing can carry the vehicle level with the rotors
+  # forward. The wing plates' C_Lmax (1.62) would allow 7.0 m/s, but the elevator runs out of
+  # nose-up travel first, at ~9.7 m/s (tests/sim vehicle_consistency_test computes both).
+  stall_airspeed_mps: 10.0
   transition_airspeed_mps: 14.0     # above this, wing lift carries the vehicle
   max_tilt_rate_schedule_radps: 0.5
 
