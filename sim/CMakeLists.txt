@@ -1,1 +1,24 @@
 # DART-backed plant. DART is linked here and nowhere else.
+#
+# vtol_sim: the plant core (DART world, actuator dynamics, aerodynamics, wind, failures,
+# trim) and its config readers. No DDS: the plant node binds it to topics separately.
+find_package(DART 6 REQUIRED CONFIG)
+
+vtol_library(vtol_sim
+  SOURCES
+    src/actuator_dynamics.cpp
+    src/aerodynamics.cpp
+    src/dart_airframe.cpp
+    src/min_norm_solver.cpp
+    src/plant_config.cpp
+    src/scenario.cpp
+    src/tiltrotor_plant.cpp
+    src/trim.cpp
+    src/wind.cpp
+  DEPS vtol_vehicle vtol_common_config vtol_plant_truth Eigen3::Eigen)
+# DART's headers stay private: the public headers do not include them.
+target_link_libraries(vtol_sim PRIVATE dart)
+
+vtol_benchmark(vtol_sim_benchmark
+  SOURCES bench/plant_benchmark.cpp
+  DEPS vtol_sim dart)

@@ -1,0 +1,30 @@
+# Physics settings of the DART plant (sim/): what the plant needs beyond the vehicle
+# description in config/vehicle/tiltrotor.yaml. Read by vtol::sim::load_plant_config.
+# Units SI, body frame FRD with origin at the centre of gravity.
+
+physics_rate_hz: 1000.0        # rigid-body step; 1 ms keeps the 12.5 ms motor lag well resolved
+control_rate_hz: 250.0         # lockstep handshake rate: 4 physics steps per control period
+
+# Each tilting arm is its own DART body (motor, rotor, arm tube) on a revolute joint at the
+# rotor hub, centre of mass on the tilt axis. The airframe body gets the remaining mass and
+# inertia so the assembly matches the description (mass 5 kg, reference inertia).
+arms:
+  mass_kg: 0.15                # a 45 N class motor with a 13-14 inch propeller and mount
+  inertia_kgm2: 2.0e-4         # about its own centre of mass, isotropic
+
+# In-plane rotor drag (H-force) F = -c w v_perp, the reference Gazebo rotor model's
+# rotor_drag_coefficient.
+rotor_drag_coefficient: 8.06e-5
+
+contact:
+  gear_radius_m: 0.02          # contact spheres; their lowest point is each gear point
+  friction_coefficient: 0.8    # gear on grass or asphalt
+  restitution: 0.0             # the gear absorbs the touchdown (no bounce)
+  # Any ground contact of these boxes is a crash (landing is on the gear only). They must
+  # stay above the gear points (checked): fuselage, then wing (span 2 m, as the reference's
+  # b = 2.0 m).
+  airframe_boxes:
+    - size_m: [0.9, 0.16, 0.16]
+      centre_body_m: [0.0, 0.0, 0.0]
+    - size_m: [0.3, 2.0, 0.03]
+      centre_body_m: [-0.02, 0.0, -0.05]
