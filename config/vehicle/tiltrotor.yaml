@@ -161,9 +161,11 @@ aerodynamics:
       drag_zero: 0.02
       induced_drag_factor: 0.1
   fuselage_drag_area_m2: 0.02       # C_D A of fuselage, booms and gear
-  # Rotational damping (N m per rad/s per Pa of dynamic pressure, body axes), from the
-  # plates' lift slopes and arms, lumped: keeps the linearised flight code honest.
-  damping_nm_per_radps_per_pa: [0.0012, 0.0015, 0.0008]
+  # Rotational damping (N m per rad/s per Pa of dynamic pressure, body axes), lumped for the
+  # linearised flight code. Changed from [0.0012, 0.0015, 0.0008]: now the plant's own plate
+  # damping (omega x r at each plate and surface) at the 18 m/s cruise; it scales as 1/V
+  # per Pa, so it is ~30 % more at 14 m/s and ~20 % less at 22 m/s.
+  damping_nm_per_radps_per_pa: [0.024, 0.0043, 0.0027]
 
 # Operating envelope the flight code may rely on.
 envelope:

@@ -138,6 +138,22 @@ TEST_F(VehicleConsistency, EveryTableOneFailureHasATrim) {
   expect_trim(in_cruise({v.actuator_index("aileron_left"), FaultKind::kLock, 15 * deg, 0}), "aileron locked 15 deg, cruise");
 }
 
+TEST_F(VehicleConsistency, FlightCodeDampingMatchesThePlantAtCruise) {
+  // The description's lumped damping (for the linearised flight code) against the plant's
+  // aerodynamics: moment per rad/s per Pa about each axis at the cruise airspeed.
+  const double speed = v.envelope.cruise_airspeed_mps;
+  const double q = 0.5 * v.air_density_kgpm3 * speed * speed;
+  const Eigen::Vector3d air(speed, 0.0, 0.0);
+  const BodyWrench still = model.aerodynamics().wrench(air, Eigen::Vector3d::Zero(), SurfaceDeflections::Zero());
+  for (int axis = 0; axis < 3; ++axis) {
+    Eigen::Vector3d rate = Eigen::Vector3d::Zero();
+    rate[axis] = 0.01;
+    const BodyWrench turning = model.aerodynamics().wrench(air, rate, SurfaceDeflections::Zero());
+    const double plant_damping = -(turning.moment_body_nm[axis] - still.moment_body_nm[axis]) / (rate[axis] * q);
+    EXPECT_NEAR(v.damping_nm_per_radps_per_pa[axis] / plant_damping, 1.0, 0.1) << "axis " << axis;
+  }
+}
+
 TEST_F(VehicleConsistency, TrimNeedsTheTiltsBackOfVerticalWhenAMotorIsLost) {
   // The check of the vehicle reference: with tilts limited to >= 0 no level hover trim
   // exists after a motor loss, so the description's tilt range must reach back.
