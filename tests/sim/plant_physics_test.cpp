@@ -80,6 +80,46 @@ TEST(PlantPhysics, PureBodyMomentGivesInverseInertiaTimesTorque) {
   EXPECT_LT(plant.vehicle_state().acceleration_ned_mps2.norm(), 1e-6);
 }
 
+TEST(PlantPhysics, ThrustActsAlongEachArm) {
+  // All arms tilted fully forward, 10 N each, at rest in still air: the first milliseconds
+  // accelerate forward at 4 T / m while gravity acts alone vertically.
+  const auto& v = tiltrotor();
+  Scenario s = test::resting_in_air(50.0);
+  for (int r = 0; r < v.rotor_count(); ++r) {
+    s.initial.actuators[v.thrust_index(r)] = 10.0;
+    s.initial.actuators[v.tilt_index(r)] = M_PI / 2;
+  }
+  TiltrotorPlant plant(v, plant_config(), s);
+  test::run_for(plant, 0.005);
+  const Eigen::Vector3d a = plant.vehicle_state().acceleration_ned_mps2;
+  EXPECT_NEAR(a.x(), 4.0 * 10.0 / v.mass_kg, 0.01);
+  EXPECT_NEAR(a.z(), v.gravity_mps2, 0.01);
+  EXPECT_NEAR(a.y(), 0.0, 1e-6);
+}
+
+TEST(PlantPhysics, RotorDragTorqueYawsAgainstTheSpin) {
+  // Hover thrust plus 2 N on each counter-clockwise rotor, motors already at speed: their
+  // reaction torque turns the body clockwise seen from above (positive yaw) at
+  // alpha_z = 2 c dT / Izz. Measured over the first 10 ms, before the rotation itself
+  // brings rotor H-force and plate damping in.
+  const auto& v = tiltrotor();
+  Scenario s = test::resting_in_air(30.0);
+  int ccw = 0;
+  for (int r = 0; r < v.rotor_count(); ++r) {
+    const bool counter_clockwise = v.rotors[r].spin == vehicle::SpinDirection::kCounterClockwise;
+    s.initial.actuators[v.thrust_index(r)] = v.weight_n() / v.rotor_count() + (counter_clockwise ? 2.0 : 0.0);
+    ccw += counter_clockwise ? 1 : 0;
+  }
+  ASSERT_EQ(ccw, 2);
+  TiltrotorPlant plant(v, plant_config(), s);
+  test::run_for(plant, 0.01);
+  const double yaw_acceleration = plant.vehicle_state().angular_velocity_body_radps.z() / 0.01;
+  const double expected = 2.0 * v.rotors[0].drag_torque_coefficient_m * 2.0 / v.inertia_kgm2(2, 2);
+  EXPECT_NEAR(yaw_acceleration / expected, 1.0, 0.005);
+  // Next to no roll or pitch.
+  EXPECT_LT(plant.vehicle_state().angular_velocity_body_radps.head<2>().norm(), 1e-3 * yaw_acceleration * 0.01);
+}
+
 TEST(PlantPhysics, GlideAtTrimSpeedLiftBalancesWeight) {
   const auto& v = tiltrotor();
   const StaticForceModel model(v, plant_config().rotor_drag_coefficient);
