@@ -1,7 +1,7 @@
 // Plant step cost and real-time factor at the configured physics rate, with aerodynamics,
 // rotor and servo models and collision checking, beside a bare DART free body stepped in
-// the same run (the floor DART itself sets). Counter `real_time_factor`: simulated seconds
-// per wall-clock second.
+// the same run (the floor DART itself sets). Wall-clock times; counter `real_time_factor`:
+// simulated seconds per wall-clock second. Run by tools/bench.d/sim.sh.
 #include <benchmark/benchmark.h>
 
 #include <dart/dynamics/BodyNode.hpp>
@@ -10,6 +10,7 @@
 #include <dart/simulation/World.hpp>
 #include <string>
 
+#include "vtol/sim/aerodynamics.hpp"
 #include "vtol/sim/tiltrotor_plant.hpp"
 
 namespace {
@@ -41,7 +42,21 @@ void BM_BareDartFreeBody(benchmark::State& state) {
   }
   set_real_time_factor(state, config.physics_dt_s());
 }
-BENCHMARK(BM_BareDartFreeBody)->Iterations(200000);
+BENCHMARK(BM_BareDartFreeBody)->Iterations(200000)->UseRealTime();
+
+// The aerodynamic model alone at cruise (all plates and surfaces in attached flow).
+void BM_AerodynamicWrench(benchmark::State& state) {
+  const auto vehicle = vehicle::load_vehicle(source_path(vehicle::kDefaultVehicleFile));
+  const sim::AerodynamicModel aero(vehicle);
+  Eigen::Vector3d air_velocity(18.0, 0.1, 0.2);
+  const Eigen::Vector3d rate(0.01, 0.02, 0.03);
+  sim::SurfaceDeflections deflection = sim::SurfaceDeflections::Constant(0.02);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(air_velocity);
+    benchmark::DoNotOptimize(aero.wrench(air_velocity, rate, deflection));
+  }
+}
+BENCHMARK(BM_AerodynamicWrench)->UseRealTime();
 
 // One physics step of the full plant in a scenario, commands held at the scenario's trim.
 void run_plant(benchmark::State& state, const char* scenario_file) {
@@ -67,9 +82,9 @@ void BM_PlantStepOnGround(benchmark::State& state) { run_plant(state, "config/si
 // 20 s of simulated time each: long enough for a stable figure, short enough that the
 // open-loop vehicle stays in its trim.
 constexpr int kSteps = 20000;
-BENCHMARK(BM_PlantStepHover)->Iterations(kSteps);
-BENCHMARK(BM_PlantStepCruise)->Iterations(kSteps);
-BENCHMARK(BM_PlantStepOnGround)->Iterations(kSteps);
+BENCHMARK(BM_PlantStepHover)->Iterations(kSteps)->UseRealTime();
+BENCHMARK(BM_PlantStepCruise)->Iterations(kSteps)->UseRealTime();
+BENCHMARK(BM_PlantStepOnGround)->Iterations(kSteps)->UseRealTime();
 
 }  // namespace
 
