@@ -69,7 +69,8 @@ TrimResult solve_longitudinal(const StaticForceModel& model, double airspeed_mps
     r << w.force_body_n.x(), w.force_body_n.z(), w.moment_body_nm.y();
     return r;
   };
-  const double max_thrust = v.rotors[0].max_thrust_n;
+  double max_thrust = v.rotors[0].max_thrust_n;  // collective: the weakest rotor bounds it
+  for (const auto& r : v.rotors) max_thrust = std::min(max_thrust, r.max_thrust_n);
   p.reference = Eigen::VectorXd::Zero(4);
   p.scale = Eigen::Vector4d(0.1, max_thrust, 0.1, 0.1);
   p.lower = Eigen::Vector4d(-0.5, 0.0, elevator_info.min, powered ? 0.0 : -1.0);
