@@ -1,0 +1,20 @@
+# Flight controller core (no DDS): cascaded position/velocity/attitude/rate control for the
+# rotor-borne, transition and wing-borne phases, mission sequencing, airframe aero estimate.
+vtol_library(vtol_control
+  SOURCES
+    src/airframe_aero_estimate.cpp
+    src/attitude_controller.cpp
+    src/controller_config.cpp
+    src/flight_controller.cpp
+    src/l1_guidance.cpp
+    src/mission.cpp
+    src/mission_tracker.cpp
+    src/rotation.cpp
+    src/rotor_borne_law.cpp
+    src/sensor_check.cpp
+    src/thrust_vector.cpp
+    src/tilt_schedule.cpp
+    src/total_energy_controller.cpp
+    src/velocity_controller.cpp
+    src/wing_borne_law.cpp
+  DEPS vtol_vehicle vtol_common_config Eigen3::Eigen)

@@ -1,0 +1,82 @@
+// The flight controller: one call of step() per control step turns a sensor estimate into
+// the body wrench the actuators must make and the commanded motion (the contract, frames
+// and per-phase meaning are in controller_io.hpp).
+//
+//   SensorEstimate -> check (reject, count, hold) -> FlightState (+ airframe aero estimate)
+//     -> MissionTracker (phase, target) -> phase law (rotor-borne or wing-borne)
+//     -> attitude/rate loop -> moment minus airframe aero moment, saturated
+//     -> tilt schedule -> ControllerOutput
+//
+// Time advances by config.dt_s per accepted sample; there is no clock inside. The node
+// fills the topic headers. It does not allocate per step (the mission is copied once).
+// Not copyable: the phase laws refer to the controller's own aero estimate.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "vtol/control/airframe_aero_estimate.hpp"
+#include "vtol/control/attitude_controller.hpp"
+#include "vtol/control/controller_config.hpp"
+#include "vtol/control/controller_io.hpp"
+#include "vtol/control/flight_state.hpp"
+#include "vtol/control/mission.hpp"
+#include "vtol/control/mission_tracker.hpp"
+#include "vtol/control/rotor_borne_law.hpp"
+#include "vtol/control/sensor_check.hpp"
+#include "vtol/control/tilt_schedule.hpp"
+#include "vtol/control/wing_borne_law.hpp"
+#include "vtol/vehicle/vehicle_description.hpp"
+
+namespace vtol::control {
+
+struct ControllerStatus {
+  std::uint64_t samples_accepted = 0;
+  std::uint64_t samples_rejected = 0;
+  std::array<std::uint64_t, 5> rejected_by_verdict{};   // indexed by SampleVerdict
+  std::uint64_t airspeed_substituted = 0;               // airspeed invalid: ground speed used
+  std::uint64_t outputs_withheld = 0;                   // a non-finite command was computed
+                                                        // and the last good one held instead
+  std::uint32_t consecutive_rejections = 0;
+  SampleVerdict last_rejection = SampleVerdict::kGood;
+  FlightPhase phase = FlightPhase::kGround;
+  int waypoint_index = -1;
+  bool mission_complete = false;
+};
+
+class FlightController {
+ public:
+  FlightController(const ControllerConfig& config, const vehicle::VehicleDescription& vehicle, Mission mission);
+  FlightController(const FlightController&) = delete;
+  FlightController& operator=(const FlightController&) = delete;
+
+  // One control step. Returns the output to publish: this step's, or the last good one
+  // when the sample is rejected (status() says why).
+  const ControllerOutput& step(const SensorEstimate& sample);
+
+  const ControllerOutput& output() const { return output_; }
+  const ControllerStatus& status() const { return status_; }
+  const MissionTracker& mission() const { return tracker_; }
+  const FlightState& state() const { return state_; }
+  double dt_s() const { return config_.dt_s; }
+
+ private:
+  void derive_state(const SensorEstimate& sample);
+  void on_phase_change(FlightPhase from, FlightPhase to, const MissionTarget& target);
+
+  ControllerConfig config_;
+  double gravity_mps2_;
+  AirframeAeroEstimate aero_;
+  MissionTracker tracker_;
+  RotorBorneLaw rotor_borne_;
+  WingBorneLaw wing_borne_;
+  AttitudeController attitude_;
+  TiltSchedule tilt_;
+  FlightState state_;
+  FlightPhase phase_ = FlightPhase::kGround;
+  bool started_ = false;
+  ControllerOutput output_;
+  ControllerStatus status_;
+};
+
+}  // namespace vtol::control

@@ -1,0 +1,64 @@
+// The phase laws that fly on rotor thrust: multirotor (take-off, hover, waypoints,
+// landing) and the two transitions. Both run the same NED velocity loop, so its integral
+// carries over between them without a bump.
+//
+// Multirotor: position -> velocity (braking profile, slewed) -> acceleration a_sp;
+// actuator force in NED
+//   F = m (a_sp - g) - R F_aero          (gravity compensation, airframe aero removed)
+// then the thrust-vector law: the whole body tilts, force_body = (0, 0, -T).
+//
+// Transition (forward and back): along the line from the previous waypoint through the
+// target, the along-track speed setpoint ramps up at forward_accel_mps2 towards the target
+// airspeed (forward) or down at decel_mps2 to rest (back), with that acceleration as
+// feedforward; a cross-track P loop and the vertical position loop complete v_sp. The same
+// F = m (a_sp - g) - R F_aero is expressed in body axes and split: x (rotors tilted,
+// accelerating or braking) and z (the weight the wing does not carry yet) go to the
+// actuators; the lateral part is flown by rolling (roll = atan(a_lat / g)), since the
+// rotors tilt only about body y. Pitch follows the wing's trim angle of attack for lift =
+// weight, clamped to [min_pitch_rad, max_pitch_rad]; heading is the line's.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "vtol/control/controller_config.hpp"
+#include "vtol/control/flight_state.hpp"
+#include "vtol/control/mission_tracker.hpp"
+#include "vtol/control/velocity_controller.hpp"
+#include "vtol/vehicle/vehicle_description.hpp"
+
+namespace vtol::control {
+
+class RotorBorneLaw {
+ public:
+  RotorBorneLaw(const ControllerConfig& config, const vehicle::VehicleDescription& vehicle,
+                const AirframeAeroEstimate& aero);
+
+  PhaseCommand multirotor(const FlightState& state, const MissionTarget& target, double dt_s);
+  PhaseCommand transition(const FlightState& state, const MissionTarget& target, double dt_s);
+
+  // Starts a transition's along-track ramp from the present along-track speed.
+  void engage_transition(const FlightState& state, const MissionTarget& target);
+  // Fresh start (take-off, after wing-borne flight): no integral, setpoint at the present
+  // velocity.
+  void reset(const FlightState& state);
+
+ private:
+  Eigen::Vector3d actuator_force_ned(const FlightState& state, const Eigen::Vector3d& accel_ned_mps2) const;
+
+  MultirotorConfig multirotor_;
+  LandingConfig landing_;
+  TransitionConfig transition_;
+  const AirframeAeroEstimate& aero_;
+  double mass_kg_;
+  double gravity_mps2_;
+  double min_thrust_n_;
+  double max_thrust_n_;
+  VelocityController velocity_;
+  double along_speed_setpoint_mps_ = 0.0;
+  Eigen::Vector3d velocity_setpoint_ned_mps_ = Eigen::Vector3d::Zero();  // last, for the slew
+};
+
+// Unit horizontal direction of the track line (north when degenerate).
+Eigen::Vector3d track_direction_ned(const Eigen::Vector3d& line_start_ned_m, const Eigen::Vector3d& line_end_ned_m);
+
+}  // namespace vtol::control

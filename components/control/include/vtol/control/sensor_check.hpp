@@ -1,0 +1,17 @@
+// Input validation of one SensorEstimate before the controller uses it: every number
+// finite, the attitude quaternion of unit norm (within tolerance), a valid airspeed not
+// negative, and a GNSS fix (position and velocity are needed in every phase). It only
+// classifies: the flight controller counts and rejects.
+#pragma once
+
+#include "vtol/control/controller_io.hpp"
+
+namespace vtol::control {
+
+enum class SampleVerdict { kGood, kNonFinite, kBadQuaternion, kBadAirspeed, kNoGnss };
+
+const char* to_string(SampleVerdict verdict);
+
+SampleVerdict check_sample(const SensorEstimate& sample, double quaternion_norm_tolerance);
+
+}  // namespace vtol::control

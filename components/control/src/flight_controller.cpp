@@ -1,0 +1,167 @@
+// The flight controller's per-step pipeline (see flight_controller.hpp).
+#include "vtol/control/flight_controller.hpp"
+
+#include <cmath>
+
+#include "vtol/control/rotation.hpp"
+
+namespace vtol::control {
+
+const char* to_string(FlightPhase phase) {
+  switch (phase) {
+    case FlightPhase::kGround: return "ground";
+    case FlightPhase::kMultirotor: return "multirotor";
+    case FlightPhase::kTransitionToFixedWing: return "transition_to_fw";
+    case FlightPhase::kFixedWing: return "fixed_wing";
+    case FlightPhase::kTransitionToMultirotor: return "transition_to_mc";
+    case FlightPhase::kLanding: return "landing";
+  }
+  return "unknown";
+}
+
+FlightController::FlightController(const ControllerConfig& config, const vehicle::VehicleDescription& vehicle,
+                                   Mission mission)
+    : config_(config),
+      gravity_mps2_(vehicle.gravity_mps2),
+      aero_(vehicle, config.aero_estimate),
+      tracker_(std::move(mission), config, vehicle),
+      rotor_borne_(config, vehicle, aero_),
+      wing_borne_(config, vehicle, aero_),
+      attitude_(vehicle.inertia_kgm2),
+      tilt_(config.transition, vehicle) {}
+
+void FlightController::derive_state(const SensorEstimate& sample) {
+  FlightState& s = state_;
+  s.attitude = quaternion_from_wxyz(sample.attitude_q_wxyz);
+  s.body_to_ned = s.attitude.toRotationMatrix();
+  s.euler_rpy_rad = euler_rpy_from_quaternion(s.attitude);
+  s.rate_body_radps = sample.gyro_body_radps;
+  s.position_ned_m = sample.position_ned_m;
+  s.velocity_ned_mps = sample.velocity_ned_mps;
+  // The accelerometer measures specific force: kinematic acceleration = R f + g.
+  s.accel_ned_mps2 = s.body_to_ned * sample.accel_body_mps2 + Eigen::Vector3d(0.0, 0.0, gravity_mps2_);
+  if (sample.airspeed_valid) {
+    s.airspeed_mps = sample.airspeed_mps;
+  } else {
+    s.airspeed_mps = sample.velocity_ned_mps.norm();  // no wind assumed
+    ++status_.airspeed_substituted;
+  }
+  s.aero = aero_.estimate(s.body_to_ned.transpose() * s.velocity_ned_mps, s.airspeed_mps, s.rate_body_radps);
+}
+
+void FlightController::on_phase_change(FlightPhase from, FlightPhase to, const MissionTarget& target) {
+  switch (to) {
+    case FlightPhase::kGround:
+      rotor_borne_.reset(state_);
+      attitude_.reset();
+      tilt_.reset(0.0);
+      break;
+    case FlightPhase::kMultirotor:
+    case FlightPhase::kLanding:
+      if (from == FlightPhase::kGround) {  // take-off or air start: fresh integrals
+        rotor_borne_.reset(state_);
+        attitude_.reset();
+      }
+      break;
+    case FlightPhase::kTransitionToFixedWing:
+      rotor_borne_.engage_transition(state_, target);
+      break;
+    case FlightPhase::kFixedWing: {
+      // From the transition, continue from its body-x force; an air start begins at the
+      // estimated drag with the rotors already forward.
+      const bool air_start = from == FlightPhase::kGround;
+      if (air_start) tilt_.reset(config_.transition.tilt_fixed_wing_rad);
+      const double thrust_n = air_start ? -state_.aero.force_body_n.x() : output_.wrench.force_body_n.x();
+      wing_borne_.engage(state_, target, thrust_n);
+      break;
+    }
+    case FlightPhase::kTransitionToMultirotor:
+      if (from == FlightPhase::kGround) tilt_.reset(config_.transition.tilt_fixed_wing_rad);
+      rotor_borne_.reset(state_);
+      rotor_borne_.engage_transition(state_, target);
+      break;
+  }
+}
+
+const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
+  const SampleVerdict verdict = check_sample(sample, config_.quaternion_norm_tolerance);
+  if (verdict != SampleVerdict::kGood) {
+    ++status_.samples_rejected;
+    ++status_.rejected_by_verdict[static_cast<std::size_t>(verdict)];
+    ++status_.consecutive_rejections;
+    status_.last_rejection = verdict;
+    return output_;  // hold the last good output; internal state does not advance
+  }
+  status_.consecutive_rejections = 0;
+  ++status_.samples_accepted;
+  derive_state(sample);
+  const double dt = config_.dt_s;
+
+  const MissionTarget& target = tracker_.update(state_, tilt_.tilt_rad(), dt);
+  if (target.phase != phase_ || !started_) {
+    on_phase_change(started_ ? phase_ : FlightPhase::kGround, target.phase, target);
+    phase_ = target.phase;
+    started_ = true;
+  }
+
+  ControllerOutput next;
+  PhaseCommand command;
+  switch (phase_) {
+    case FlightPhase::kGround:
+      command.position_setpoint_ned_m = state_.position_ned_m;
+      command.attitude_setpoint = state_.attitude;
+      command.altitude_setpoint_m = -state_.position_ned_m.z();
+      break;
+    case FlightPhase::kMultirotor:
+    case FlightPhase::kLanding:
+      command = rotor_borne_.multirotor(state_, target, dt);
+      break;
+    case FlightPhase::kTransitionToFixedWing:
+    case FlightPhase::kTransitionToMultirotor:
+      command = rotor_borne_.transition(state_, target, dt);
+      break;
+    case FlightPhase::kFixedWing:
+      command = wing_borne_.update(state_, target, dt);
+      break;
+  }
+
+  next.wrench.phase = phase_;
+  next.setpoint.phase = phase_;
+  if (phase_ != FlightPhase::kGround) {
+    const AttitudeGains& gains =
+        phase_ == FlightPhase::kFixedWing ? config_.attitude_fixed_wing : config_.attitude_multirotor;
+    const AttitudeCommand att = attitude_.update(gains, state_.attitude, state_.rate_body_radps,
+                                                 command.attitude_setpoint, command.rate_feedforward_body_radps, dt);
+    // The airframe makes its own aerodynamic moment: the actuators add only the rest.
+    const Eigen::Vector3d moment = att.moment_body_nm - state_.aero.moment_body_nm;
+    next.wrench.force_body_n = command.force_body_n;
+    next.wrench.moment_body_nm = moment.cwiseMax(-config_.max_moment_body_nm).cwiseMin(config_.max_moment_body_nm);
+    next.setpoint.body_rate_radps = att.rate_setpoint_body_radps;
+  }
+  next.wrench.tilt_trim_rad = tilt_.update(phase_, state_.airspeed_mps, dt);
+  next.setpoint.position_ned_m = command.position_setpoint_ned_m;
+  next.setpoint.velocity_ned_mps = command.velocity_setpoint_ned_mps;
+  next.setpoint.euler_rpy_rad = euler_rpy_from_quaternion(command.attitude_setpoint);
+  next.setpoint.airspeed_mps = command.airspeed_setpoint_mps;
+  next.setpoint.altitude_m = command.altitude_setpoint_m;
+
+  status_.phase = phase_;
+  status_.waypoint_index = target.waypoint_index;
+  status_.mission_complete = tracker_.complete();
+
+  // A control law must never publish a non-finite command, whatever slipped past the input
+  // check: withhold it, count it, keep the last good output.
+  const bool finite = next.wrench.force_body_n.allFinite() && next.wrench.moment_body_nm.allFinite() &&
+                      std::isfinite(next.wrench.tilt_trim_rad) && next.setpoint.position_ned_m.allFinite() &&
+                      next.setpoint.velocity_ned_mps.allFinite() && next.setpoint.euler_rpy_rad.allFinite() &&
+                      next.setpoint.body_rate_radps.allFinite() && std::isfinite(next.setpoint.airspeed_mps) &&
+                      std::isfinite(next.setpoint.altitude_m);
+  if (!finite) {
+    ++status_.outputs_withheld;
+    return output_;
+  }
+  output_ = next;
+  return output_;
+}
+
+}  // namespace vtol::control

@@ -1,0 +1,122 @@
+// Multirotor and transition laws (see rotor_borne_law.hpp).
+#include "vtol/control/rotor_borne_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vtol/control/rotation.hpp"
+#include "vtol/control/thrust_vector.hpp"
+
+namespace vtol::control {
+
+Eigen::Vector3d track_direction_ned(const Eigen::Vector3d& line_start_ned_m, const Eigen::Vector3d& line_end_ned_m) {
+  Eigen::Vector3d d = line_end_ned_m - line_start_ned_m;
+  d.z() = 0.0;
+  return d.norm() > 1e-6 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::UnitX();
+}
+
+RotorBorneLaw::RotorBorneLaw(const ControllerConfig& config, const vehicle::VehicleDescription& vehicle,
+                             const AirframeAeroEstimate& aero)
+    : multirotor_(config.multirotor),
+      landing_(config.landing),
+      transition_(config.transition),
+      aero_(aero),
+      mass_kg_(vehicle.mass_kg),
+      gravity_mps2_(vehicle.gravity_mps2),
+      velocity_(config.multirotor) {
+  min_thrust_n_ = config.multirotor.min_thrust_fraction * rotors_total_max_thrust_n(vehicle);
+  max_thrust_n_ = config.multirotor.max_thrust_fraction * rotors_total_max_thrust_n(vehicle);
+}
+
+Eigen::Vector3d RotorBorneLaw::actuator_force_ned(const FlightState& s, const Eigen::Vector3d& accel_ned_mps2) const {
+  // m a = F_act + F_aero + m g  =>  F_act = m (a - g) - F_aero.
+  return mass_kg_ * (accel_ned_mps2 - Eigen::Vector3d(0.0, 0.0, gravity_mps2_)) - s.body_to_ned * s.aero.force_body_n;
+}
+
+PhaseCommand RotorBorneLaw::multirotor(const FlightState& s, const MissionTarget& target, double dt_s) {
+  PhaseCommand out;
+  const SpeedLimits speed{target.max_horizontal_speed_mps, multirotor_.max_climb_speed_mps,
+                          multirotor_.max_descent_speed_mps};
+  Eigen::Vector3d v_target = velocity_setpoint_ned(multirotor_, target.position_ned_m, s.position_ned_m,
+                                                   Eigen::Vector3d::Zero(), speed);
+  out.position_setpoint_ned_m = target.position_ned_m;
+  if (target.descend) {
+    v_target.z() = landing_.descent_speed_mps;  // vertical velocity mode down to touchdown
+    out.position_setpoint_ned_m.z() = s.position_ned_m.z();
+  }
+  Eigen::Vector3d a_ff;
+  const Eigen::Vector3d v_sp =
+      slew_velocity_setpoint(velocity_setpoint_ned_mps_, v_target, multirotor_.setpoint_accel_mps2, dt_s, a_ff);
+  velocity_setpoint_ned_mps_ = v_sp;
+  const AccelerationLimits accel{multirotor_.max_horizontal_accel_mps2, multirotor_.max_up_accel_mps2,
+                                 multirotor_.max_down_accel_mps2};
+  const Eigen::Vector3d a_sp = velocity_.update(v_sp, s.velocity_ned_mps, a_ff, accel, dt_s);
+
+  const ThrustVectorCommand tv = thrust_vector_command(actuator_force_ned(s, a_sp), target.yaw_rad, s.attitude,
+                                                       {multirotor_.max_tilt_rad, min_thrust_n_, max_thrust_n_});
+  out.force_body_n = Eigen::Vector3d(0.0, 0.0, -tv.thrust_n);
+  out.attitude_setpoint = tv.attitude_setpoint;
+  out.velocity_setpoint_ned_mps = v_sp;
+  out.altitude_setpoint_m = -out.position_setpoint_ned_m.z();
+  return out;
+}
+
+void RotorBorneLaw::reset(const FlightState& state) {
+  velocity_.reset();
+  velocity_setpoint_ned_mps_ = state.velocity_ned_mps;
+}
+
+void RotorBorneLaw::engage_transition(const FlightState& s, const MissionTarget& target) {
+  const Eigen::Vector3d d = track_direction_ned(target.line_start_ned_m, target.position_ned_m);
+  along_speed_setpoint_mps_ = std::max(0.0, s.velocity_ned_mps.dot(d));
+}
+
+PhaseCommand RotorBorneLaw::transition(const FlightState& s, const MissionTarget& target, double dt_s) {
+  PhaseCommand out;
+  const bool forward = target.phase == FlightPhase::kTransitionToFixedWing;
+  const Eigen::Vector3d d = track_direction_ned(target.line_start_ned_m, target.position_ned_m);
+  const Eigen::Vector3d right(-d.y(), d.x(), 0.0);  // NED: right of the track
+
+  // Along-track speed ramp with its acceleration as feedforward while it moves.
+  Eigen::Vector3d a_ff = Eigen::Vector3d::Zero();
+  if (forward && along_speed_setpoint_mps_ < target.airspeed_mps) {
+    along_speed_setpoint_mps_ = std::min(target.airspeed_mps, along_speed_setpoint_mps_ + transition_.forward_accel_mps2 * dt_s);
+    a_ff = transition_.forward_accel_mps2 * d;
+  } else if (!forward && along_speed_setpoint_mps_ > 0.0) {
+    along_speed_setpoint_mps_ = std::max(0.0, along_speed_setpoint_mps_ - transition_.decel_mps2 * dt_s);
+    a_ff = -transition_.decel_mps2 * d;
+  }
+  const double cross_track_m = (s.position_ned_m - target.line_start_ned_m).dot(right);
+  const double lateral_mps = std::clamp(-transition_.cross_track_gain_per_s * cross_track_m,
+                                        -transition_.max_lateral_speed_mps, transition_.max_lateral_speed_mps);
+  const double vertical_mps = std::clamp(multirotor_.position_gain_vertical_per_s * (target.position_ned_m.z() - s.position_ned_m.z()),
+                                         -multirotor_.max_climb_speed_mps, multirotor_.max_descent_speed_mps);
+  const Eigen::Vector3d v_sp = along_speed_setpoint_mps_ * d + lateral_mps * right + Eigen::Vector3d(0.0, 0.0, vertical_mps);
+
+  const AccelerationLimits accel{transition_.max_horizontal_accel_mps2, multirotor_.max_up_accel_mps2,
+                                 multirotor_.max_down_accel_mps2};
+  const Eigen::Vector3d a_sp = velocity_.update(v_sp, s.velocity_ned_mps, a_ff, accel, dt_s);
+  velocity_setpoint_ned_mps_ = v_sp;  // a following multirotor phase slews on from here
+
+  // Body attitude: line heading, roll for the lateral part, pitch from the wing trim.
+  const double weight_n = mass_kg_ * gravity_mps2_;
+  const double roll = std::clamp(std::atan2(a_sp.dot(right), gravity_mps2_), -transition_.max_roll_rad, transition_.max_roll_rad);
+  const double pitch = std::clamp(aero_.trim_alpha_rad(weight_n, s.airspeed_mps), transition_.min_pitch_rad, transition_.max_pitch_rad);
+  const double yaw = std::atan2(d.y(), d.x());
+  out.attitude_setpoint = quaternion_from_euler_rpy(Eigen::Vector3d(roll, pitch, yaw));
+
+  // Actuator force in body axes: x and z to the rotors, y flown by the roll above. Rotors
+  // cannot push the vehicle down, and together make at most max_thrust.
+  Eigen::Vector3d f = s.body_to_ned.transpose() * actuator_force_ned(s, a_sp);
+  f.y() = 0.0;
+  f.z() = std::min(f.z(), 0.0);
+  if (f.norm() > max_thrust_n_) f *= max_thrust_n_ / f.norm();
+  out.force_body_n = f;
+  out.position_setpoint_ned_m = target.position_ned_m;
+  out.velocity_setpoint_ned_mps = v_sp;
+  out.airspeed_setpoint_mps = along_speed_setpoint_mps_;
+  out.altitude_setpoint_m = -target.position_ned_m.z();
+  return out;
+}
+
+}  // namespace vtol::control

@@ -1,0 +1,66 @@
+// Fixed-wing phase law (see wing_borne_law.hpp).
+#include "vtol/control/wing_borne_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vtol/control/l1_guidance.hpp"
+#include "vtol/control/rotation.hpp"
+
+namespace vtol::control {
+
+WingBorneLaw::WingBorneLaw(const ControllerConfig& config, const vehicle::VehicleDescription& vehicle,
+                           const AirframeAeroEstimate& aero)
+    : config_(config.fixed_wing),
+      aero_(aero),
+      mass_kg_(vehicle.mass_kg),
+      gravity_mps2_(vehicle.gravity_mps2),
+      energy_(config.fixed_wing, vehicle.mass_kg, vehicle.gravity_mps2,
+              config.fixed_wing.max_thrust_fraction * rotors_total_max_thrust_n(vehicle)) {}
+
+EnergyInputs WingBorneLaw::energy_inputs(const FlightState& s, const MissionTarget& target, double bank_rad) const {
+  EnergyInputs in;
+  in.altitude_setpoint_m = -target.position_ned_m.z();
+  in.altitude_m = -s.position_ned_m.z();
+  in.climb_rate_mps = -s.velocity_ned_mps.z();
+  in.airspeed_setpoint_mps = target.airspeed_mps;
+  in.airspeed_mps = s.airspeed_mps;
+  const double speed = s.velocity_ned_mps.norm();
+  const Eigen::Vector3d flight_dir_ned = speed > 1.0 ? Eigen::Vector3d(s.velocity_ned_mps / speed) : s.body_to_ned.col(0);
+  in.airspeed_rate_mps2 = s.accel_ned_mps2.dot(flight_dir_ned);
+  in.drag_n = -(s.body_to_ned * s.aero.force_body_n).dot(flight_dir_ned);
+  in.trim_alpha_rad = aero_.trim_alpha_rad(mass_kg_ * gravity_mps2_ / std::cos(bank_rad), s.airspeed_mps);
+  return in;
+}
+
+void WingBorneLaw::engage(const FlightState& s, const MissionTarget& target, double thrust_n) {
+  energy_.engage(energy_inputs(s, target, s.euler_rpy_rad.x()), thrust_n, s.euler_rpy_rad.y());
+}
+
+PhaseCommand WingBorneLaw::update(const FlightState& s, const MissionTarget& target, double dt_s) {
+  PhaseCommand out;
+  const LateralGuidance lateral = l1_lateral_guidance(config_, target.line_start_ned_m, target.position_ned_m,
+                                                      s.position_ned_m, s.velocity_ned_mps);
+  const double bank = std::clamp(std::atan2(lateral.lateral_accel_mps2, gravity_mps2_), -config_.max_bank_rad,
+                                 config_.max_bank_rad);
+  const EnergyCommand energy = energy_.update(energy_inputs(s, target, bank), dt_s);
+
+  // Heading along the ground course; a coordinated turn's yaw rate g tan(bank) / V in body
+  // axes as feedforward (Euler kinematics with roll and pitch rates zero).
+  const double course = s.ground_speed_mps() > 1.0 ? std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x()) : s.yaw_rad();
+  const double yaw_rate = gravity_mps2_ * std::tan(bank) / std::max(s.airspeed_mps, 1.0);
+  const double roll = s.euler_rpy_rad.x(), pitch = s.euler_rpy_rad.y();
+  out.rate_feedforward_body_radps =
+      yaw_rate * Eigen::Vector3d(-std::sin(pitch), std::sin(roll) * std::cos(pitch), std::cos(roll) * std::cos(pitch));
+  out.attitude_setpoint = quaternion_from_euler_rpy(Eigen::Vector3d(bank, energy.pitch_setpoint_rad, course));
+
+  out.force_body_n = Eigen::Vector3d(energy.thrust_n, 0.0, 0.0);
+  out.position_setpoint_ned_m = target.position_ned_m;
+  out.velocity_setpoint_ned_mps = Eigen::Vector3d(target.airspeed_mps * std::cos(course),
+                                                  target.airspeed_mps * std::sin(course), -energy.climb_rate_setpoint_mps);
+  out.airspeed_setpoint_mps = target.airspeed_mps;
+  out.altitude_setpoint_m = -target.position_ned_m.z();
+  return out;
+}
+
+}  // namespace vtol::control

@@ -1,0 +1,98 @@
+# Flight controller gains, limits and envelopes for the tiltrotor of
+# config/vehicle/tiltrotor.yaml (mass, inertia, rotor limits, aero plates and the envelope
+# airspeeds come from there). Read by components/control (parse_controller_config).
+#
+# Units SI, angles rad; vectors [roll, pitch, yaw] for body axes. Frames: NED world, FRD body.
+# Every key is required; an unknown key is an error (a typo must not pass silently).
+
+dt_s: 0.004                          # control step, 250 Hz
+quaternion_norm_tolerance: 0.01      # input check: |q| within 1 +- this
+max_moment_body_nm: [15.0, 15.0, 6.0]  # saturation of the commanded moment
+
+# Quaternion attitude loop -> body-rate PI loop. Rate loop ~20 rad/s, attitude ~6 rad/s
+# (damping ~0.9 with an ideal actuator); the real rotors (12-25 ms) and tilt servos
+# (40 ms) eat into that margin.
+attitude_multirotor:
+  attitude_gain_per_s: [6.0, 6.0, 3.0]
+  rate_gain_per_s: [20.0, 20.0, 10.0]
+  rate_integral_gain_per_s2: [10.0, 10.0, 5.0]
+  rate_integral_limit_radps2: [5.0, 5.0, 3.0]
+  max_rate_radps: [3.0, 3.0, 1.5]
+attitude_fixed_wing:
+  attitude_gain_per_s: [5.0, 5.0, 2.5]
+  rate_gain_per_s: [15.0, 15.0, 8.0]
+  rate_integral_gain_per_s2: [8.0, 8.0, 4.0]
+  rate_integral_limit_radps2: [5.0, 5.0, 3.0]
+  max_rate_radps: [2.0, 1.5, 1.0]
+
+# Rotor-borne translational loops. Poles of the horizontal loop (Kp 1, Kv 3, Ki 1):
+# s^3 + 3 s^2 + 4 s + 1 -> -1.34 +- 1.16j, -0.32: no overshoot on a 10 m step at the
+# speed limit, steady disturbances removed in ~10 s.
+multirotor:
+  position_gain_horizontal_per_s: 1.0
+  position_gain_vertical_per_s: 1.0
+  velocity_gain_horizontal_per_s: 3.0
+  velocity_gain_vertical_per_s: 3.0
+  velocity_integral_gain_horizontal_per_s2: 1.0
+  velocity_integral_gain_vertical_per_s2: 1.0
+  velocity_integral_limit_mps2: 3.0
+  max_horizontal_speed_mps: 5.0
+  max_climb_speed_mps: 2.0
+  max_descent_speed_mps: 1.5
+  max_horizontal_accel_mps2: 4.0     # ~22 deg of body tilt
+  setpoint_accel_mps2: 1.5            # approach profile: half the authority, a margin for the loop
+  max_up_accel_mps2: 3.0
+  max_down_accel_mps2: 3.0
+  max_tilt_rad: 0.6                  # ~34 deg: hard limit of the thrust-vector law
+  min_thrust_fraction: 0.05          # of the 4 rotors' total maximum thrust (180 N)
+  max_thrust_fraction: 0.85          # keep a margin for differential thrust (moments)
+  hover_accept_speed_mps: 0.5
+  yaw_align_tolerance_rad: 0.1
+
+landing:
+  descent_speed_mps: 0.7             # touchdown well below the crash speed (3 m/s)
+  touchdown_height_m: 0.5            # the CG rests above the ground by the gear height
+  touchdown_vertical_speed_mps: 0.15
+  touchdown_time_s: 0.5
+
+# Transitions. The tilt trim rises linearly from 0 at tilt_schedule_start_airspeed_mps to
+# tilt_fixed_wing_rad at the vehicle's transition_airspeed_mps (14 m/s), at most at its
+# max_tilt_rate_schedule_radps (0.5 rad/s).
+transition:
+  tilt_schedule_start_airspeed_mps: 3.0
+  tilt_fixed_wing_rad: 1.5708
+  tilt_complete_tolerance_rad: 0.02
+  forward_accel_mps2: 2.0
+  decel_mps2: 1.5
+  max_horizontal_accel_mps2: 4.0
+  min_pitch_rad: -0.05               # body pitch follows the wing's trim angle of attack
+  max_pitch_rad: 0.1
+  max_roll_rad: 0.3
+  cross_track_gain_per_s: 0.5
+  max_lateral_speed_mps: 3.0
+  back_transition_end_speed_mps: 1.5
+
+# Wing-borne flight: total-energy speed/height control, L1 line following.
+fixed_wing:
+  altitude_gain_per_s: 0.3
+  airspeed_gain_per_s: 0.5
+  max_climb_rate_mps: 3.0
+  max_sink_rate_mps: 3.0
+  max_airspeed_rate_mps2: 1.5
+  energy_rate_gain: 0.3              # < 1: thrust acts on the measured energy rate at once
+  energy_rate_integral_gain_per_s: 1.0
+  energy_rate_integral_limit: 0.5
+  balance_rate_gain_rad: 0.6
+  balance_rate_integral_gain_per_s: 0.5
+  balance_rate_integral_limit_rad: 0.2
+  min_pitch_rad: -0.3
+  max_pitch_rad: 0.3
+  max_bank_rad: 0.5
+  max_thrust_fraction: 0.5
+  l1_period_s: 18.0
+  l1_damping: 0.75
+
+# Airframe aerodynamic estimate, faded in between these airspeeds.
+aero_estimate:
+  min_airspeed_mps: 2.0
+  full_airspeed_mps: 5.0

@@ -1,0 +1,10 @@
+# Flight controller tests: unit tests of the laws and closed-loop tests against a test-only
+# ideal rigid-body plant (ideal allocation) with a simple wing.
+vtol_gtest(vtol_control_tests
+  SOURCES
+    ideal_plant.cpp
+    closed_loop.cpp
+    test_hover.cpp
+  DEPS vtol_control
+  LABELS control
+  TIMEOUT 120)
