@@ -67,6 +67,8 @@ transition:
   max_horizontal_accel_mps2: 4.0
   min_pitch_rad: -0.05               # body pitch follows the wing's trim angle of attack
   max_pitch_rad: 0.1
+  lift_share_gain_per_s: 0.2         # pitch up while the rotors still lift: the wing takes over
+                                     # even where the aero estimate overrates it
   max_roll_rad: 0.3
   cross_track_gain_per_s: 0.5
   max_lateral_speed_mps: 3.0

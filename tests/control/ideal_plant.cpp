@@ -39,8 +39,9 @@ void IdealPlant::aero_wrench(const PlantState& s, Eigen::Vector3d& force, Eigen:
     force += wing;
     moment += aero_.wing_centre_of_pressure_body_m.cross(wing);
   }
-  // Vertical tail: side force against sideslip (weathercock stability).
-  const double beta = std::asin(std::clamp(v.y() / speed, -1.0, 1.0));
+  // Vertical tail: side force against sideslip (weathercock stability), stalled beyond
+  // 0.35 rad.
+  const double beta = std::clamp(std::asin(std::clamp(v.y() / speed, -1.0, 1.0)), -0.35, 0.35);
   const Eigen::Vector3d tail(0.0, -q_pa * aero_.side_force_area_slope_m2 * beta, 0.0);
   force += tail;
   moment += aero_.tail_centre_of_pressure_body_m.cross(tail);

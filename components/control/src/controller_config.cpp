@@ -84,7 +84,7 @@ LandingConfig parse_landing(const ConfigNode& n) {
 TransitionConfig parse_transition(const ConfigNode& n, const vehicle::VehicleDescription& v) {
   reject_unknown_keys(n, {"tilt_schedule_start_airspeed_mps", "tilt_fixed_wing_rad", "tilt_complete_tolerance_rad",
                           "forward_accel_mps2", "decel_mps2", "max_horizontal_accel_mps2", "min_pitch_rad",
-                          "max_pitch_rad", "max_roll_rad", "cross_track_gain_per_s", "max_lateral_speed_mps",
+                          "max_pitch_rad", "lift_share_gain_per_s", "max_roll_rad", "cross_track_gain_per_s", "max_lateral_speed_mps",
                           "back_transition_end_speed_mps"});
   TransitionConfig c;
   c.tilt_schedule_start_airspeed_mps = n.get_double_in("tilt_schedule_start_airspeed_mps", 0.0, 100.0);
@@ -103,6 +103,7 @@ TransitionConfig parse_transition(const ConfigNode& n, const vehicle::VehicleDes
   c.min_pitch_rad = n.get_double_in("min_pitch_rad", -0.5, 0.5);
   c.max_pitch_rad = n.get_double_in("max_pitch_rad", -0.5, 0.5);
   if (c.min_pitch_rad > c.max_pitch_rad) n.fail("min_pitch_rad", "must not exceed max_pitch_rad");
+  c.lift_share_gain_per_s = n.get_double_in("lift_share_gain_per_s", 0.0, 5.0);
   c.max_roll_rad = n.get_double_in("max_roll_rad", 0.0, 1.0);
   c.cross_track_gain_per_s = n.get_positive("cross_track_gain_per_s");
   c.max_lateral_speed_mps = n.get_positive("max_lateral_speed_mps");

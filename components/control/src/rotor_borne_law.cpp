@@ -69,6 +69,7 @@ void RotorBorneLaw::reset(const FlightState& state) {
 void RotorBorneLaw::engage_transition(const FlightState& s, const MissionTarget& target) {
   const Eigen::Vector3d d = track_direction_ned(target.line_start_ned_m, target.position_ned_m);
   along_speed_setpoint_mps_ = std::max(0.0, s.velocity_ned_mps.dot(d));
+  lift_share_pitch_rad_ = 0.0;
 }
 
 PhaseCommand RotorBorneLaw::transition(const FlightState& s, const MissionTarget& target, double dt_s) {
@@ -101,7 +102,8 @@ PhaseCommand RotorBorneLaw::transition(const FlightState& s, const MissionTarget
   // Body attitude: line heading, roll for the lateral part, pitch from the wing trim.
   const double weight_n = mass_kg_ * gravity_mps2_;
   const double roll = std::clamp(std::atan2(a_sp.dot(right), gravity_mps2_), -transition_.max_roll_rad, transition_.max_roll_rad);
-  const double pitch = std::clamp(aero_.trim_alpha_rad(weight_n, s.airspeed_mps), transition_.min_pitch_rad, transition_.max_pitch_rad);
+  const double trim_pitch = aero_.trim_alpha_rad(weight_n, s.airspeed_mps);
+  const double pitch = std::clamp(trim_pitch + lift_share_pitch_rad_, transition_.min_pitch_rad, transition_.max_pitch_rad);
   const double yaw = std::atan2(d.y(), d.x());
   out.attitude_setpoint = quaternion_from_euler_rpy(Eigen::Vector3d(roll, pitch, yaw));
 
@@ -111,6 +113,13 @@ PhaseCommand RotorBorneLaw::transition(const FlightState& s, const MissionTarget
   f.y() = 0.0;
   f.z() = std::min(f.z(), 0.0);
   if (f.norm() > max_thrust_n_) f *= max_thrust_n_ / f.norm();
+
+  // Lift sharing: while the wing has flow and pitch authority is left, pitch up in
+  // proportion to the weight the rotors still carry.
+  if (forward && s.airspeed_mps >= transition_.tilt_schedule_start_airspeed_mps && trim_pitch < transition_.max_pitch_rad) {
+    lift_share_pitch_rad_ = std::clamp(lift_share_pitch_rad_ + transition_.lift_share_gain_per_s * (-f.z() / weight_n) * dt_s, 0.0,
+                                       transition_.max_pitch_rad - transition_.min_pitch_rad);
+  }
   out.force_body_n = f;
   out.position_setpoint_ned_m = target.position_ned_m;
   out.velocity_setpoint_ned_mps = v_sp;

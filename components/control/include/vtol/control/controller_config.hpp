@@ -66,6 +66,8 @@ struct TransitionConfig {
   double max_horizontal_accel_mps2;
   double min_pitch_rad;                     // body pitch follows the wing's trim angle of
   double max_pitch_rad;                     // attack, clamped to this band
+  double lift_share_gain_per_s;             // forward transition: extra pitch (rad/s) per unit
+                                            // of weight the rotors still carry
   double max_roll_rad;
   double cross_track_gain_per_s;
   double max_lateral_speed_mps;

@@ -15,7 +15,10 @@
 // accelerating or braking) and z (the weight the wing does not carry yet) go to the
 // actuators; the lateral part is flown by rolling (roll = atan(a_lat / g)), since the
 // rotors tilt only about body y. Pitch follows the wing's trim angle of attack for lift =
-// weight, clamped to [min_pitch_rad, max_pitch_rad]; heading is the line's.
+// weight (from the aero estimate) plus, in the forward transition once the wing has
+// flow, an integral of the weight fraction the rotors still carry (so an overrated
+// estimate does not leave the rotors lifting at the hand-over to wing-borne flight),
+// clamped to [min_pitch_rad, max_pitch_rad]; heading is the line's.
 #pragma once
 
 #include <Eigen/Core>
@@ -55,6 +58,7 @@ class RotorBorneLaw {
   double max_thrust_n_;
   VelocityController velocity_;
   double along_speed_setpoint_mps_ = 0.0;
+  double lift_share_pitch_rad_ = 0.0;
   Eigen::Vector3d velocity_setpoint_ned_mps_ = Eigen::Vector3d::Zero();  // last, for the slew
 };
 

@@ -1,0 +1,135 @@
+// A full mission in the ideal plant with the test wing: take-off, hover waypoints,
+// transition, cruise waypoints with turns, back-transition, hover, landing. Checks the
+// phase sequence, altitude bounds, the tilt schedule, rotor lift fading in the
+// transition, and the touchdown.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+#include "closed_loop.hpp"
+
+namespace vtol::control::test {
+namespace {
+
+constexpr const char* kMission = R"(
+acceptance_radius_m: 1
+cruise_acceptance_radius_m: 20
+waypoints:
+  - {action: takeoff, position_ned_m: [0, 0, -20]}
+  - {action: hover, position_ned_m: [20, 0, -20], hold_s: 2}
+  - {action: hover, position_ned_m: [20, 20, -20], hold_s: 2}
+  - {action: transition, position_ned_m: [220, 20, -20]}
+  - {action: cruise, position_ned_m: [450, 20, -30]}
+  - {action: cruise, position_ned_m: [450, 300, -30]}
+  - {action: cruise, position_ned_m: [100, 300, -30]}
+  - {action: back_transition, position_ned_m: [-100, 300, -30]}
+  - {action: hover, position_ned_m: [0, 300, -30], hold_s: 2}
+  - {action: land, position_ned_m: [0, 300, 0]}
+)";
+
+class FullMission : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    TestAeroModel aero;
+    aero.enabled = true;
+    loop_ = new ClosedLoop(repository_controller_config(), mission_from_yaml(kMission), aero, state_at({0, 0, 0}));
+    completed_ = loop_->run_until([](const LoopSample&) { return loop_->controller().status().mission_complete; }, 400.0);
+    loop_->run_for(2.0);  // resting on the ground after touchdown
+  }
+  static void TearDownTestSuite() {
+    delete loop_;
+    loop_ = nullptr;
+  }
+  static ClosedLoop* loop_;
+  static bool completed_;
+};
+ClosedLoop* FullMission::loop_ = nullptr;
+bool FullMission::completed_ = false;
+
+TEST_F(FullMission, CompletesWithThePhasesInOrderAndLandsOnTheWaypoint) {
+  ASSERT_TRUE(completed_) << "mission not complete after " << loop_->time_s() << " s";
+  std::vector<FlightPhase> phases;
+  for (const auto& row : loop_->log()) {
+    if (phases.empty() || phases.back() != row.output.wrench.phase) phases.push_back(row.output.wrench.phase);
+  }
+  const std::vector<FlightPhase> expected{FlightPhase::kMultirotor, FlightPhase::kTransitionToFixedWing,
+                                          FlightPhase::kFixedWing, FlightPhase::kTransitionToMultirotor,
+                                          FlightPhase::kMultirotor, FlightPhase::kLanding, FlightPhase::kGround};
+  EXPECT_EQ(phases, expected);
+
+  const LoopSample& last = loop_->log().back();
+  const double landing_error_m = (last.truth.position_ned_m - Eigen::Vector3d(0, 300, 0)).norm();
+  std::cout << "mission: complete after " << loop_->time_s() - 2.0 << " s, landing error " << landing_error_m
+            << " m, touchdown at " << loop_->plant().touchdown_speed_mps() << " m/s\n";
+  EXPECT_TRUE(loop_->plant().on_ground());
+  EXPECT_LT(landing_error_m, 0.5);
+  EXPECT_LT(loop_->plant().touchdown_speed_mps(), repository_vehicle().ground.crash_vertical_speed_mps / 2.0);
+  EXPECT_EQ(last.output.wrench.force_body_n.norm(), 0.0);  // motors idle on the ground
+  EXPECT_LT(loop_->time_s(), 250.0);
+}
+
+TEST_F(FullMission, AltitudeStaysWithinAMetreOfTheMissionBandAndTransitionSetpoint) {
+  // Waypoint heights span 20..30 m in the air: from reaching 20 m after take-off to the
+  // landing descent the vehicle stays within 1 m of that band, and within 1 m of the
+  // commanded altitude during both transitions.
+  double worst_band_m = 0.0, worst_transition_m = 0.0;
+  bool airborne = false;
+  for (const auto& row : loop_->log()) {
+    const double altitude_m = -row.truth.position_ned_m.z();
+    const FlightPhase phase = row.output.wrench.phase;
+    if (row.waypoint_index >= 1 && altitude_m >= 20.0 && phase == FlightPhase::kMultirotor) airborne = true;
+    if (phase == FlightPhase::kLanding) airborne = false;
+    if (airborne) worst_band_m = std::max({worst_band_m, 20.0 - altitude_m, altitude_m - 30.0});
+    if (phase == FlightPhase::kTransitionToFixedWing || phase == FlightPhase::kTransitionToMultirotor) {
+      worst_transition_m = std::max(worst_transition_m, std::abs(altitude_m - row.output.setpoint.altitude_m));
+    }
+  }
+  std::cout << "mission: worst excursion outside 20..30 m " << worst_band_m << " m, worst transition altitude error "
+            << worst_transition_m << " m\n";
+  EXPECT_LT(worst_band_m, 1.0);
+  EXPECT_LT(worst_transition_m, 1.0);
+}
+
+TEST_F(FullMission, TiltTrimFollowsTheScheduleWithinItsRateAndRange) {
+  const ControllerConfig config = repository_controller_config();
+  const double rate_limit = repository_vehicle().envelope.max_tilt_rate_schedule_radps;
+  double previous = 0.0, max_rate = 0.0, max_tilt = 0.0;
+  for (const auto& row : loop_->log()) {
+    const double tilt = row.output.wrench.tilt_trim_rad;
+    max_rate = std::max(max_rate, std::abs(tilt - previous) / config.dt_s);
+    max_tilt = std::max(max_tilt, tilt);
+    previous = tilt;
+    const FlightPhase phase = row.output.wrench.phase;
+    if (phase == FlightPhase::kMultirotor || phase == FlightPhase::kLanding || phase == FlightPhase::kGround) {
+      EXPECT_EQ(tilt, 0.0) << "at " << row.time_s << " s";
+    }
+    if (phase == FlightPhase::kFixedWing) EXPECT_NEAR(tilt, config.transition.tilt_fixed_wing_rad, 1e-9);
+  }
+  EXPECT_LE(max_rate, rate_limit + 1e-9);
+  EXPECT_NEAR(max_tilt, config.transition.tilt_fixed_wing_rad, 1e-9);
+}
+
+TEST_F(FullMission, RotorLiftFadesAsWingLiftBuildsInTheTransition) {
+  // Forward transition: the actuators' upward force is the weight at low airspeed and at
+  // most a small fraction of it once the wing flies; body-x force accelerates the vehicle.
+  const double weight_n = repository_vehicle().weight_n();
+  double lift_slow = 0.0, lift_fast = 0.0, max_forward_n = 0.0;
+  for (const auto& row : loop_->log()) {
+    if (row.output.wrench.phase != FlightPhase::kTransitionToFixedWing) continue;
+    const double airspeed = row.truth.velocity_ned_mps.norm();
+    const double rotor_lift_n = -row.output.wrench.force_body_n.z();
+    if (airspeed < 2.0) lift_slow = std::max(lift_slow, rotor_lift_n);
+    if (airspeed > 13.0) lift_fast = std::max(lift_fast, rotor_lift_n);
+    max_forward_n = std::max(max_forward_n, row.output.wrench.force_body_n.x());
+  }
+  std::cout << "transition: rotor lift " << lift_slow / weight_n << " W below 2 m/s, " << lift_fast / weight_n
+            << " W (at most) above 13 m/s, max forward force " << max_forward_n << " N\n";
+  EXPECT_GT(lift_slow, 0.9 * weight_n);
+  EXPECT_LT(lift_fast, 0.2 * weight_n);
+  EXPECT_GT(max_forward_n, 0.5 * repository_vehicle().mass_kg * repository_controller_config().transition.forward_accel_mps2);
+}
+
+}  // namespace
+}  // namespace vtol::control::test
