@@ -8,6 +8,11 @@ vtol_gtest(vtol_control_tests
     test_cruise.cpp
     test_mission.cpp
     test_attitude.cpp
+    test_input_rejection.cpp
+    test_mission_parse.cpp
+    test_controller_config.cpp
+    test_aero_estimate.cpp
+    test_control_laws.cpp
   DEPS vtol_control
   LABELS control
   TIMEOUT 120)

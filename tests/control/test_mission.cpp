@@ -105,7 +105,9 @@ TEST_F(FullMission, TiltTrimFollowsTheScheduleWithinItsRateAndRange) {
     if (phase == FlightPhase::kMultirotor || phase == FlightPhase::kLanding || phase == FlightPhase::kGround) {
       EXPECT_EQ(tilt, 0.0) << "at " << row.time_s << " s";
     }
-    if (phase == FlightPhase::kFixedWing) EXPECT_NEAR(tilt, config.transition.tilt_fixed_wing_rad, 1e-9);
+    if (phase == FlightPhase::kFixedWing) {
+      EXPECT_NEAR(tilt, config.transition.tilt_fixed_wing_rad, 1e-9);
+    }
   }
   EXPECT_LE(max_rate, rate_limit + 1e-9);
   EXPECT_NEAR(max_tilt, config.transition.tilt_fixed_wing_rad, 1e-9);

@@ -7,6 +7,12 @@
 
 namespace vtol::control {
 
+double rotors_total_max_thrust_n(const vehicle::VehicleDescription& vehicle) {
+  double total_n = 0.0;
+  for (const auto& r : vehicle.rotors) total_n += r.max_thrust_n;
+  return total_n;
+}
+
 namespace {
 
 using detail::reject_unknown_keys;
@@ -35,7 +41,7 @@ AttitudeGains parse_attitude(const ConfigNode& n) {
   return g;
 }
 
-MultirotorConfig parse_multirotor(const ConfigNode& n) {
+MultirotorConfig parse_multirotor(const ConfigNode& n, const vehicle::VehicleDescription& v) {
   reject_unknown_keys(n, {"position_gain_horizontal_per_s", "position_gain_vertical_per_s",
                           "velocity_gain_horizontal_per_s", "velocity_gain_vertical_per_s",
                           "velocity_integral_gain_horizontal_per_s2", "velocity_integral_gain_vertical_per_s2",
@@ -63,6 +69,12 @@ MultirotorConfig parse_multirotor(const ConfigNode& n) {
   c.min_thrust_fraction = n.get_double_in("min_thrust_fraction", 0.0, 0.5);
   c.max_thrust_fraction = n.get_double_in("max_thrust_fraction", 0.1, 1.0);
   if (c.min_thrust_fraction >= c.max_thrust_fraction) n.fail("min_thrust_fraction", "must be below max_thrust_fraction");
+  // The thrust band must contain hover and the commanded climb acceleration.
+  const double total_n = rotors_total_max_thrust_n(v);
+  if (c.min_thrust_fraction * total_n >= v.weight_n()) n.fail("min_thrust_fraction", "minimum thrust would not let the vehicle descend");
+  if (c.max_thrust_fraction * total_n < v.mass_kg * (v.gravity_mps2 + c.max_up_accel_mps2)) {
+    n.fail("max_thrust_fraction", "maximum thrust cannot hover with max_up_accel_mps2");
+  }
   c.hover_accept_speed_mps = n.get_positive("hover_accept_speed_mps");
   c.yaw_align_tolerance_rad = n.get_double_in("yaw_align_tolerance_rad", 0.001, M_PI);
   return c;
@@ -163,18 +175,12 @@ ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::
   c.max_moment_body_nm = positive_vector3(root, "max_moment_body_nm");
   c.attitude_multirotor = parse_attitude(root["attitude_multirotor"]);
   c.attitude_fixed_wing = parse_attitude(root["attitude_fixed_wing"]);
-  c.multirotor = parse_multirotor(root["multirotor"]);
+  c.multirotor = parse_multirotor(root["multirotor"], vehicle);
   c.landing = parse_landing(root["landing"]);
   c.transition = parse_transition(root["transition"], vehicle);
   c.fixed_wing = parse_fixed_wing(root["fixed_wing"]);
   c.aero_estimate = parse_aero_estimate(root["aero_estimate"]);
   return c;
-}
-
-double rotors_total_max_thrust_n(const vehicle::VehicleDescription& vehicle) {
-  double total_n = 0.0;
-  for (const auto& r : vehicle.rotors) total_n += r.max_thrust_n;
-  return total_n;
 }
 
 ControllerConfig load_controller_config(const std::string& path, const vehicle::VehicleDescription& vehicle) {

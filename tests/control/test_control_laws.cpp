@@ -1,0 +1,105 @@
+// Unit checks of the smaller control laws: tilt schedule, thrust-vector saturation, L1
+// guidance signs and the total-energy controller's trim.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "closed_loop.hpp"
+#include "vtol/control/l1_guidance.hpp"
+#include "vtol/control/rotation.hpp"
+#include "vtol/control/thrust_vector.hpp"
+#include "vtol/control/tilt_schedule.hpp"
+#include "vtol/control/total_energy_controller.hpp"
+
+namespace vtol::control {
+namespace {
+
+TEST(TiltSchedule, RisesWithAirspeedToTheFixedWingTiltAtTheTransitionAirspeed) {
+  const auto& vehicle = test::repository_vehicle();
+  const TransitionConfig c = test::repository_controller_config().transition;
+  const TiltSchedule schedule(c, vehicle);
+  const FlightPhase tr = FlightPhase::kTransitionToFixedWing;
+  const double v_start = c.tilt_schedule_start_airspeed_mps, v_end = vehicle.envelope.transition_airspeed_mps;
+  EXPECT_EQ(schedule.target_rad(tr, 0.0), 0.0);
+  EXPECT_EQ(schedule.target_rad(tr, v_start), 0.0);
+  EXPECT_NEAR(schedule.target_rad(tr, 0.5 * (v_start + v_end)), 0.5 * c.tilt_fixed_wing_rad, 1e-12);
+  EXPECT_NEAR(schedule.target_rad(tr, v_end), c.tilt_fixed_wing_rad, 1e-12);
+  EXPECT_NEAR(schedule.target_rad(tr, 30.0), c.tilt_fixed_wing_rad, 1e-12);
+  EXPECT_EQ(schedule.target_rad(FlightPhase::kTransitionToMultirotor, 8.0), schedule.target_rad(tr, 8.0));
+  EXPECT_EQ(schedule.target_rad(FlightPhase::kMultirotor, 20.0), 0.0);
+  EXPECT_EQ(schedule.target_rad(FlightPhase::kFixedWing, 5.0), c.tilt_fixed_wing_rad);
+}
+
+TEST(TiltSchedule, MovesAtMostAtTheEnvelopeRate) {
+  const auto& vehicle = test::repository_vehicle();
+  TiltSchedule schedule(test::repository_controller_config().transition, vehicle);
+  double tilt = 0.0;
+  for (int i = 0; i < 250; ++i) tilt = schedule.update(FlightPhase::kFixedWing, 18.0, 0.004);
+  EXPECT_NEAR(tilt, vehicle.envelope.max_tilt_rate_schedule_radps * 1.0, 1e-9);
+}
+
+TEST(ThrustVector, LevelHoverAndTiltLimitWithVerticalPriority) {
+  const ThrustVectorLimits limits{0.5, 5.0, 150.0};
+  const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
+  // Pure weight: level attitude, thrust = weight.
+  ThrustVectorCommand c = thrust_vector_command({0, 0, -49}, 0.0, level, limits);
+  EXPECT_NEAR(c.thrust_n, 49.0, 1e-9);
+  EXPECT_LT(c.attitude_setpoint.angularDistance(level), 1e-9);
+  EXPECT_FALSE(c.saturated);
+  // A horizontal demand beyond the tilt limit: the tilt is capped, the vertical part kept.
+  c = thrust_vector_command({49, 0, -49}, 0.0, level, limits);
+  EXPECT_TRUE(c.saturated);
+  const Eigen::Vector3d body_z = c.attitude_setpoint * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(std::acos(body_z.z()), 0.5, 1e-9);
+  EXPECT_LT(euler_rpy_from_quaternion(c.attitude_setpoint).y(), 0.0);  // nose down to go forward
+  EXPECT_NEAR(c.thrust_n, 49.0, 1e-9);  // still level now: the vertical part only
+  // The rotors cannot pull down.
+  EXPECT_NEAR(thrust_vector_command({0, 0, 20}, 0.0, level, limits).thrust_n, 5.0, 1e-12);
+  // Heading is honoured.
+  EXPECT_NEAR(euler_rpy_from_quaternion(thrust_vector_command({0, 0, -49}, 1.2, level, limits).attitude_setpoint).z(), 1.2, 1e-9);
+}
+
+TEST(L1Guidance, SteersTowardsTheLineFromEitherSide) {
+  const FixedWingConfig c = test::repository_controller_config().fixed_wing;
+  const Eigen::Vector3d a(0, 0, -30), b(1000, 0, -30), north(18, 0, 0);
+  // West of a northbound line: turn right (east); east of it: turn left.
+  const LateralGuidance west = l1_lateral_guidance(c, a, b, {100, -20, -30}, north);
+  const LateralGuidance east = l1_lateral_guidance(c, a, b, {100, 20, -30}, north);
+  EXPECT_GT(west.lateral_accel_mps2, 0.0);
+  EXPECT_LT(east.lateral_accel_mps2, 0.0);
+  EXPECT_NEAR(west.cross_track_m, -20.0, 1e-9);
+  EXPECT_NEAR(east.cross_track_m, 20.0, 1e-9);
+  // On the line and along it: nothing to do.
+  EXPECT_NEAR(l1_lateral_guidance(c, a, b, {100, 0, -30}, north).lateral_accel_mps2, 0.0, 1e-9);
+  // Heading away from the line (flying east, on it): turn back left.
+  EXPECT_LT(l1_lateral_guidance(c, a, b, {100, 0, -30}, {12, 12, 0}).lateral_accel_mps2, 0.0);
+}
+
+TEST(TotalEnergy, AtTrimItAsksForDragAndTheTrimPitch) {
+  const auto& vehicle = test::repository_vehicle();
+  TotalEnergyController tecs(test::repository_controller_config().fixed_wing, vehicle.mass_kg, vehicle.gravity_mps2, 90.0);
+  EnergyInputs in;
+  in.altitude_setpoint_m = in.altitude_m = 30.0;
+  in.airspeed_setpoint_mps = in.airspeed_mps = 18.0;
+  in.drag_n = 9.0;
+  in.trim_alpha_rad = 0.02;
+  const EnergyCommand cmd = tecs.update(in, 0.004);
+  EXPECT_NEAR(cmd.thrust_n, 9.0, 1e-9);
+  EXPECT_NEAR(cmd.pitch_setpoint_rad, 0.02, 1e-9);
+  // Too low: climb (more thrust, nose up). Too slow at the right height: more thrust,
+  // nose down (trade height for speed).
+  in.altitude_m = 25.0;
+  EnergyCommand low = tecs.update(in, 0.004);
+  EXPECT_GT(low.thrust_n, 9.0);
+  EXPECT_GT(low.pitch_setpoint_rad, 0.02);
+  EXPECT_GT(low.climb_rate_setpoint_mps, 0.0);
+  TotalEnergyController fresh(test::repository_controller_config().fixed_wing, vehicle.mass_kg, vehicle.gravity_mps2, 90.0);
+  in.altitude_m = 30.0;
+  in.airspeed_mps = 15.0;
+  const EnergyCommand slow = fresh.update(in, 0.004);
+  EXPECT_GT(slow.thrust_n, 9.0);
+  EXPECT_LT(slow.pitch_setpoint_rad, 0.02);
+}
+
+}  // namespace
+}  // namespace vtol::control
