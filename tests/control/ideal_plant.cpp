@@ -88,11 +88,19 @@ void IdealPlant::contact_ground() {
   state_.rate_body_radps.setZero();
 }
 
-void IdealPlant::step(const WrenchSetpoint& wrench, double dt_s) {
+void IdealPlant::step(const WrenchSetpoint& commanded, double dt_s) {
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s / 1e-3 - 1e-9)));
   const double h = dt_s / substeps;
   const Eigen::Vector3d v_before = state_.velocity_ned_mps;
   for (int i = 0; i < substeps; ++i) {
+    if (wrench_time_constant_s_ > 0.0) {
+      const double k = 1.0 - std::exp(-h / wrench_time_constant_s_);
+      applied_.force_body_n += k * (commanded.force_body_n - applied_.force_body_n);
+      applied_.moment_body_nm += k * (commanded.moment_body_nm - applied_.moment_body_nm);
+    } else {
+      applied_ = commanded;
+    }
+    const WrenchSetpoint& wrench = applied_;
     const PlantState& s = state_;
     const Derivative k1 = derivative(s, wrench);
     const Derivative k2 = derivative(advance(s, k1, h / 2), wrench);

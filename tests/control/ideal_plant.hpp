@@ -1,7 +1,8 @@
 // Test-only plant for the controller's closed-loop tests: an ideal rigid body in 6 DoF
 // that receives the commanded actuator wrench directly (ideal allocation: no rotor, servo
 // or surface dynamics, no limits), plus gravity, an optional constant disturbance force,
-// a flat ground at z = 0 and, optionally, a simple airframe aerodynamic model.
+// a flat ground at z = 0 and, optionally, a simple airframe aerodynamic model and a
+// first-order lag on the wrench.
 //
 // The aerodynamic model is deliberately NOT the controller's estimate: one lumped wing
 // with its own (lower) lift slope, higher drag, a lift coefficient that saturates at
@@ -51,6 +52,9 @@ class IdealPlant {
   void set_state(const PlantState& state) { state_ = state; }
   const PlantState& state() const { return state_; }
   void set_disturbance_force_ned(const Eigen::Vector3d& force_n) { disturbance_ned_n_ = force_n; }
+  // First-order lag between the commanded and the applied wrench (0: ideal), a stand-in for
+  // rotor spin-up and servo lag when probing robustness.
+  void set_wrench_time_constant(double tau_s) { wrench_time_constant_s_ = tau_s; }
   // Perfect sensing: truth, with the specific force of the last step.
   SensorEstimate sense() const;
   bool on_ground() const { return on_ground_; }
@@ -75,6 +79,8 @@ class IdealPlant {
   TestAeroModel aero_;
   PlantState state_;
   Eigen::Vector3d disturbance_ned_n_ = Eigen::Vector3d::Zero();
+  double wrench_time_constant_s_ = 0.0;
+  WrenchSetpoint applied_;
   Eigen::Vector3d specific_force_body_ = Eigen::Vector3d::Zero();
   bool on_ground_ = false;
   double touchdown_speed_mps_ = 0.0;

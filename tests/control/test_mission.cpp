@@ -133,5 +133,29 @@ TEST_F(FullMission, RotorLiftFadesAsWingLiftBuildsInTheTransition) {
   EXPECT_GT(max_forward_n, 0.5 * repository_vehicle().mass_kg * repository_controller_config().transition.forward_accel_mps2);
 }
 
+TEST(MissionRobustness, CompletesWithA40msLagOnTheWrench) {
+  // The real actuators are not ideal (rotor spin-up 12-25 ms, tilt servos 40 ms, surfaces
+  // 30 ms): the same mission with a 40 ms first-order lag between command and wrench.
+  TestAeroModel aero;
+  aero.enabled = true;
+  ClosedLoop loop(repository_controller_config(), mission_from_yaml(kMission), aero, state_at({0, 0, 0}));
+  loop.plant().set_wrench_time_constant(0.04);
+  ASSERT_TRUE(loop.run_until([&](const LoopSample&) { return loop.controller().status().mission_complete; }, 400.0));
+  double max_rate = 0.0, worst_band_m = 0.0;
+  bool airborne = false;
+  for (const auto& row : loop.log()) {
+    max_rate = std::max(max_rate, row.truth.rate_body_radps.norm());
+    const double altitude_m = -row.truth.position_ned_m.z();
+    if (row.waypoint_index >= 1 && altitude_m >= 20.0 && row.output.wrench.phase == FlightPhase::kMultirotor) airborne = true;
+    if (row.output.wrench.phase == FlightPhase::kLanding) airborne = false;
+    if (airborne) worst_band_m = std::max({worst_band_m, 20.0 - altitude_m, altitude_m - 30.0});
+  }
+  std::cout << "mission with 40 ms wrench lag: " << loop.time_s() << " s, max body rate " << max_rate
+            << " rad/s, worst excursion outside 20..30 m " << worst_band_m << " m\n";
+  EXPECT_LT(max_rate, 3.0);
+  EXPECT_LT(worst_band_m, 1.0);
+  EXPECT_LT(loop.plant().touchdown_speed_mps(), 1.0);
+}
+
 }  // namespace
 }  // namespace vtol::control::test

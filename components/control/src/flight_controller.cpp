@@ -132,8 +132,15 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
         phase_ == FlightPhase::kFixedWing ? config_.attitude_fixed_wing : config_.attitude_multirotor;
     const AttitudeCommand att = attitude_.update(gains, state_.attitude, state_.rate_body_radps,
                                                  command.attitude_setpoint, command.rate_feedforward_body_radps, dt);
-    // The airframe makes its own aerodynamic moment: the actuators add only the rest.
-    const Eigen::Vector3d moment = att.moment_body_nm - state_.aero.moment_body_nm;
+    // The airframe makes its own aerodynamic moment: the actuators add only the rest. It is
+    // evaluated at the commanded attitude and rates (a feedforward), not the measured ones:
+    // cancelling the measured one would also cancel the airframe's own static stability
+    // and damping, and through actuator lag turn them into a destabilising feedback.
+    const Eigen::Vector3d airflow_setpoint_body =
+        command.attitude_setpoint.conjugate() * state_.velocity_ned_mps;
+    const Eigen::Vector3d aero_moment =
+        aero_.estimate(airflow_setpoint_body, state_.airspeed_mps, att.rate_setpoint_body_radps).moment_body_nm;
+    const Eigen::Vector3d moment = att.moment_body_nm - aero_moment;
     next.wrench.force_body_n = command.force_body_n;
     next.wrench.moment_body_nm = moment.cwiseMax(-config_.max_moment_body_nm).cwiseMin(config_.max_moment_body_nm);
     next.setpoint.body_rate_radps = att.rate_setpoint_body_radps;

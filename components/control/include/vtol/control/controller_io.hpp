@@ -16,7 +16,9 @@
 // in body FRD, that the actuators must add to what the airframe already gets from gravity
 // and from its own aerodynamics (wing and tail lift, drag, pitching moment, damping). The
 // controller estimates that airframe aerodynamic wrench with a plate model
-// (AirframeAeroEstimate) and subtracts it, so the allocator never has to make wing lift:
+// (AirframeAeroEstimate) and subtracts it, so the allocator never has to make wing lift
+// (forces: estimate at the measured state; moments: estimate at the commanded attitude and
+// rates, a trim feedforward that leaves the airframe's own stability and damping alone):
 //
 //   PHASE_GROUND            zero wrench, tilt_trim 0: motors idle (before take-off, after
 //                           touchdown, and before the first valid sensor sample).
