@@ -18,3 +18,8 @@ vtol_library(vtol_control
     src/velocity_controller.cpp
     src/wing_borne_law.cpp
   DEPS vtol_vehicle vtol_common_config Eigen3::Eigen)
+
+# Per-step cost of the controller, beside the bare attitude loop (tools/bench.d/control.sh).
+vtol_benchmark(vtol_control_bench
+  SOURCES bench/bench_flight_controller.cpp
+  DEPS vtol_control)
