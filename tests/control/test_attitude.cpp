@@ -51,20 +51,14 @@ void report(const char* name, const StepResponse& r) {
             << 100.0 * r.overshoot_fraction << " %, cross-axis " << r.max_cross_axis_rad << " rad\n";
 }
 
-TEST(AttitudeStep, RollOf20DegreesSettlesWithinASecondWithoutOvershoot) {
-  const StepResponse r = attitude_step(0, 0.35, repository_controller_config().attitude_multirotor);
-  report("roll 20 deg", r);
-  EXPECT_LT(r.overshoot_fraction, 0.10);
-  EXPECT_LT(r.settling_time_s, 1.0);
-  EXPECT_LT(r.max_cross_axis_rad, 0.01);
-}
-
-TEST(AttitudeStep, PitchOf20DegreesSettlesWithinASecondWithoutOvershoot) {
-  const StepResponse r = attitude_step(1, 0.35, repository_controller_config().attitude_multirotor);
-  report("pitch 20 deg", r);
-  EXPECT_LT(r.overshoot_fraction, 0.10);
-  EXPECT_LT(r.settling_time_s, 1.0);
-  EXPECT_LT(r.max_cross_axis_rad, 0.01);
+TEST(AttitudeStep, RollAndPitchOf20DegreesSettleWithinASecondWithoutOvershoot) {
+  for (int axis : {0, 1}) {
+    const StepResponse r = attitude_step(axis, 0.35, repository_controller_config().attitude_multirotor);
+    report(axis == 0 ? "roll 20 deg" : "pitch 20 deg", r);
+    EXPECT_LT(r.overshoot_fraction, 0.10) << axis;
+    EXPECT_LT(r.settling_time_s, 1.0) << axis;
+    EXPECT_LT(r.max_cross_axis_rad, 0.01) << axis;
+  }
 }
 
 TEST(AttitudeStep, YawOf45DegreesIsRateLimitedAndSettles) {

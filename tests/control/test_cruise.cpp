@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <memory>
+#include <string>
 
 #include "closed_loop.hpp"
 #include "vtol/control/rotation.hpp"
@@ -23,6 +25,14 @@ struct Band {
   double max_altitude_error_m = 0.0;
 };
 
+// A wing-borne air start at 18 m/s, 30 m, heading north, flying the given waypoints.
+std::unique_ptr<ClosedLoop> cruise_from(const std::string& waypoints, const Eigen::Vector3d& start = {0, 0, -30}) {
+  return std::make_unique<ClosedLoop>(
+      repository_controller_config(),
+      mission_from_yaml("acceptance_radius_m: 1\ncruise_acceptance_radius_m: 20\nwaypoints:\n" + waypoints), test_wing(),
+      state_at(start, 0.0, 18.0));
+}
+
 Band errors_after(const ClosedLoop& loop, double from_s, double airspeed_mps, double altitude_m) {
   Band b;
   for (const auto& row : loop.log()) {
@@ -34,13 +44,8 @@ Band errors_after(const ClosedLoop& loop, double from_s, double airspeed_mps, do
 }
 
 TEST(Cruise, HoldsAirspeedAndAltitudeWithThrustOnly) {
-  const Mission m = mission_from_yaml(R"(
-acceptance_radius_m: 1
-cruise_acceptance_radius_m: 20
-waypoints:
-  - {action: cruise, position_ned_m: [3000, 0, -30], airspeed_mps: 18}
-)");
-  ClosedLoop loop(repository_controller_config(), m, test_wing(), state_at({0, 0, -30}, 0.0, 18.0));
+  const auto owned = cruise_from("  - {action: cruise, position_ned_m: [3000, 0, -30], airspeed_mps: 18}\n");
+  ClosedLoop& loop = *owned;
   loop.run_for(60.0);
   const Band b = errors_after(loop, 20.0, 18.0, 30.0);
   const Band all = errors_after(loop, 0.0, 18.0, 30.0);
@@ -65,16 +70,17 @@ waypoints:
   EXPECT_NEAR(last.output.wrench.tilt_trim_rad, repository_controller_config().transition.tilt_fixed_wing_rad, 1e-12);
   EXPECT_DOUBLE_EQ(last.output.setpoint.airspeed_mps, 18.0);
   EXPECT_DOUBLE_EQ(last.output.setpoint.altitude_m, 30.0);
+  // In steady flight the commanded motion (what sensing pairs with the measurements for
+  // the detectors) matches the measured one.
+  const Eigen::Vector3d euler = euler_rpy_from_quaternion(last.truth.attitude);
+  EXPECT_LT((last.output.setpoint.euler_rpy_rad - euler).norm(), 0.01);
+  EXPECT_LT((last.output.setpoint.body_rate_radps - last.truth.rate_body_radps).norm(), 0.01);
+  EXPECT_LT((last.output.setpoint.velocity_ned_mps - last.truth.velocity_ned_mps).norm(), 0.05);
 }
 
 TEST(Cruise, ClimbsAndSlowsToNewSetpointsWithoutLargeOvershoot) {
-  const Mission m = mission_from_yaml(R"(
-acceptance_radius_m: 1
-cruise_acceptance_radius_m: 20
-waypoints:
-  - {action: cruise, position_ned_m: [5000, 0, -40], airspeed_mps: 16}
-)");
-  ClosedLoop loop(repository_controller_config(), m, test_wing(), state_at({0, 0, -30}, 0.0, 18.0));
+  const auto owned = cruise_from("  - {action: cruise, position_ned_m: [5000, 0, -40], airspeed_mps: 16}\n");
+  ClosedLoop& loop = *owned;
   loop.run_for(60.0);
   double max_altitude_m = 0.0, min_airspeed_mps = 1e9;
   for (const auto& row : loop.log()) {
@@ -97,16 +103,13 @@ TEST(Cruise, CapturesALineFrom40mOffsetAndTurnsCoordinated) {
   // The first waypoint is accepted at once (its radius covers the start) and anchors the
   // line north through the origin; the vehicle starts 40 m east of it, heading north.
   // Then a right-angle turn onto a line to the west.
-  const Mission m = mission_from_yaml(R"(
-acceptance_radius_m: 1
-cruise_acceptance_radius_m: 20
-waypoints:
-  - {action: cruise, position_ned_m: [0, 0, -30], acceptance_radius_m: 100}
-  - {action: cruise, position_ned_m: [600, 0, -30]}
-  - {action: cruise, position_ned_m: [600, -2000, -30]}
-)");
   const ControllerConfig config = repository_controller_config();
-  ClosedLoop loop(config, m, test_wing(), state_at({0, 40, -30}, 0.0, 18.0));
+  const auto owned = cruise_from(
+      "  - {action: cruise, position_ned_m: [0, 0, -30], acceptance_radius_m: 100}\n"
+      "  - {action: cruise, position_ned_m: [600, 0, -30]}\n"
+      "  - {action: cruise, position_ned_m: [600, -2000, -30]}\n",
+      {0, 40, -30});
+  ClosedLoop& loop = *owned;
   EXPECT_TRUE(loop.run_until([](const LoopSample& r) { return r.waypoint_index == 2; }, 120.0));
   const double turn_s = loop.time_s();
   loop.run_for(80.0);

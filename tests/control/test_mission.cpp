@@ -9,10 +9,13 @@
 #include <vector>
 
 #include "closed_loop.hpp"
+#include "vtol/control/rotation.hpp"
 
 namespace vtol::control::test {
 namespace {
 
+// The transition heads east from a north-facing hover: the vehicle turns on the spot
+// first. Three cruise legs with right-angle turns, then back-transition heading south.
 constexpr const char* kMission = R"(
 acceptance_radius_m: 1
 cruise_acceptance_radius_m: 20
@@ -20,13 +23,13 @@ waypoints:
   - {action: takeoff, position_ned_m: [0, 0, -20]}
   - {action: hover, position_ned_m: [20, 0, -20], hold_s: 2}
   - {action: hover, position_ned_m: [20, 20, -20], hold_s: 2}
-  - {action: transition, position_ned_m: [220, 20, -20]}
-  - {action: cruise, position_ned_m: [450, 20, -30]}
-  - {action: cruise, position_ned_m: [450, 300, -30]}
-  - {action: cruise, position_ned_m: [100, 300, -30]}
-  - {action: back_transition, position_ned_m: [-100, 300, -30]}
-  - {action: hover, position_ned_m: [0, 300, -30], hold_s: 2}
-  - {action: land, position_ned_m: [0, 300, 0]}
+  - {action: transition, position_ned_m: [20, 220, -20]}
+  - {action: cruise, position_ned_m: [20, 450, -30]}
+  - {action: cruise, position_ned_m: [300, 450, -30]}
+  - {action: cruise, position_ned_m: [300, 100, -30]}
+  - {action: back_transition, position_ned_m: [300, -100, -30]}
+  - {action: hover, position_ned_m: [300, 0, -30], hold_s: 2}
+  - {action: land, position_ned_m: [300, 0, 0]}
 )";
 
 class FullMission : public ::testing::Test {
@@ -59,8 +62,16 @@ TEST_F(FullMission, CompletesWithThePhasesInOrderAndLandsOnTheWaypoint) {
                                           FlightPhase::kMultirotor, FlightPhase::kLanding, FlightPhase::kGround};
   EXPECT_EQ(phases, expected);
 
+  // The transition starts only once the vehicle has turned to the (eastbound) line.
+  for (const auto& row : loop_->log()) {
+    if (row.output.wrench.phase != FlightPhase::kTransitionToFixedWing) continue;
+    const double yaw = euler_rpy_from_quaternion(row.truth.attitude).z();
+    EXPECT_NEAR(yaw, M_PI / 2, repository_controller_config().multirotor.yaw_align_tolerance_rad);
+    break;
+  }
+
   const LoopSample& last = loop_->log().back();
-  const double landing_error_m = (last.truth.position_ned_m - Eigen::Vector3d(0, 300, 0)).norm();
+  const double landing_error_m = (last.truth.position_ned_m - Eigen::Vector3d(300, 0, 0)).norm();
   std::cout << "mission: complete after " << loop_->time_s() - 2.0 << " s, landing error " << landing_error_m
             << " m, touchdown at " << loop_->plant().touchdown_speed_mps() << " m/s\n";
   EXPECT_TRUE(loop_->plant().on_ground());

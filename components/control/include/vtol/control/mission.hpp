@@ -14,15 +14,19 @@
 //         hold_s: 2.0                   # optional, default 0
 //         speed_mps: 4.0                # optional: max horizontal speed of the leg
 //         yaw_rad: 0.0                  # optional: heading to hold; default keeps heading
-//       - action: transition            # turn towards the waypoint, accelerate along that
-//         position_ned_m: [200, 0, -25] # line and tilt to wing-borne flight
+//       - action: transition            # turn to the line from the previous waypoint through
+//         position_ned_m: [200, 0, -25] # this one, accelerate along it (holding this height)
+//                                       # and tilt to wing-borne flight; it ends where the
+//                                       # airspeed and tilt are reached, not at the waypoint
 //         airspeed_mps: 18.0            # optional: target airspeed (default: envelope cruise)
-//       - action: cruise                # wing-borne flight along the line to the waypoint
+//       - action: cruise                # wing-borne flight along the line from the previous
+//                                       # waypoint (or from the start, if first)
 //         position_ned_m: [400, 0, -30]
 //         airspeed_mps: 18.0            # optional
 //         acceptance_radius_m: 25.0     # optional, any waypoint
-//       - action: back_transition       # decelerate along the line towards the waypoint,
-//         position_ned_m: [600, 0, -30] # tilt up, then hold where the vehicle stopped
+//       - action: back_transition       # decelerate along the line from the previous waypoint
+//         position_ned_m: [600, 0, -30] # through this one, tilt up, then hold where the
+//                                       # vehicle stopped
 //       - action: land                  # fly above the waypoint, descend to its height
 //         position_ned_m: [620, 0, 0]   # (z = ground height), touchdown ends the mission
 //
