@@ -5,6 +5,7 @@ vtol_library(vtol_control
     src/airframe_aero_estimate.cpp
     src/attitude_controller.cpp
     src/controller_config.cpp
+    src/controller_io.cpp
     src/flight_controller.cpp
     src/l1_guidance.cpp
     src/mission.cpp

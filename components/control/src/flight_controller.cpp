@@ -7,18 +7,6 @@
 
 namespace vtol::control {
 
-const char* to_string(FlightPhase phase) {
-  switch (phase) {
-    case FlightPhase::kGround: return "ground";
-    case FlightPhase::kMultirotor: return "multirotor";
-    case FlightPhase::kTransitionToFixedWing: return "transition_to_fw";
-    case FlightPhase::kFixedWing: return "fixed_wing";
-    case FlightPhase::kTransitionToMultirotor: return "transition_to_mc";
-    case FlightPhase::kLanding: return "landing";
-  }
-  return "unknown";
-}
-
 FlightController::FlightController(const ControllerConfig& config, const vehicle::VehicleDescription& vehicle,
                                    Mission mission)
     : config_(config),

@@ -33,7 +33,7 @@ namespace vtol::control {
 struct ControllerStatus {
   std::uint64_t samples_accepted = 0;
   std::uint64_t samples_rejected = 0;
-  std::array<std::uint64_t, 5> rejected_by_verdict{};   // indexed by SampleVerdict
+  std::array<std::uint64_t, kSampleVerdictCount> rejected_by_verdict{};  // by SampleVerdict
   std::uint64_t airspeed_substituted = 0;               // airspeed invalid: ground speed used
   std::uint64_t outputs_withheld = 0;                   // a non-finite command was computed
                                                         // and the last good one held instead

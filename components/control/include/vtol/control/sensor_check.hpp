@@ -4,11 +4,14 @@
 // classifies: the flight controller counts and rejects.
 #pragma once
 
+#include <cstddef>
+
 #include "vtol/control/controller_io.hpp"
 
 namespace vtol::control {
 
 enum class SampleVerdict { kGood, kNonFinite, kBadQuaternion, kBadAirspeed, kNoGnss };
+constexpr std::size_t kSampleVerdictCount = 5;
 
 const char* to_string(SampleVerdict verdict);
 
