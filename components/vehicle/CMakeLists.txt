@@ -1,4 +1,5 @@
-# Vehicle description (no DDS, no physics): read once from config/vehicle/*.yaml.
+# Vehicle description (no DDS, no physics): read once from config/vehicle/*.yaml, and the
+# flight code's effectiveness model built on it.
 vtol_library(vtol_vehicle
-  SOURCES src/vehicle_description.cpp
+  SOURCES src/vehicle_description.cpp src/effectiveness.cpp
   DEPS vtol_common_config Eigen3::Eigen)

@@ -1,0 +1,5 @@
+# Vehicle suite: the flight code's effectiveness model against the loaded description.
+vtol_gtest(vehicle_effectiveness_test
+  SOURCES effectiveness_test.cpp
+  DEPS vtol_vehicle
+  LABELS vehicle)
