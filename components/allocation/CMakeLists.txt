@@ -1,0 +1,25 @@
+# Control allocation core (no DDS): the per-step problem, fault handling, solvers (Ipopt
+# linearised and exact, active-set reference, pseudo-inverse and least-norm baselines) and
+# the dense LDL^T behind Ipopt's MA27 interface. Benchmark in bench/.
+vtol_library(vtol_allocation
+  SOURCES
+    src/allocation_config.cpp
+    src/fault_set.cpp
+    src/allocation_problem.cpp
+    src/allocation_solver.cpp
+    src/pseudo_inverse_solver.cpp
+    src/least_norm_solver.cpp
+    src/active_set_solver.cpp
+    src/dense_ldl.cpp
+    src/dense_ldl_ma27.cpp
+    src/ipopt_allocation_tnlp.cpp
+    src/ipopt_linear_tnlp.cpp
+    src/ipopt_nonlinear_tnlp.cpp
+    src/ipopt_solver.cpp
+    src/allocator.cpp
+  DEPS vtol_vehicle vtol_common_config Eigen3::Eigen PkgConfig::IPOPT)
+
+# Reference operating points and setpoint sequences for tests and the benchmark.
+vtol_library(vtol_allocation_scenarios
+  SOURCES src/reference_scenarios.cpp
+  DEPS vtol_allocation)

@@ -1,0 +1,62 @@
+// Allocation settings read from config/allocation/*.yaml: the solver, the weights of the
+// problem (Eq. 1-2 of the allocation paper), axis priorities, trims, budgets and solver
+// options. Every field is required and range-checked; errors name file, line and field.
+// It holds numbers only; how they are used is in allocation_problem.hpp and the solvers.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "vtol/allocation/allocation_types.hpp"
+#include "vtol/common/config.hpp"
+
+namespace vtol::allocation {
+
+// Weight per actuator kind, applied to each actuator normalised by its range.
+struct KindWeights {
+  double rotor_thrust = 1.0;
+  double tilt = 1.0;
+  double surface = 1.0;
+};
+
+struct IpoptSettings {
+  std::string linear_solver = "dense_ldl";  // "dense_ldl" (our LDL^T behind the MA27 interface) or "mumps"
+  bool tuned = true;          // false: Ipopt's defaults (only printing switched off)
+  double tol = 1e-9;
+  int max_iter = 100;
+  bool warm_start = true;
+  bool mehrotra = true;       // predictor-corrector; only for the convex (linearised) problem
+  double mu_init = 1e-4;
+  double warm_start_bound_push = 1e-6;
+  double warm_start_mult_bound_push = 1e-6;
+};
+
+struct AllocationConfig {
+  std::string source_file;
+  SolverKind solver = SolverKind::kIpopt;
+  double control_period_s = 0.004;   // rate limits act over one step
+  double solve_budget_us = 2000.0;   // deadline of one solve
+  KindWeights trim_weight;           // R of Eq. 1
+  KindWeights change_weight;         // penalty on the change from the previous command
+  double tracking_penalty = 1e8;     // weight of the wrench error against the cost
+  std::array<double, 6> axis_priority{{1, 1, 1, 100, 100, 100}};  // Fx Fy Fz Mx My Mz
+  double saturation_tolerance = 1e-4;  // normalised residual above which the wrench counts as not achieved
+  double surface_trim_rad = 0.0;
+  std::array<double, kFlightPhaseCount> thrust_trim_weight_fraction{{0, 1, 0.6, 0.1, 0.6, 1}};
+  double lost_rotor_tilt_rad = 0.0;  // the paper drives a lost motor's tilt to zero
+  double active_bound_tolerance = 1e-6;  // fraction of an actuator's range
+  int active_set_max_iterations = 100;
+  IpoptSettings ipopt;      // "ipopt" (tuned linearised problem)
+  IpoptSettings ipopt_nlp;  // "ipopt_nlp" (exact nonlinear problem)
+};
+
+AllocationConfig load_allocation_config(const std::string& path);
+AllocationConfig parse_allocation_config(const ConfigNode& root);
+
+// The default file of the repository, relative to the source root.
+constexpr const char* kDefaultAllocationFile = "config/allocation/allocation.yaml";
+
+// The settings "ipopt_default" runs with: Ipopt's own defaults, MUMPS, no warm start.
+IpoptSettings default_ipopt_settings();
+
+}  // namespace vtol::allocation

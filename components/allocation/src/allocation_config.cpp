@@ -1,0 +1,108 @@
+// Reads AllocationConfig from YAML (see allocation_config.hpp and config/allocation/).
+#include "vtol/allocation/allocation_config.hpp"
+
+namespace vtol::allocation {
+
+namespace {
+
+SolverKind parse_solver(const ConfigNode& root) {
+  const std::string name = root.get_string("solver");
+  for (SolverKind kind : {SolverKind::kIpopt, SolverKind::kIpoptDefault, SolverKind::kIpoptNlp, SolverKind::kActiveSet,
+                          SolverKind::kPseudoInverse, SolverKind::kLeastNorm}) {
+    if (name == solver_name(kind)) return kind;
+  }
+  root.fail("solver", "unknown solver '" + name + "' (ipopt, ipopt_default, ipopt_nlp, active_set, pinv, least_norm)");
+}
+
+KindWeights parse_weights(const ConfigNode& n) {
+  KindWeights w;
+  w.rotor_thrust = n.get_positive("rotor_thrust");
+  w.tilt = n.get_positive("tilt");
+  w.surface = n.get_positive("surface");
+  return w;
+}
+
+IpoptSettings parse_ipopt(const ConfigNode& n) {
+  IpoptSettings s;
+  s.linear_solver = n.get_string("linear_solver");
+  if (s.linear_solver != "dense_ldl" && s.linear_solver != "mumps") {
+    n.fail("linear_solver", "must be 'dense_ldl' or 'mumps', got '" + s.linear_solver + "'");
+  }
+  s.tuned = true;
+  s.tol = n.get_double_in("tol", 1e-14, 1e-2);
+  s.max_iter = static_cast<int>(n.get_int_in("max_iter", 1, 10000));
+  s.warm_start = n.get_bool("warm_start");
+  s.mehrotra = n.get_bool("mehrotra");
+  s.mu_init = n.get_double_in("mu_init", 1e-12, 1.0);
+  s.warm_start_bound_push = n.get_double_in("warm_start_bound_push", 1e-12, 0.5);
+  s.warm_start_mult_bound_push = n.get_double_in("warm_start_mult_bound_push", 1e-12, 0.5);
+  return s;
+}
+
+const char* kPhaseKeys[kFlightPhaseCount] = {"ground",     "multirotor",       "transition_to_fw",
+                                             "fixed_wing", "transition_to_mc", "landing"};
+
+}  // namespace
+
+const char* solver_name(SolverKind kind) {
+  switch (kind) {
+    case SolverKind::kIpopt: return "ipopt";
+    case SolverKind::kIpoptDefault: return "ipopt_default";
+    case SolverKind::kIpoptNlp: return "ipopt_nlp";
+    case SolverKind::kActiveSet: return "active_set";
+    case SolverKind::kPseudoInverse: return "pinv";
+    case SolverKind::kLeastNorm: return "least_norm";
+  }
+  return "unknown";
+}
+
+IpoptSettings default_ipopt_settings() {
+  IpoptSettings s;
+  s.linear_solver = "mumps";
+  s.tuned = false;
+  s.warm_start = false;
+  s.mehrotra = false;
+  return s;
+}
+
+AllocationConfig parse_allocation_config(const ConfigNode& root) {
+  AllocationConfig c;
+  c.source_file = root.file();
+  c.solver = parse_solver(root);
+  c.control_period_s = root.get_double_in("control_period_s", 1e-4, 0.1);
+  c.solve_budget_us = root.get_double_in("solve_budget_us", 1.0, 1e6);
+
+  const ConfigNode cost = root["cost"];
+  c.trim_weight = parse_weights(cost["trim_weight"]);
+  c.change_weight = parse_weights(cost["change_weight"]);
+
+  const ConfigNode tracking = root["tracking"];
+  c.tracking_penalty = tracking.get_double_in("penalty", 1.0, 1e12);
+  const std::vector<double> priority = tracking["axis_priority"].as_doubles();
+  if (priority.size() != 6) tracking.fail("axis_priority", "needs 6 weights: Fx Fy Fz Mx My Mz");
+  for (int j = 0; j < 6; ++j) {
+    if (!(priority[j] > 0.0)) tracking.fail("axis_priority", "weights must be positive");
+    c.axis_priority[j] = priority[j];
+  }
+  c.saturation_tolerance = tracking.get_double_in("saturation_tolerance", 1e-12, 1.0);
+
+  const ConfigNode trim = root["trim"];
+  c.surface_trim_rad = trim.get_double_in("surface_rad", -0.5, 0.5);
+  const ConfigNode fractions = trim["thrust_weight_fraction"];
+  for (int p = 0; p < kFlightPhaseCount; ++p) c.thrust_trim_weight_fraction[p] = fractions.get_double_in(kPhaseKeys[p], 0.0, 2.0);
+
+  const ConfigNode faults = root["faults"];
+  c.lost_rotor_tilt_rad = faults.get_double_in("lost_rotor_tilt_rad", -M_PI, M_PI);
+
+  c.active_bound_tolerance = root.get_double_in("active_bound_tolerance", 0.0, 0.1);
+  c.active_set_max_iterations = static_cast<int>(root.get_int_in("active_set_max_iterations", 1, 10000));
+  c.ipopt = parse_ipopt(root["ipopt"]);
+  c.ipopt_nlp = parse_ipopt(root["ipopt_nlp"]);
+  return c;
+}
+
+AllocationConfig load_allocation_config(const std::string& path) {
+  return parse_allocation_config(ConfigNode::load_file(path));
+}
+
+}  // namespace vtol::allocation

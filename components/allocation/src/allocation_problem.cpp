@@ -1,0 +1,128 @@
+// Builds the normalised allocation problem of one step (see allocation_problem.hpp).
+#include "vtol/allocation/allocation_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtol::allocation {
+
+double AllocationProblem::objective(const ActuatorVector& x) const {
+  const ActuatorVector dt = x - x_trim, dp = x - x_previous;
+  const Wrench slack = normalised_residual(x).cwiseQuotient(sigma);
+  return trim_weight.dot(dt.cwiseAbs2()) + change_weight.dot(dp.cwiseAbs2()) + slack.squaredNorm();
+}
+
+ActuatorVector AllocationProblem::objective_gradient(const ActuatorVector& x) const {
+  const Wrench weighted = normalised_residual(x).cwiseQuotient(sigma.cwiseAbs2());
+  return 2.0 * (trim_weight.cwiseProduct(x - x_trim) + change_weight.cwiseProduct(x - x_previous)) -
+         2.0 * b_normalised.transpose() * weighted;
+}
+
+ActuatorVector AllocationProblem::physical_command(const ActuatorVector& command) const {
+  ActuatorVector u = command;
+  for (int i = 0; i < kActuatorCount; ++i) {
+    if (!is_free(i)) u[i] = fixed_value[i];
+  }
+  return u;
+}
+
+Wrench AllocationProblem::exact_wrench(const ActuatorVector& command) const {
+  return model->wrench(physical_command(command), dynamic_pressure_pa, efficiency);
+}
+
+Wrench wrench_scale(const vehicle::VehicleDescription& vehicle) {
+  double arm_m = 0.0;
+  for (const auto& r : vehicle.rotors) arm_m = std::max(arm_m, r.position_body_m.head<2>().norm());
+  Wrench s;
+  s << Eigen::Vector3d::Constant(vehicle.weight_n()), Eigen::Vector3d::Constant(vehicle.weight_n() * arm_m);
+  return s;
+}
+
+AllocationProblemBuilder::AllocationProblemBuilder(const vehicle::VehicleDescription& vehicle,
+                                                   const vehicle::EffectivenessModel& model,
+                                                   const AllocationConfig& config)
+    : vehicle_(vehicle), model_(model), config_(config) {
+  for (int i = 0; i < kActuatorCount; ++i) {
+    const vehicle::ActuatorInfo& a = vehicle.actuators[i];
+    min_[i] = a.min;
+    max_[i] = a.max;
+    rate_limit_[i] = a.rate_limit_per_s;
+    range_[i] = a.max - a.min;
+    const KindWeights* kinds[2] = {&config.trim_weight, &config.change_weight};
+    ActuatorVector* weights[2] = {&trim_weight_, &change_weight_};
+    for (int k = 0; k < 2; ++k) {
+      (*weights[k])[i] = a.kind == vehicle::ActuatorKind::kRotorThrust ? kinds[k]->rotor_thrust
+                         : a.kind == vehicle::ActuatorKind::kTilt      ? kinds[k]->tilt
+                                                                       : kinds[k]->surface;
+    }
+  }
+  wrench_scale_ = wrench_scale(vehicle);
+}
+
+void AllocationProblemBuilder::build(const AllocationRequest& request, const FaultEffect& faults,
+                                     AllocationProblem& p) const {
+  const OperatingPoint& op = request.operating_point;
+  const double dt_s = config_.control_period_s;
+  p.removed_mask = faults.removed_mask;
+  p.efficiency = faults.efficiency;
+  p.fixed_value = faults.fixed_value;
+  p.dynamic_pressure_pa = op.dynamic_pressure_pa;
+  p.model = &model_;
+  p.desired_wrench = request.desired_wrench_body;
+  p.range = range_;
+  p.wrench_scale = wrench_scale_;
+  for (int j = 0; j < 6; ++j) p.sigma[j] = 1.0 / std::sqrt(config_.tracking_penalty * config_.axis_priority[j]);
+
+  // Trim (Eq. 1's u_trim): collective thrust by phase shared by what the rotors still
+  // produce, the scheduled tilt, neutral surfaces.
+  double efficiency_sum = 0.0;
+  for (int r = 0; r < kRotorCount; ++r) efficiency_sum += faults.efficiency.rotor[r];
+  const double fraction = config_.thrust_trim_weight_fraction[static_cast<int>(request.phase)];
+  const double thrust_trim_n = efficiency_sum > 0.0 ? fraction * vehicle_.weight_n() / efficiency_sum : 0.0;
+  ActuatorVector u_trim, u0;
+  for (int r = 0; r < kRotorCount; ++r) {
+    u_trim[vehicle_.thrust_index(r)] = thrust_trim_n;
+    u_trim[vehicle_.tilt_index(r)] = request.tilt_trim_rad;
+    u0[vehicle_.thrust_index(r)] = op.rotor_thrust_n[r];
+    u0[vehicle_.tilt_index(r)] = op.tilt_rad[r];
+  }
+  for (int s = 0; s < kSurfaceCount; ++s) {
+    u_trim[vehicle_.surface_index(s)] = config_.surface_trim_rad;
+    u0[vehicle_.surface_index(s)] = 0.0;  // surfaces enter linearly: any point will do
+  }
+  u_trim = u_trim.cwiseMax(min_).cwiseMin(max_);
+  u0 = u0.cwiseMax(min_).cwiseMin(max_);
+
+  p.free_count = 0;
+  for (int i = 0; i < kActuatorCount; ++i) {
+    const double prev = std::clamp(op.previous_command[i], min_[i], max_[i]);
+    const double step = rate_limit_[i] * dt_s;  // infinite for rotor thrust
+    const double lo = std::max(min_[i], prev - step), hi = std::min(max_[i], prev + step);
+    p.x_previous[i] = prev / range_[i];
+    p.x_trim[i] = u_trim[i] / range_[i];
+    if (p.is_free(i)) {
+      p.free_index[p.free_count++] = i;
+      p.lo[i] = lo / range_[i];
+      p.hi[i] = hi / range_[i];
+      p.trim_weight[i] = trim_weight_[i];
+      p.change_weight[i] = change_weight_[i];
+    } else {
+      // The park command approaches its target within the rate limit; physics uses fixed_value.
+      p.lo[i] = p.hi[i] = std::clamp(faults.park_command[i], lo, hi) / range_[i];
+      p.trim_weight[i] = p.change_weight[i] = 0.0;
+      u0[i] = faults.fixed_value[i];
+    }
+  }
+
+  // Linearise about u0 with the faults applied; removed columns go into the offset c.
+  p.b = model_.matrix(u0, op.dynamic_pressure_pa, faults.efficiency);
+  for (int i = 0; i < kActuatorCount; ++i) {
+    if (!p.is_free(i)) p.b.col(i).setZero();
+  }
+  p.wrench_offset = model_.wrench(u0, op.dynamic_pressure_pa, faults.efficiency) - p.b * u0;
+  const Wrench inverse_scale = wrench_scale_.cwiseInverse();
+  p.b_normalised = inverse_scale.asDiagonal() * p.b * range_.asDiagonal();
+  p.v_normalised = inverse_scale.cwiseProduct(request.desired_wrench_body - p.wrench_offset);
+}
+
+}  // namespace vtol::allocation

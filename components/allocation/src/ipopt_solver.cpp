@@ -1,0 +1,109 @@
+// Ipopt as the allocation solver: one IpoptApplication and one TNLP per solver, reused
+// from step to step.
+//
+// The first solve goes through OptimizeTNLP; later ones, faults included, through
+// ReOptimizeTNLP, warm-started from the previous primal and dual solution. Tuned options declare what the formulation guarantees (constant
+// Hessian and Jacobian for the linearised QP), switch on Mehrotra's predictor-corrector
+// for the convex QP, and may route the KKT factorisation to the dense LDL^T behind the MA27
+// interface. print_level 0 and no output files: nothing is printed in the loop. The
+// "ipopt_default" solver sets only print_level and the banner: Ipopt's own defaults.
+#include <coin/IpIpoptApplication.hpp>
+
+#include "ipopt_formulations.hpp"
+#include "solver_factories.hpp"
+#include "vtol/allocation/dense_ldl.hpp"
+
+namespace vtol::allocation {
+
+namespace {
+
+class IpoptAllocationSolver final : public AllocationSolver {
+ public:
+  IpoptAllocationSolver(SolverKind kind, const IpoptSettings& settings, Ipopt::SmartPtr<AllocationTnlp> tnlp,
+                        bool linear)
+      : kind_(kind), settings_(settings), tnlp_(tnlp), app_(IpoptApplicationFactory()) {
+    Ipopt::OptionsList& o = *app_->Options();
+    o.SetIntegerValue("print_level", 0);
+    o.SetStringValue("sb", "yes");  // no banner
+    if (settings.linear_solver == "dense_ldl") {
+      use_dense_ldl_as_ma27();
+      o.SetStringValue("linear_solver", "ma27");
+    }
+    if (settings.tuned) {
+      o.SetNumericValue("tol", settings.tol);
+      o.SetIntegerValue("max_iter", settings.max_iter);
+      o.SetNumericValue("mu_init", settings.mu_init);
+      o.SetNumericValue("warm_start_bound_push", settings.warm_start_bound_push);
+      o.SetNumericValue("warm_start_mult_bound_push", settings.warm_start_mult_bound_push);
+      if (linear) {
+        o.SetStringValue("hessian_constant", "yes");
+        o.SetStringValue("jac_c_constant", "yes");
+        o.SetStringValue("jac_d_constant", "yes");
+        if (settings.mehrotra) o.SetStringValue("mehrotra_algorithm", "yes");
+      }
+    }
+    initialised_ = app_->Initialize() == Ipopt::Solve_Succeeded;
+  }
+
+  SolverKind kind() const override { return kind_; }
+  bool exact_model() const override { return kind_ == SolverKind::kIpoptNlp; }
+
+  SolverReport solve(const AllocationProblem& problem, const SolveBudget& budget, ActuatorVector& x) override {
+    if (!initialised_) return {SolverStatus::kFailed, 0};
+    tnlp_->start(problem, budget, x);
+    set_warm_start(settings_.warm_start && tnlp_->has_warm_start());
+    // The structure never changes (see ipopt_allocation_tnlp.hpp): only the first solve
+    // builds Ipopt's problem, the others reuse it.
+    const Ipopt::ApplicationReturnStatus status = optimised_ ? app_->ReOptimizeTNLP(tnlp_) : app_->OptimizeTNLP(tnlp_);
+    optimised_ = true;
+    SolverReport report{SolverStatus::kFailed, tnlp_->iterations()};
+    switch (status) {
+      case Ipopt::Solve_Succeeded:
+      case Ipopt::Solved_To_Acceptable_Level:
+      case Ipopt::Search_Direction_Becomes_Too_Small:
+        if (tnlp_->solution_available()) {
+          x = tnlp_->solution();
+          report.status = SolverStatus::kConverged;
+        }
+        break;
+      case Ipopt::User_Requested_Stop:
+      case Ipopt::Maximum_Iterations_Exceeded:
+      case Ipopt::Maximum_CpuTime_Exceeded:
+        x = tnlp_->best_point();
+        report.status = SolverStatus::kBudgetExceeded;
+        break;
+      default:
+        // Failed: a later solve must not warm-start from whatever this one left.
+        tnlp_->forget_warm_start();
+        break;
+    }
+    return report;
+  }
+
+ private:
+  void set_warm_start(bool on) {
+    if (on == warm_start_set_) return;
+    app_->Options()->SetStringValue("warm_start_init_point", on ? "yes" : "no");
+    warm_start_set_ = on;
+  }
+
+  SolverKind kind_;
+  IpoptSettings settings_;
+  Ipopt::SmartPtr<AllocationTnlp> tnlp_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  bool initialised_ = false;
+  bool warm_start_set_ = false;
+  bool optimised_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<AllocationSolver> make_ipopt_linear_solver(SolverKind kind, const IpoptSettings& settings) {
+  return std::make_unique<IpoptAllocationSolver>(kind, settings, new LinearAllocationTnlp(), true);
+}
+
+std::unique_ptr<AllocationSolver> make_ipopt_nonlinear_solver(const IpoptSettings& settings) {
+  return std::make_unique<IpoptAllocationSolver>(SolverKind::kIpoptNlp, settings, new NonlinearAllocationTnlp(), false);
+}
+
+}  // namespace vtol::allocation

@@ -1,0 +1,63 @@
+# Control allocation: the per-step problem (Eq. 1-2 of the allocation paper, Mousaei et
+# al., IROS 2022) and the solver that solves it. Read by components/allocation
+# (load_allocation_config); every field is required.
+#
+# Actuators are normalised by their range (thrust / max thrust, angle / angle range) and
+# the wrench by the vehicle (forces by the weight, moments by weight x largest rotor arm),
+# so the weights below are dimensionless and need no change when the vehicle's numbers do.
+
+solver: ipopt                  # ipopt | ipopt_default | ipopt_nlp | active_set | pinv | least_norm
+
+control_period_s: 0.004        # rate limits act over one control step (250 Hz)
+solve_budget_us: 2000          # deadline of one solve: over it, the best feasible point found is used
+
+cost:
+  trim_weight:                 # R of Eq. 1: distance from the trim
+    rotor_thrust: 1.0
+    tilt: 1.0
+    surface: 0.5
+  change_weight:               # penalty on the change from the previous command
+    rotor_thrust: 0.1
+    tilt: 0.1
+    surface: 0.1
+
+tracking:
+  penalty: 1.0e8               # wrench error weight against the cost: exact where achievable
+  axis_priority: [1.0, 1.0, 1.0, 100.0, 100.0, 100.0]   # Fx Fy Fz Mx My Mz: attitude before thrust
+  saturation_tolerance: 1.0e-4 # normalised wrench error above which the outcome is "saturated"
+
+trim:
+  surface_rad: 0.0             # neutral surfaces
+  thrust_weight_fraction:      # collective thrust trim by flight phase, fraction of the weight
+    ground: 0.0
+    multirotor: 1.0
+    transition_to_fw: 0.6
+    fixed_wing: 0.1
+    transition_to_mc: 0.6
+    landing: 1.0
+
+faults:
+  lost_rotor_tilt_rad: 0.0     # a lost motor's tilt is driven here, as in the paper
+
+active_bound_tolerance: 1.0e-6 # fraction of an actuator's range within which a limit counts as active
+active_set_max_iterations: 100 # working-set changes of the active-set reference
+
+ipopt:                         # the tuned linearised solver ("ipopt")
+  linear_solver: dense_ldl     # dense_ldl (our LDL^T behind the MA27 interface) | mumps
+  tol: 1.0e-9
+  max_iter: 60
+  warm_start: true
+  mehrotra: true
+  mu_init: 1.0e-4
+  warm_start_bound_push: 1.0e-6
+  warm_start_mult_bound_push: 1.0e-6
+
+ipopt_nlp:                     # the exact nonlinear formulation ("ipopt_nlp")
+  linear_solver: dense_ldl
+  tol: 1.0e-9
+  max_iter: 60
+  warm_start: true
+  mehrotra: false              # not for a nonconvex problem
+  mu_init: 1.0e-4
+  warm_start_bound_push: 1.0e-6
+  warm_start_mult_bound_push: 1.0e-6
