@@ -10,6 +10,7 @@ vtol_library(vtol_control
     src/l1_guidance.cpp
     src/mission.cpp
     src/mission_tracker.cpp
+    src/navigation_filter.cpp
     src/rotation.cpp
     src/rotor_borne_law.cpp
     src/sensor_check.cpp

@@ -98,3 +98,14 @@ fixed_wing:
 aero_estimate:
   min_airspeed_mps: 2.0
   full_airspeed_mps: 5.0
+
+# Position and velocity: GNSS (10 Hz, 0.5-0.8 m noise) fused with the accelerometer.
+# Without it every fix steps the attitude setpoint (0.5 m x position gain x velocity gain).
+# Acceleration and airspeed are low-passed for the laws that use them directly: the
+# accelerometer's noise (and the rotor-thrust ripple it sees) otherwise reaches the
+# total-energy pitch setpoint, and thence the moment command, at every step.
+navigation:
+  position_time_constant_s: 2.0
+  velocity_time_constant_s: 1.0      # critically damped with the 2 s position constant
+  acceleration_time_constant_s: 0.2
+  airspeed_time_constant_s: 0.2

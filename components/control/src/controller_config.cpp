@@ -162,12 +162,23 @@ AeroEstimateConfig parse_aero_estimate(const ConfigNode& n) {
   return c;
 }
 
+NavigationConfig parse_navigation(const ConfigNode& n) {
+  reject_unknown_keys(n, {"position_time_constant_s", "velocity_time_constant_s", "acceleration_time_constant_s",
+                          "airspeed_time_constant_s"});
+  NavigationConfig c;
+  c.acceleration_time_constant_s = n.get_double_in("acceleration_time_constant_s", 0.0, 5.0);
+  c.airspeed_time_constant_s = n.get_double_in("airspeed_time_constant_s", 0.0, 5.0);
+  c.position_time_constant_s = n.get_double_in("position_time_constant_s", 0.0, 30.0);
+  c.velocity_time_constant_s = n.get_double_in("velocity_time_constant_s", 0.0, 30.0);
+  return c;
+}
+
 }  // namespace
 
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
   reject_unknown_keys(root, {"dt_s", "quaternion_norm_tolerance", "max_moment_body_nm", "attitude_multirotor",
                              "attitude_fixed_wing", "multirotor", "landing", "transition", "fixed_wing",
-                             "aero_estimate"});
+                             "aero_estimate", "navigation"});
   ControllerConfig c;
   c.source_file = root.file();
   c.dt_s = root.get_double_in("dt_s", 1e-4, 0.1);
@@ -180,6 +191,7 @@ ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::
   c.transition = parse_transition(root["transition"], vehicle);
   c.fixed_wing = parse_fixed_wing(root["fixed_wing"]);
   c.aero_estimate = parse_aero_estimate(root["aero_estimate"]);
+  c.navigation = parse_navigation(root["navigation"]);
   return c;
 }
 

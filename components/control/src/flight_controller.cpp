@@ -12,6 +12,7 @@ FlightController::FlightController(const ControllerConfig& config, const vehicle
     : config_(config),
       gravity_mps2_(vehicle.gravity_mps2),
       aero_(vehicle, config.aero_estimate),
+      navigation_(config.navigation),
       tracker_(std::move(mission), config, vehicle),
       rotor_borne_(config, vehicle, aero_),
       wing_borne_(config, vehicle, aero_),
@@ -24,16 +25,18 @@ void FlightController::derive_state(const SensorEstimate& sample) {
   s.body_to_ned = s.attitude.toRotationMatrix();
   s.euler_rpy_rad = euler_rpy_from_quaternion(s.attitude);
   s.rate_body_radps = sample.gyro_body_radps;
-  s.position_ned_m = sample.position_ned_m;
-  s.velocity_ned_mps = sample.velocity_ned_mps;
   // The accelerometer measures specific force: kinematic acceleration = R f + g.
-  s.accel_ned_mps2 = s.body_to_ned * sample.accel_body_mps2 + Eigen::Vector3d(0.0, 0.0, gravity_mps2_);
-  if (sample.airspeed_valid) {
-    s.airspeed_mps = sample.airspeed_mps;
-  } else {
-    s.airspeed_mps = sample.velocity_ned_mps.norm();  // no wind assumed
+  const Eigen::Vector3d accel_ned_mps2 = s.body_to_ned * sample.accel_body_mps2 + Eigen::Vector3d(0.0, 0.0, gravity_mps2_);
+  double airspeed_mps = sample.airspeed_mps;
+  if (!sample.airspeed_valid) {
+    airspeed_mps = sample.velocity_ned_mps.norm();  // no wind assumed
     ++status_.airspeed_substituted;
   }
+  navigation_.update(sample.position_ned_m, sample.velocity_ned_mps, accel_ned_mps2, airspeed_mps, config_.dt_s);
+  s.position_ned_m = navigation_.position_ned_m();
+  s.velocity_ned_mps = navigation_.velocity_ned_mps();
+  s.accel_ned_mps2 = navigation_.acceleration_ned_mps2();
+  s.airspeed_mps = navigation_.airspeed_mps();
   s.aero = aero_.estimate(s.body_to_ned.transpose() * s.velocity_ned_mps, s.airspeed_mps, s.rate_body_radps);
 }
 

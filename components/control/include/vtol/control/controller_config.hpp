@@ -11,6 +11,7 @@
 #include <string>
 
 #include "vtol/common/config.hpp"
+#include "vtol/control/navigation_filter.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
 namespace vtol::control {
@@ -114,6 +115,7 @@ struct ControllerConfig {
   TransitionConfig transition;
   FixedWingConfig fixed_wing;
   AeroEstimateConfig aero_estimate;
+  NavigationConfig navigation;              // GNSS/accelerometer position and velocity filter
 };
 
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle);

@@ -2,7 +2,8 @@
 // the body wrench the actuators must make and the commanded motion (the contract, frames
 // and per-phase meaning are in controller_io.hpp).
 //
-//   SensorEstimate -> check (reject, count, hold) -> FlightState (+ airframe aero estimate)
+//   SensorEstimate -> check (reject, count, hold) -> navigation filter (GNSS + accelerometer)
+//     -> FlightState (+ airframe aero estimate)
 //     -> MissionTracker (phase, target) -> phase law (rotor-borne or wing-borne)
 //     -> attitude/rate loop -> moment minus airframe aero moment, saturated
 //     -> tilt schedule -> ControllerOutput
@@ -22,6 +23,7 @@
 #include "vtol/control/flight_state.hpp"
 #include "vtol/control/mission.hpp"
 #include "vtol/control/mission_tracker.hpp"
+#include "vtol/control/navigation_filter.hpp"
 #include "vtol/control/rotor_borne_law.hpp"
 #include "vtol/control/sensor_check.hpp"
 #include "vtol/control/tilt_schedule.hpp"
@@ -67,6 +69,7 @@ class FlightController {
   ControllerConfig config_;
   double gravity_mps2_;
   AirframeAeroEstimate aero_;
+  NavigationFilter navigation_;
   MissionTracker tracker_;
   RotorBorneLaw rotor_borne_;
   WingBorneLaw wing_borne_;

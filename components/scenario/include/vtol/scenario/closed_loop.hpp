@@ -1,0 +1,114 @@
+// The whole control path of a scenario in one process, without DDS: what the processes
+// do over topics, step for step, so that tuning, tests and the judge run at plant speed.
+//
+//   plant truth(k) -> SensorModel -> FlightController -> Allocator (+ fault set) -> plant
+//                       \------------- ScenarioJudge(truth k, setpoint k, command k)
+//
+// Per control step k (t_k = k dt): the sensors sample the truth of t_k; the controller
+// turns that sample into a wrench and setpoint; the allocator, linearised about its
+// previous command (the operating point a node without actuator feedback has) at the
+// dynamic pressure of the measured airspeed, turns the wrench into 12 commands; the plant
+// applies them and integrates to t_k+1. Known mode gives the allocator the sim file's
+// faults from their onset step on (the FaultReport a scenario process publishes); unaware
+// mode never. The allocator's solve budget runs on a frozen clock, so results do not
+// depend on the machine's speed (a run is deterministic); solve times are not measured.
+// Stops at the run duration or at a crash.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vtol/allocation/allocator.hpp"
+#include "vtol/control/flight_controller.hpp"
+#include "vtol/scenario/scenario_judge.hpp"
+#include "vtol/scenario/scenario_setup.hpp"
+#include "vtol/sensing/sensor_model.hpp"
+#include "vtol/sim/tiltrotor_plant.hpp"
+
+namespace vtol::scenario {
+
+enum class FaultKnowledge { kKnown, kUnaware };
+const char* to_string(FaultKnowledge knowledge);
+// "known" or "unaware"; anything else is a UsageError.
+FaultKnowledge parse_knowledge(const std::string& text);
+
+struct ClosedLoopOptions {
+  FaultKnowledge knowledge = FaultKnowledge::kKnown;
+  bool record_trace = false;
+  bool stop_on_crash = true;
+};
+
+// One control step of the loop, for plots and checks.
+struct TraceRow {
+  double time_s = 0.0;
+  plant::VehicleTruth truth;
+  control::ControllerOutput controller;
+  Eigen::Vector3d estimated_position_ned_m = Eigen::Vector3d::Zero();   // the controller's
+  Eigen::Vector3d estimated_velocity_ned_mps = Eigen::Vector3d::Zero(); // navigation estimate
+  plant::ActuatorValues command = plant::ActuatorValues::Zero();  // allocator output, applied
+  plant::ActuatorValues actual = plant::ActuatorValues::Zero();   // actuator truth at t_k
+  allocation::SolveOutcome outcome = allocation::SolveOutcome::kOptimal;
+  int known_faults = 0;
+  double attitude_error_deg = 0.0;
+};
+
+struct ClosedLoopResult {
+  ScenarioSummary summary;
+  control::ControllerStatus controller;    // the controller's own view (mission_complete, ...)
+  std::array<std::uint64_t, 4> allocation_outcomes{};  // by SolveOutcome
+  int steps = 0;
+};
+
+class ClosedLoop {
+ public:
+  ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& options);
+  ~ClosedLoop();
+  ClosedLoop(const ClosedLoop&) = delete;
+  ClosedLoop& operator=(const ClosedLoop&) = delete;
+
+  // One control step; false once the run is over (duration reached, or crashed).
+  bool step();
+  // Steps to the end and returns the result.
+  ClosedLoopResult run();
+  ClosedLoopResult result() const;
+
+  double time_s() const;
+  const std::vector<TraceRow>& trace() const { return trace_; }
+  const ScenarioJudge& judge() const { return judge_; }
+  const sim::TiltrotorPlant& plant() const { return *plant_; }
+  const control::FlightController& controller() const { return *controller_; }
+
+ private:
+  struct FrozenClock final : allocation::SolveClock {
+    std::int64_t now_ns() const override { return 0; }
+  };
+  void update_fault_knowledge(double time_s);
+
+  const ScenarioSetup& setup_;
+  ClosedLoopOptions options_;
+  FrozenClock clock_;
+  std::unique_ptr<sim::TiltrotorPlant> plant_;
+  sensing::SensorModel sensors_;
+  std::unique_ptr<control::FlightController> controller_;
+  allocation::Allocator allocator_;
+  ScenarioJudge judge_;
+  allocation::FaultSet fault_set_;
+  int known_faults_ = 0;
+  allocation::ActuatorVector previous_command_;
+  std::array<std::uint64_t, 4> outcomes_{};
+  int steps_ = 0;
+  int total_steps_ = 0;
+  bool over_ = false;
+  std::vector<TraceRow> trace_;
+};
+
+// The controller's input from a sensor sample (the controller does not use the actuator
+// feedback). What the controller node does with SensorData.
+control::SensorEstimate estimate_from(const sensing::SensorSample& sample);
+
+// Flies a scenario file in one call.
+ClosedLoopResult fly_scenario(const std::string& scenario_file, FaultKnowledge knowledge);
+
+}  // namespace vtol::scenario

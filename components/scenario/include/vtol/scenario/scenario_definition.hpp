@@ -1,0 +1,92 @@
+// A flight scenario as the stack flies it: which plant scenario (initial condition, seed,
+// wind, injected faults: config/sim/*.yaml), which mission the controller flies, and the
+// bounds the flight must stay within to pass. Read from config/scenarios/*.yaml.
+//
+// Schema (paths relative to the repository root, or absolute):
+//
+//   name: hover_motor_loss                 # required, the file's stem by convention
+//   description: one line                  # required
+//   sim: config/sim/motor_lost_hover.yaml  # required: plant initial condition, seed, faults
+//   duration_s: 20.0                       # optional: run length, default the sim file's
+//   files:                                 # optional, each defaults to the repository file
+//     vehicle: config/vehicle/tiltrotor.yaml
+//     plant: config/sim/plant.yaml
+//     sensors: config/sensing/sensors.yaml
+//     controller: config/control/tiltrotor.yaml
+//     allocation: config/allocation/allocation.yaml
+//   mission: { ... }                       # required: control's mission schema (mission.hpp)
+//   criteria:                              # see ScenarioCriteria
+//     max_attitude_error_deg: 20.0         # required
+//     max_altitude_loss_m: 3.0             # required
+//     max_cross_track_m: 4.0               # required
+//     max_final_position_error_m: 2.0      # required
+//     max_recovery_time_s: 15.0            # optional (failure scenarios)
+//     require_mission_complete: true       # optional, default true
+//     settle_band_fraction: 0.05           # optional: recovery band, fraction of each range
+//     settle_window_s: 2.0                 # optional: the final window the band is centred on
+//     settled_attitude_error_deg: 5.0      # optional: attitude error that counts as recovered
+//
+// The failure knowledge of the "known" runs is not written here: it is the sim file's
+// injected faults (fault_schedule.hpp), so the two can never disagree. Unknown keys and
+// bad values are ConfigErrors naming file, line and field. Numbers only: flying it is
+// ClosedLoop's (or the processes') business, judging it ScenarioJudge's.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "vtol/common/config.hpp"
+#include "vtol/control/mission.hpp"
+
+namespace vtol::scenario {
+
+// Pass bounds of one scenario. Every metric is judged against its bound (<=).
+struct ScenarioCriteria {
+  double max_attitude_error_deg = 0.0;      // commanded vs true attitude, whole run
+  double max_altitude_loss_m = 0.0;         // below min(altitude at failure, commanded altitude)
+  double max_cross_track_m = 0.0;           // horizontal distance from the planned path
+  double max_final_position_error_m = 0.0;  // final position vs the mission's end
+  std::optional<double> max_recovery_time_s;
+  bool require_mission_complete = true;
+  double settle_band_fraction = 0.05;       // of each actuator's range
+  double settle_window_s = 2.0;
+  double settled_attitude_error_deg = 5.0;
+};
+
+// Files the run reads besides the sim file, repository defaults unless overridden.
+struct ScenarioFiles {
+  std::string vehicle = "config/vehicle/tiltrotor.yaml";
+  std::string plant = "config/sim/plant.yaml";
+  std::string sensors = "config/sensing/sensors.yaml";
+  std::string controller = "config/control/tiltrotor.yaml";
+  std::string allocation = "config/allocation/allocation.yaml";
+};
+
+// How the plant scenario starts, as far as the mission must agree with it.
+enum class StartRegime { kOnGround, kHover, kCruise, kOther };
+
+struct ScenarioDefinition {
+  std::string name;
+  std::string description;
+  std::string source_file;
+  std::string sim_file;                     // resolved path
+  std::optional<double> duration_s;         // override of the sim file's duration
+  double sim_duration_s = 0.0;              // the sim file's own duration
+  StartRegime start = StartRegime::kOther;  // from the sim file's initial block
+  ScenarioFiles files;                      // resolved paths
+  control::Mission mission;
+  ScenarioCriteria criteria;
+
+  double run_duration_s() const { return duration_s.value_or(sim_duration_s); }
+};
+
+// Reads and checks a scenario file: every field, the sim file's existence and start
+// (a mission that takes off needs a start on the ground, one that starts in cruise a
+// cruise trim, a hover start a rotor-borne first waypoint).
+ScenarioDefinition parse_scenario_definition(const ConfigNode& root);
+ScenarioDefinition load_scenario_definition(const std::string& path);
+
+// config/scenarios/<name>.yaml of the repository.
+std::string scenario_file_for(const std::string& name);
+
+}  // namespace vtol::scenario

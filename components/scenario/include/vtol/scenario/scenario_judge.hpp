@@ -1,0 +1,122 @@
+// The judge of a flown scenario: fed once per control step with the plant's truth, the
+// controller's ControlSetpoint and the actuator command of that step, it keeps the metrics
+// and, at the end, gives the summary and the per-criterion verdicts (summary.json).
+//
+//   ScenarioJudge judge(definition.criteria, definition.mission, vehicle, failure_time_s);
+//   every step k:  judge.update(t_k, truth_k, setpoint_k, command_k);
+//   at the end:    const ScenarioSummary s = judge.summary();  write to_json(s, "known").
+//
+// Metrics (all over the whole run unless said otherwise):
+//   crashed                 the plant's latched crash flag (impact, flip, airframe contact)
+//   max_attitude_error_deg  rotation angle between the commanded and the true attitude
+//   altitude_loss_m         largest drop below min(h_ref, h_cmd), h_ref the true altitude at
+//                           the failure onset (or at the start), h_cmd the commanded
+//                           altitude, counted from the onset in the phases that hold an
+//                           altitude (not ground, not landing: there the command follows
+//                           the vehicle)
+//   max_cross_track_m       horizontal distance from the planned path (planned_path.hpp)
+//   final_position_error_m  last position vs the mission's end (planned_path.hpp)
+//   mission_complete        every waypoint reached in order (planned_path.hpp)
+//   recovery_time_s         after the failure onset t_f: the time from t_f until, for good,
+//                           (a) every actuator command stays within +-band of its mean over
+//                           the final settle_window_s of the run, band = settle_band_fraction
+//                           x the actuator's range, and (b) the attitude error stays within
+//                           settled_attitude_error_deg. Recovered only if that happens at
+//                           least one settle window before the end and without a crash;
+//                           otherwise (and without a failure) there is no recovery time.
+// It reads no clock and no file; memory for the post-failure history is reserved up front.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vtol/control/controller_io.hpp"
+#include "vtol/control/mission.hpp"
+#include "vtol/plant/truth.hpp"
+#include "vtol/scenario/planned_path.hpp"
+#include "vtol/scenario/scenario_definition.hpp"
+#include "vtol/vehicle/vehicle_description.hpp"
+
+namespace vtol::scenario {
+
+struct CriterionVerdict {
+  const char* criterion = "";   // the criteria key, e.g. "max_attitude_error_deg"
+  double value = 0.0;           // the measured metric (NaN: not measured)
+  double bound = 0.0;
+  bool passed = false;
+};
+
+struct ScenarioSummary {
+  bool passed = false;
+  bool crashed = false;
+  double crash_time_s = 0.0;                // NaN unless crashed
+  double duration_s = 0.0;                  // simulated time judged
+  double failure_time_s = 0.0;              // NaN without a failure
+  double max_attitude_error_deg = 0.0;
+  double max_attitude_error_time_s = 0.0;
+  double altitude_loss_m = 0.0;
+  double max_cross_track_m = 0.0;
+  double final_position_error_m = 0.0;
+  bool mission_complete = false;
+  int waypoints_reached = 0;
+  int waypoint_count = 0;
+  std::optional<double> recovery_time_s;    // none: no failure, crashed, or not settled
+  std::optional<double> command_settle_time_s;   // part (a), from the onset
+  std::optional<double> attitude_settle_time_s;  // part (b), from the onset
+  std::vector<CriterionVerdict> verdicts;
+};
+
+class ScenarioJudge {
+ public:
+  // `failure_time_s` NaN when the scenario injects no failure; `expected_duration_s` sizes
+  // the post-failure history (it grows beyond that only if the run is longer).
+  ScenarioJudge(const ScenarioCriteria& criteria, const control::Mission& mission, const vehicle::VehicleDescription& vehicle,
+                double failure_time_s, double expected_duration_s, double control_dt_s);
+
+  void update(double time_s, const plant::VehicleTruth& truth, const control::ControlSetpoint& setpoint,
+              const plant::ActuatorValues& command);
+
+  ScenarioSummary summary() const;
+  int samples() const { return samples_; }
+  // Attitude error of the last sample, deg.
+  double last_attitude_error_deg() const { return last_attitude_error_deg_; }
+
+ private:
+  struct SettleRow {
+    double time_s;
+    double attitude_error_deg;
+    plant::ActuatorValues command;
+  };
+  void settle_times(ScenarioSummary& s) const;
+
+  ScenarioCriteria criteria_;
+  control::Mission mission_;
+  int actuator_count_;
+  plant::ActuatorValues range_ = plant::ActuatorValues::Zero();
+  double failure_time_s_;
+  std::optional<PlannedPath> path_;
+  std::vector<SettleRow> history_;  // from the failure onset on
+
+  int samples_ = 0;
+  double time_s_ = 0.0;
+  bool crashed_ = false;
+  double crash_time_s_ = 0.0;
+  bool reference_set_ = false;
+  double reference_altitude_m_ = 0.0;
+  double max_attitude_error_deg_ = 0.0;
+  double max_attitude_error_time_s_ = 0.0;
+  double last_attitude_error_deg_ = 0.0;
+  double altitude_loss_m_ = 0.0;
+  double max_cross_track_m_ = 0.0;
+  Eigen::Vector3d last_position_ned_m_ = Eigen::Vector3d::Zero();
+};
+
+// Rotation angle between a commanded attitude (ZYX Euler) and the true attitude, deg.
+double attitude_error_deg(const Eigen::Vector3d& commanded_euler_rpy_rad, const Eigen::Quaterniond& attitude_body_to_ned);
+
+// summary.json: every ScenarioSummary field (NaN and absent optionals as null), the
+// scenario name and the knowledge mode ("known", "unaware" or "nominal").
+std::string to_json(const ScenarioSummary& summary, const std::string& scenario_name, const std::string& knowledge);
+
+}  // namespace vtol::scenario

@@ -1,0 +1,152 @@
+// The in-process control path of a scenario (see closed_loop.hpp).
+#include "vtol/scenario/closed_loop.hpp"
+
+#include <cmath>
+
+namespace vtol::scenario {
+
+const char* to_string(FaultKnowledge knowledge) {
+  return knowledge == FaultKnowledge::kKnown ? "known" : "unaware";
+}
+
+FaultKnowledge parse_knowledge(const std::string& text) {
+  if (text == "known") return FaultKnowledge::kKnown;
+  if (text == "unaware") return FaultKnowledge::kUnaware;
+  throw UsageError("--knowledge must be known or unaware, got '" + text + "'");
+}
+
+control::SensorEstimate estimate_from(const sensing::SensorSample& s) {
+  control::SensorEstimate e;
+  e.accel_body_mps2 = s.accel_body_mps2;
+  e.gyro_body_radps = s.gyro_body_radps;
+  const Eigen::Quaterniond& q = s.attitude_body_to_ned;
+  e.attitude_q_wxyz = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+  e.euler_rpy_rad = s.euler_rpy_rad;
+  e.airspeed_valid = s.airspeed_valid;
+  e.airspeed_mps = s.airspeed_mps;
+  e.gnss_valid = s.gnss_valid;
+  e.position_ned_m = s.position_ned_m;
+  e.velocity_ned_mps = s.velocity_ned_mps;
+  return e;
+}
+
+namespace {
+
+allocation::FaultKind allocation_kind(plant::FaultKind kind) {
+  switch (kind) {
+    case plant::FaultKind::kLoss: return allocation::FaultKind::kLoss;
+    case plant::FaultKind::kLock: return allocation::FaultKind::kLock;
+    case plant::FaultKind::kNone: break;
+  }
+  return allocation::FaultKind::kNone;
+}
+
+}  // namespace
+
+ClosedLoop::ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& options)
+    : setup_(setup),
+      options_(options),
+      plant_(std::make_unique<sim::TiltrotorPlant>(setup.vehicle, setup.plant, setup.sim)),
+      sensors_(setup.sensors, setup.vehicle),
+      controller_(std::make_unique<control::FlightController>(setup.controller, setup.vehicle, setup.definition.mission)),
+      allocator_(setup.vehicle, setup.allocation, clock_),
+      judge_(setup.definition.criteria, setup.definition.mission, setup.vehicle, first_fault_time_s(setup.faults),
+             setup.sim.duration_s, setup.controller.dt_s) {
+  total_steps_ = static_cast<int>(std::lround(setup.sim.duration_s / setup.controller.dt_s));
+  // The plant starts holding its initial (trim) command: the allocator continues from it.
+  const sim::ActuatorCommand& initial = plant_->command();
+  previous_command_ = initial.value.head<allocation::kActuatorCount>();
+  if (options_.record_trace) trace_.reserve(static_cast<std::size_t>(total_steps_) + 1);
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+double ClosedLoop::time_s() const { return plant_->time_s(); }
+
+void ClosedLoop::update_fault_knowledge(double time_s) {
+  if (options_.knowledge != FaultKnowledge::kKnown) return;
+  const int count = std::min(known_fault_count(setup_.faults, time_s, setup_.controller.dt_s), allocation::kMaxFaults);
+  if (count == known_faults_) return;
+  fault_set_ = allocation::FaultSet();
+  for (int i = 0; i < count; ++i) {
+    const ScheduledFault& f = setup_.faults[i];
+    fault_set_.add({f.actuator, allocation_kind(f.kind), f.value});
+  }
+  known_faults_ = count;
+}
+
+bool ClosedLoop::step() {
+  if (over_) return false;
+  const double t = plant_->time_s();
+  const plant::VehicleTruth& truth = plant_->vehicle_state();
+  const plant::ActuatorTruth& actual = plant_->actuator_state();
+
+  const sensing::SensorSample& sample = sensors_.update(truth, actual);
+  const control::ControllerOutput& out = controller_->step(estimate_from(sample));
+
+  update_fault_knowledge(t);
+  allocation::AllocationRequest request;
+  request.desired_wrench_body << out.wrench.force_body_n, out.wrench.moment_body_nm;
+  request.phase = static_cast<allocation::FlightPhase>(out.wrench.phase);
+  request.tilt_trim_rad = out.wrench.tilt_trim_rad;
+  const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
+  request.operating_point.dynamic_pressure_pa = allocator_.model().dynamic_pressure_pa(airspeed_mps);
+  request.operating_point.previous_command = previous_command_;
+  for (int r = 0; r < allocation::kRotorCount; ++r) {
+    const int thrust = setup_.vehicle.thrust_index(r), tilt = setup_.vehicle.tilt_index(r);
+    request.operating_point.rotor_thrust_n[r] = sample.actuator_feedback_valid[thrust] ? sample.actuator_feedback[thrust] : previous_command_[thrust];
+    request.operating_point.tilt_rad[r] = sample.actuator_feedback_valid[tilt] ? sample.actuator_feedback[tilt] : previous_command_[tilt];
+  }
+  const allocation::AllocationResult& allocated = allocator_.allocate(request, fault_set_);
+  ++outcomes_[static_cast<int>(allocated.status.outcome)];
+  previous_command_ = allocated.command;
+
+  sim::ActuatorCommand command;
+  command.count = setup_.vehicle.actuator_count();
+  command.value.head<allocation::kActuatorCount>() = allocated.command;
+  judge_.update(t, truth, out.setpoint, command.value);
+  if (options_.record_trace) {
+    TraceRow row;
+    row.time_s = t;
+    row.truth = truth;
+    row.controller = out;
+    row.estimated_position_ned_m = controller_->state().position_ned_m;
+    row.estimated_velocity_ned_mps = controller_->state().velocity_ned_mps;
+    row.command = command.value;
+    row.actual = actual.value;
+    row.outcome = allocated.status.outcome;
+    row.known_faults = known_faults_;
+    row.attitude_error_deg = judge_.last_attitude_error_deg();
+    trace_.push_back(row);
+  }
+
+  const bool crashed = truth.crashed;
+  plant_->apply_command(command);
+  plant_->step_control_period();
+  ++steps_;
+  over_ = steps_ >= total_steps_ || (crashed && options_.stop_on_crash);
+  return !over_;
+}
+
+ClosedLoopResult ClosedLoop::result() const {
+  ClosedLoopResult r;
+  r.summary = judge_.summary();
+  r.controller = controller_->status();
+  r.allocation_outcomes = outcomes_;
+  r.steps = steps_;
+  return r;
+}
+
+ClosedLoopResult ClosedLoop::run() {
+  while (step()) {
+  }
+  return result();
+}
+
+ClosedLoopResult fly_scenario(const std::string& scenario_file, FaultKnowledge knowledge) {
+  const ScenarioSetup setup = load_scenario_setup(scenario_file);
+  ClosedLoop loop(setup, {knowledge, false, true});
+  return loop.run();
+}
+
+}  // namespace vtol::scenario

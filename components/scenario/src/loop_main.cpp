@@ -1,0 +1,57 @@
+// vtol-scenario-loop: flies one scenario in-process (ClosedLoop, no DDS) and writes what the
+// multi-process run writes for the judge: summary.json, and with --trace a CSV trace.
+//
+//   vtol-scenario-loop SCENARIO [--knowledge known|unaware] [--out DIR] [--trace]
+//
+// SCENARIO is a name under config/scenarios/ or a path. Exit code 0 exactly when passed.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "vtol/common/cli.hpp"
+#include "vtol/scenario/closed_loop.hpp"
+#include "vtol/scenario/trace_csv.hpp"
+
+int main(int argc, char** argv) {
+  return vtol::run_main("vtol-scenario-loop", [&] {
+    using namespace vtol::scenario;
+    const vtol::CommandLine args(argc, argv, {"knowledge", "out"}, {"trace"});
+    if (args.positional().size() != 1) throw vtol::UsageError("usage: vtol-scenario-loop SCENARIO [--knowledge known|unaware] [--out DIR] [--trace]");
+    const std::string& name = args.positional().front();
+    const std::string file = std::filesystem::exists(name) ? name : scenario_file_for(name);
+    const FaultKnowledge knowledge = parse_knowledge(args.get("knowledge", "known"));
+
+    const ScenarioSetup setup = load_scenario_setup(file);
+    ClosedLoop loop(setup, {knowledge, args.has("trace"), true});
+    const auto start = std::chrono::steady_clock::now();
+    const ClosedLoopResult result = loop.run();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    const std::string mode = setup.faults.empty() ? "nominal" : to_string(knowledge);
+    const ScenarioSummary& s = result.summary;
+    if (args.has("out")) {
+      const std::filesystem::path dir(args.get("out"));
+      std::filesystem::create_directories(dir);
+      std::ofstream(dir / "summary.json") << to_json(s, setup.definition.name, mode);
+      if (args.has("trace")) {
+        std::ofstream csv(dir / "trace.csv");
+        write_trace_csv(csv, loop.trace(), setup.vehicle);
+      }
+    }
+    const auto opt = [](const std::optional<double>& v) { return v ? *v : -1.0; };
+    std::printf("%s %s: %s crashed=%d att=%.2fdeg alt_loss=%.2fm xtrack=%.2fm final=%.2fm recovery=%.2fs "
+                "(cmd %.2f, att %.2f) mission=%d/%d ctrl_complete=%d sim=%.1fs wall=%.1fs (x%.0f)\n",
+                setup.definition.name.c_str(), mode.c_str(), s.passed ? "PASSED" : "FAILED", s.crashed, s.max_attitude_error_deg,
+                s.altitude_loss_m, s.max_cross_track_m, s.final_position_error_m, opt(s.recovery_time_s),
+                opt(s.command_settle_time_s), opt(s.attitude_settle_time_s), s.waypoints_reached, s.waypoint_count,
+                result.controller.mission_complete, s.duration_s, wall_s, s.duration_s / std::max(wall_s, 1e-9));
+    for (const CriterionVerdict& v : s.verdicts) {
+      if (!v.passed) std::printf("  failed %s: %.3f (bound %.3f)\n", v.criterion, v.value, v.bound);
+    }
+    std::printf("  allocation outcomes: optimal %llu saturated %llu deadline %llu failed %llu\n",
+                static_cast<unsigned long long>(result.allocation_outcomes[0]), static_cast<unsigned long long>(result.allocation_outcomes[1]),
+                static_cast<unsigned long long>(result.allocation_outcomes[2]), static_cast<unsigned long long>(result.allocation_outcomes[3]));
+    return s.passed ? 0 : 1;
+  });
+}

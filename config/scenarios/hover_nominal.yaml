@@ -1,0 +1,24 @@
+# Nominal hover with waypoints: from the hover trim at 10 m, a box of short rotor-borne
+# legs (a climb, a sidestep, a diagonal back) and a hold at the start point.
+name: hover_nominal
+description: hover with waypoints, all actuators healthy
+sim: config/sim/hover.yaml
+duration_s: 30.0
+mission:
+  acceptance_radius_m: 1.0
+  cruise_acceptance_radius_m: 20.0
+  waypoints:
+    - action: hover
+      position_ned_m: [10.0, 0.0, -10.0]
+      hold_s: 1.0
+    - action: hover
+      position_ned_m: [10.0, 8.0, -14.0]
+      hold_s: 1.0
+    - action: hover
+      position_ned_m: [0.0, 0.0, -10.0]
+      hold_s: 5.0
+criteria:
+  max_attitude_error_deg: 10.0
+  max_altitude_loss_m: 1.5
+  max_cross_track_m: 2.0
+  max_final_position_error_m: 1.0

@@ -1,0 +1,23 @@
+# Table I: a tilt servo locks near 60 deg in hover. The front-right arm's servo drives to
+# 1.047 rad at 5 s (config/sim/tilt_locked_hover.yaml) and stays; that rotor's thrust now
+# points 60 deg forward. The remaining rotors and tilts must hold the hover, then fly on.
+name: hover_tilt_lock
+description: front-right tilt servo locked at 60 deg in hover, then a 6 m leg
+sim: config/sim/tilt_locked_hover.yaml
+duration_s: 20.0
+mission:
+  acceptance_radius_m: 1.0
+  cruise_acceptance_radius_m: 20.0
+  waypoints:
+    - action: hover
+      position_ned_m: [0.0, 0.0, -10.0]
+      hold_s: 9.0
+    - action: hover
+      position_ned_m: [6.0, 0.0, -10.0]
+      hold_s: 60.0
+criteria:
+  max_attitude_error_deg: 20.0
+  max_altitude_loss_m: 2.0
+  max_cross_track_m: 2.0
+  max_final_position_error_m: 1.0
+  max_recovery_time_s: 10.0
