@@ -8,12 +8,19 @@
 dt_s: 0.004                          # control step, 250 Hz
 quaternion_norm_tolerance: 0.01      # input check: |q| within 1 +- this
 max_moment_body_nm: [15.0, 15.0, 6.0]  # saturation of the commanded moment
+moment_saturation_tolerance_nm: 0.05   # unallocated moment (allocator feedback) above which a
+                                       # rate integral stops growing in that direction
 
-# Quaternion attitude loop -> body-rate PI loop. Rate loop ~20 rad/s, attitude ~6 rad/s
-# (damping ~0.9 with an ideal actuator); the real rotors (12-25 ms) and tilt servos
-# (40 ms) eat into that margin.
+# Quaternion attitude loop -> body-rate PI loop. The laws scale by the vehicle's inertia
+# (moment = J x angular acceleration), so these are bandwidths in rad/s whatever the
+# inertia. Tuned in the DART plant with the real actuator lags (rotors 12-25 ms, tilt
+# servos 40 ms, surfaces 30 ms) and sensor noise, through the allocator
+# (vtol-scenario-loop, docs/SCENARIOS.md): the multirotor attitude loop at 8 rad/s under a
+# 20 rad/s rate loop tracks the 50-60 deg/s attitude swings of a waypoint leg within
+# ~10 deg; a faster pair (10 / 25) loses the hover with a motor out, whose weak axis has
+# little moment authority left.
 attitude_multirotor:
-  attitude_gain_per_s: [6.0, 6.0, 3.0]
+  attitude_gain_per_s: [8.0, 8.0, 3.0]
   rate_gain_per_s: [20.0, 20.0, 10.0]
   rate_integral_gain_per_s2: [10.0, 10.0, 5.0]
   rate_integral_limit_radps2: [5.0, 5.0, 3.0]
@@ -41,6 +48,8 @@ multirotor:
   max_descent_speed_mps: 1.5
   max_horizontal_accel_mps2: 4.0     # ~22 deg of body tilt
   setpoint_accel_mps2: 1.5            # approach profile: half the authority, a margin for the loop
+  feedforward_time_constant_s: 0.5   # the slew's acceleration as feedforward, low-passed: no
+                                     # attitude-setpoint step at the start and end of a leg
   max_up_accel_mps2: 3.0
   max_down_accel_mps2: 3.0
   max_tilt_rad: 0.6                  # ~34 deg: hard limit of the thrust-vector law
@@ -108,4 +117,4 @@ navigation:
   position_time_constant_s: 2.0
   velocity_time_constant_s: 1.0      # critically damped with the 2 s position constant
   acceleration_time_constant_s: 0.2
-  airspeed_time_constant_s: 0.2
+  airspeed_time_constant_s: 0.1

@@ -2,7 +2,7 @@
 name: cruise_elevator_lock
 description: elevator locked at 6 deg (trailing edge down) in cruise
 sim: config/sim/elevator_locked_cruise.yaml
-duration_s: 30.0
+duration_s: 35.0
 mission:
   acceptance_radius_m: 1.0
   cruise_acceptance_radius_m: 20.0
@@ -10,7 +10,7 @@ mission:
     - action: cruise
       position_ned_m: [250.0, 0.0, -50.0]
     - action: cruise
-      position_ned_m: [480.0, 0.0, -50.0]
+      position_ned_m: [560.0, 0.0, -50.0]
 criteria:
   max_attitude_error_deg: 15.0
   max_altitude_loss_m: 5.0

@@ -5,14 +5,14 @@
 name: hover_motor_loss
 description: front-right motor lost in hover, then a 6 m leg
 sim: config/sim/motor_lost_hover.yaml
-duration_s: 20.0
+duration_s: 30.0
 mission:
   acceptance_radius_m: 1.0
   cruise_acceptance_radius_m: 20.0
   waypoints:
     - action: hover
       position_ned_m: [0.0, 0.0, -10.0]
-      hold_s: 9.0
+      hold_s: 22.0
     - action: hover
       position_ned_m: [6.0, 0.0, -10.0]
       hold_s: 60.0
@@ -21,4 +21,5 @@ criteria:
   max_altitude_loss_m: 3.0
   max_cross_track_m: 3.0
   max_final_position_error_m: 1.5
+  recovery_window_end_s: 22.0        # the failure at 5 s, the next leg at 22 s
   max_recovery_time_s: 12.0

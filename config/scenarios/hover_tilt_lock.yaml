@@ -4,14 +4,14 @@
 name: hover_tilt_lock
 description: front-right tilt servo locked at 60 deg in hover, then a 6 m leg
 sim: config/sim/tilt_locked_hover.yaml
-duration_s: 20.0
+duration_s: 30.0
 mission:
   acceptance_radius_m: 1.0
   cruise_acceptance_radius_m: 20.0
   waypoints:
     - action: hover
       position_ned_m: [0.0, 0.0, -10.0]
-      hold_s: 9.0
+      hold_s: 22.0
     - action: hover
       position_ned_m: [6.0, 0.0, -10.0]
       hold_s: 60.0
@@ -20,4 +20,5 @@ criteria:
   max_altitude_loss_m: 2.0
   max_cross_track_m: 2.0
   max_final_position_error_m: 1.0
+  recovery_window_end_s: 22.0        # the failure at 5 s, the next leg at 22 s
   max_recovery_time_s: 10.0

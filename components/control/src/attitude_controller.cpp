@@ -20,8 +20,10 @@ AttitudeCommand AttitudeController::update(const AttitudeGains& g, const Eigen::
 
   const Eigen::Vector3d rate_error = out.rate_setpoint_body_radps - rate_body_radps;
   for (int axis = 0; axis < 3; ++axis) {
-    // Anti-windup: no integration while the rate setpoint of this axis is saturated.
+    // Anti-windup: no integration while the rate setpoint of this axis is saturated, nor
+    // towards a moment the actuators could not deliver.
     if (unclamped(axis) != out.rate_setpoint_body_radps(axis)) continue;
+    if ((rate_error(axis) > 0.0 && saturated_positive_(axis) > 0.0) || (rate_error(axis) < 0.0 && saturated_negative_(axis) > 0.0)) continue;
     const double lim = g.rate_integral_limit_radps2(axis);
     integral_radps2_(axis) =
         std::clamp(integral_radps2_(axis) + g.rate_integral_gain_per_s2(axis) * rate_error(axis) * dt_s, -lim, lim);

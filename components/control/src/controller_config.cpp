@@ -46,7 +46,7 @@ MultirotorConfig parse_multirotor(const ConfigNode& n, const vehicle::VehicleDes
                           "velocity_gain_horizontal_per_s", "velocity_gain_vertical_per_s",
                           "velocity_integral_gain_horizontal_per_s2", "velocity_integral_gain_vertical_per_s2",
                           "velocity_integral_limit_mps2", "max_horizontal_speed_mps", "max_climb_speed_mps",
-                          "max_descent_speed_mps", "max_horizontal_accel_mps2", "setpoint_accel_mps2", "max_up_accel_mps2",
+                          "max_descent_speed_mps", "max_horizontal_accel_mps2", "setpoint_accel_mps2", "feedforward_time_constant_s", "max_up_accel_mps2",
                           "max_down_accel_mps2", "max_tilt_rad", "min_thrust_fraction", "max_thrust_fraction",
                           "hover_accept_speed_mps", "yaw_align_tolerance_rad"});
   MultirotorConfig c;
@@ -63,6 +63,7 @@ MultirotorConfig parse_multirotor(const ConfigNode& n, const vehicle::VehicleDes
   c.max_horizontal_accel_mps2 = n.get_positive("max_horizontal_accel_mps2");
   c.setpoint_accel_mps2 = n.get_positive("setpoint_accel_mps2");
   if (c.setpoint_accel_mps2 > c.max_horizontal_accel_mps2) n.fail("setpoint_accel_mps2", "exceeds max_horizontal_accel_mps2");
+  c.feedforward_time_constant_s = n.get_double_in("feedforward_time_constant_s", 0.0, 5.0);
   c.max_up_accel_mps2 = n.get_positive("max_up_accel_mps2");
   c.max_down_accel_mps2 = n.get_double_in("max_down_accel_mps2", 0.0, 9.0);
   c.max_tilt_rad = n.get_double_in("max_tilt_rad", 0.05, 1.2);
@@ -176,7 +177,7 @@ NavigationConfig parse_navigation(const ConfigNode& n) {
 }  // namespace
 
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
-  reject_unknown_keys(root, {"dt_s", "quaternion_norm_tolerance", "max_moment_body_nm", "attitude_multirotor",
+  reject_unknown_keys(root, {"dt_s", "quaternion_norm_tolerance", "max_moment_body_nm", "moment_saturation_tolerance_nm", "attitude_multirotor",
                              "attitude_fixed_wing", "multirotor", "landing", "transition", "fixed_wing",
                              "aero_estimate", "navigation"});
   ControllerConfig c;
@@ -184,6 +185,7 @@ ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::
   c.dt_s = root.get_double_in("dt_s", 1e-4, 0.1);
   c.quaternion_norm_tolerance = root.get_double_in("quaternion_norm_tolerance", 1e-6, 0.5);
   c.max_moment_body_nm = positive_vector3(root, "max_moment_body_nm");
+  c.moment_saturation_tolerance_nm = root.get_positive("moment_saturation_tolerance_nm");
   c.attitude_multirotor = parse_attitude(root["attitude_multirotor"]);
   c.attitude_fixed_wing = parse_attitude(root["attitude_fixed_wing"]);
   c.multirotor = parse_multirotor(root["multirotor"], vehicle);

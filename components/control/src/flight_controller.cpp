@@ -74,6 +74,10 @@ void FlightController::on_phase_change(FlightPhase from, FlightPhase to, const M
   }
 }
 
+void FlightController::set_unallocated_moment(const Eigen::Vector3d& unallocated_moment_body_nm) {
+  if (unallocated_moment_body_nm.allFinite()) unallocated_moment_body_nm_ = unallocated_moment_body_nm;
+}
+
 const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
   const SampleVerdict verdict = check_sample(sample, config_.quaternion_norm_tolerance);
   if (verdict != SampleVerdict::kGood) {
@@ -121,19 +125,30 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
   if (phase_ != FlightPhase::kGround) {
     const AttitudeGains& gains =
         phase_ == FlightPhase::kFixedWing ? config_.attitude_fixed_wing : config_.attitude_multirotor;
+    const double tolerance = config_.moment_saturation_tolerance_nm;
+    const Eigen::Vector3d short_positive = (unallocated_moment_body_nm_.array() > tolerance).cast<double>();
+    const Eigen::Vector3d short_negative = (unallocated_moment_body_nm_.array() < -tolerance).cast<double>();
+    attitude_.set_saturation(short_positive.cwiseMax(clamped_positive_), short_negative.cwiseMax(clamped_negative_));
     const AttitudeCommand att = attitude_.update(gains, state_.attitude, state_.rate_body_radps,
                                                  command.attitude_setpoint, command.rate_feedforward_body_radps, dt);
     // The airframe makes its own aerodynamic moment: the actuators add only the rest. It is
-    // evaluated at the commanded attitude and rates (a feedforward), not the measured ones:
-    // cancelling the measured one would also cancel the airframe's own static stability
-    // and damping, and through actuator lag turn them into a destabilising feedback.
+    // evaluated at the commanded attitude and the guidance's rate feedforward (e.g. a
+    // coordinated turn's yaw rate), not the measured ones: cancelling the measured one
+    // would also cancel the airframe's own static stability and damping, and through
+    // actuator lag turn them into a destabilising feedback. Nor at the full rate setpoint:
+    // its attitude-correction part is a transient the rate loop flies against the real
+    // damping; feeding the estimated damping forward there doubles the roll rate response
+    // at cruise (the wing's roll damping is as large as J K_rate) and, where the estimate
+    // overrates the damping, overshoots the commanded rate.
     const Eigen::Vector3d airflow_setpoint_body =
         command.attitude_setpoint.conjugate() * state_.velocity_ned_mps;
     const Eigen::Vector3d aero_moment =
-        aero_.estimate(airflow_setpoint_body, state_.airspeed_mps, att.rate_setpoint_body_radps).moment_body_nm;
+        aero_.estimate(airflow_setpoint_body, state_.airspeed_mps, command.rate_feedforward_body_radps).moment_body_nm;
     const Eigen::Vector3d moment = att.moment_body_nm - aero_moment;
     next.wrench.force_body_n = command.force_body_n;
     next.wrench.moment_body_nm = moment.cwiseMax(-config_.max_moment_body_nm).cwiseMin(config_.max_moment_body_nm);
+    clamped_positive_ = (moment.array() > config_.max_moment_body_nm.array()).cast<double>();
+    clamped_negative_ = (moment.array() < -config_.max_moment_body_nm.array()).cast<double>();
     next.setpoint.body_rate_radps = att.rate_setpoint_body_radps;
   }
   next.wrench.tilt_trim_rad = tilt_.update(phase_, state_.airspeed_mps, dt);

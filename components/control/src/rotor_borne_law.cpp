@@ -50,7 +50,7 @@ PhaseCommand RotorBorneLaw::multirotor(const FlightState& s, const MissionTarget
   velocity_setpoint_ned_mps_ = v_sp;
   const AccelerationLimits accel{multirotor_.max_horizontal_accel_mps2, multirotor_.max_up_accel_mps2,
                                  multirotor_.max_down_accel_mps2};
-  const Eigen::Vector3d a_sp = velocity_.update(v_sp, s.velocity_ned_mps, a_ff, accel, dt_s);
+  const Eigen::Vector3d a_sp = velocity_.update(v_sp, s.velocity_ned_mps, smooth_feedforward(a_ff, dt_s), accel, dt_s);
 
   const ThrustVectorCommand tv = thrust_vector_command(actuator_force_ned(s, a_sp), target.yaw_rad, s.attitude,
                                                        {multirotor_.max_tilt_rad, min_thrust_n_, max_thrust_n_});
@@ -64,6 +64,13 @@ PhaseCommand RotorBorneLaw::multirotor(const FlightState& s, const MissionTarget
 void RotorBorneLaw::reset(const FlightState& state) {
   velocity_.reset();
   velocity_setpoint_ned_mps_ = state.velocity_ned_mps;
+  accel_feedforward_ned_mps2_.setZero();
+}
+
+Eigen::Vector3d RotorBorneLaw::smooth_feedforward(const Eigen::Vector3d& accel_ff_ned_mps2, double dt_s) {
+  const double gain = dt_s / std::max(multirotor_.feedforward_time_constant_s, dt_s);
+  accel_feedforward_ned_mps2_ += gain * (accel_ff_ned_mps2 - accel_feedforward_ned_mps2_);
+  return accel_feedforward_ned_mps2_;
 }
 
 void RotorBorneLaw::engage_transition(const FlightState& s, const MissionTarget& target) {
@@ -96,7 +103,7 @@ PhaseCommand RotorBorneLaw::transition(const FlightState& s, const MissionTarget
 
   const AccelerationLimits accel{transition_.max_horizontal_accel_mps2, multirotor_.max_up_accel_mps2,
                                  multirotor_.max_down_accel_mps2};
-  const Eigen::Vector3d a_sp = velocity_.update(v_sp, s.velocity_ned_mps, a_ff, accel, dt_s);
+  const Eigen::Vector3d a_sp = velocity_.update(v_sp, s.velocity_ned_mps, smooth_feedforward(a_ff, dt_s), accel, dt_s);
   velocity_setpoint_ned_mps_ = v_sp;  // a following multirotor phase slews on from here
 
   // Body attitude: line heading, roll for the lateral part, pitch from the wing trim.

@@ -2,6 +2,7 @@
 #include "vtol/scenario/closed_loop.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 namespace vtol::scenario {
 
@@ -82,6 +83,7 @@ bool ClosedLoop::step() {
   const plant::ActuatorTruth& actual = plant_->actuator_state();
 
   const sensing::SensorSample& sample = sensors_.update(truth, actual);
+  controller_->set_unallocated_moment(unallocated_moment_body_nm_);
   const control::ControllerOutput& out = controller_->step(estimate_from(sample));
 
   update_fault_knowledge(t);
@@ -94,12 +96,14 @@ bool ClosedLoop::step() {
   request.operating_point.previous_command = previous_command_;
   for (int r = 0; r < allocation::kRotorCount; ++r) {
     const int thrust = setup_.vehicle.thrust_index(r), tilt = setup_.vehicle.tilt_index(r);
-    request.operating_point.rotor_thrust_n[r] = sample.actuator_feedback_valid[thrust] ? sample.actuator_feedback[thrust] : previous_command_[thrust];
-    request.operating_point.tilt_rad[r] = sample.actuator_feedback_valid[tilt] ? sample.actuator_feedback[tilt] : previous_command_[tilt];
+    const bool fb = !std::getenv("VTOL_OP_PREV");
+    request.operating_point.rotor_thrust_n[r] = fb && sample.actuator_feedback_valid[thrust] ? sample.actuator_feedback[thrust] : previous_command_[thrust];
+    request.operating_point.tilt_rad[r] = fb && sample.actuator_feedback_valid[tilt] ? sample.actuator_feedback[tilt] : previous_command_[tilt];
   }
   const allocation::AllocationResult& allocated = allocator_.allocate(request, fault_set_);
   ++outcomes_[static_cast<int>(allocated.status.outcome)];
   previous_command_ = allocated.command;
+  unallocated_moment_body_nm_ = (allocated.status.desired_wrench - allocated.status.achieved_wrench).tail<3>();
 
   sim::ActuatorCommand command;
   command.count = setup_.vehicle.actuator_count();

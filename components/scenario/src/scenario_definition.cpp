@@ -27,8 +27,8 @@ std::string existing_file(const ConfigNode& node, const std::string& key) {
 
 ScenarioCriteria parse_criteria(const ConfigNode& n) {
   allow_only(n, {"max_attitude_error_deg", "max_altitude_loss_m", "max_cross_track_m", "max_final_position_error_m",
-                 "max_recovery_time_s", "require_mission_complete", "settle_band_fraction", "settle_window_s",
-                 "settled_attitude_error_deg"});
+                 "max_recovery_time_s", "require_mission_complete", "settle_band_fraction", "settle_window_s", "settle_smoothing_s",
+                 "settled_attitude_error_deg", "recovery_window_end_s", "settle_min_thrust_fraction", "settle_min_airspeed_mps"});
   ScenarioCriteria c;
   c.max_attitude_error_deg = n.get_double_in("max_attitude_error_deg", 0.1, 180.0);
   c.max_altitude_loss_m = n.get_double_in("max_altitude_loss_m", 0.0, 1e4);
@@ -38,9 +38,13 @@ ScenarioCriteria parse_criteria(const ConfigNode& n) {
   c.require_mission_complete = n.get_bool_or("require_mission_complete", true);
   if (n.has("settle_band_fraction")) c.settle_band_fraction = n.get_double_in("settle_band_fraction", 1e-4, 0.5);
   if (n.has("settle_window_s")) c.settle_window_s = n.get_double_in("settle_window_s", 0.1, 60.0);
+  if (n.has("settle_smoothing_s")) c.settle_smoothing_s = n.get_double_in("settle_smoothing_s", 0.0, 10.0);
   if (n.has("settled_attitude_error_deg")) {
     c.settled_attitude_error_deg = n.get_double_in("settled_attitude_error_deg", 0.1, c.max_attitude_error_deg);
   }
+  if (n.has("recovery_window_end_s")) c.recovery_window_end_s = n.get_positive("recovery_window_end_s");
+  if (n.has("settle_min_thrust_fraction")) c.settle_min_thrust_fraction = n.get_double_in("settle_min_thrust_fraction", 0.0, 0.5);
+  if (n.has("settle_min_airspeed_mps")) c.settle_min_airspeed_mps = n.get_double_in("settle_min_airspeed_mps", 0.0, 100.0);
   return c;
 }
 

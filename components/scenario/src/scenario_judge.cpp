@@ -28,8 +28,16 @@ double attitude_error_deg(const Eigen::Vector3d& commanded_euler_rpy_rad, const 
 ScenarioJudge::ScenarioJudge(const ScenarioCriteria& criteria, const control::Mission& mission,
                              const vehicle::VehicleDescription& vehicle, double failure_time_s, double expected_duration_s,
                              double control_dt_s)
-    : criteria_(criteria), mission_(mission), actuator_count_(vehicle.actuator_count()), failure_time_s_(failure_time_s) {
+    : criteria_(criteria),
+      mission_(mission),
+      actuator_count_(vehicle.actuator_count()),
+      actuators_(vehicle.actuators),
+      failure_time_s_(failure_time_s) {
   for (int i = 0; i < actuator_count_; ++i) range_[i] = vehicle.actuators[i].max - vehicle.actuators[i].min;
+  for (int r = 0; r < vehicle.rotor_count(); ++r) {
+    rotor_max_thrust_n_.push_back(vehicle.rotors[r].max_thrust_n);
+    rotor_thrust_index_.push_back(vehicle.thrust_index(r));
+  }
   if (std::isfinite(failure_time_s_)) {
     const double rows = std::max(0.0, expected_duration_s - failure_time_s_) / control_dt_s + 2.0;
     history_.reserve(static_cast<std::size_t>(rows));
@@ -67,32 +75,70 @@ void ScenarioJudge::update(double time_s, const plant::VehicleTruth& truth, cons
   if (evaluating && holds_altitude(setpoint.phase)) {
     altitude_loss_m_ = std::max(altitude_loss_m_, std::min(reference_altitude_m_, setpoint.altitude_m) - altitude_m);
   }
-  if (std::isfinite(failure_time_s_) && time_s >= failure_time_s_) history_.push_back({time_s, attitude_error, command});
+  const bool in_recovery_window = time_s <= criteria_.recovery_window_end_s.value_or(std::numeric_limits<double>::infinity());
+  if (std::isfinite(failure_time_s_) && time_s >= failure_time_s_ && in_recovery_window) {
+    history_.push_back({time_s, attitude_error, effective_mask(truth, command), command});
+  }
+}
+
+std::uint32_t ScenarioJudge::effective_mask(const plant::VehicleTruth& truth, const plant::ActuatorValues& command) const {
+  std::uint32_t mask = 0;
+  for (int i = 0; i < actuator_count_; ++i) {
+    const vehicle::ActuatorInfo& a = actuators_[i];
+    bool effective = true;
+    if (a.kind == vehicle::ActuatorKind::kTilt) {
+      effective = command[rotor_thrust_index_[a.component]] > criteria_.settle_min_thrust_fraction * rotor_max_thrust_n_[a.component];
+    } else if (a.kind == vehicle::ActuatorKind::kSurface) {
+      effective = truth.airspeed_mps > criteria_.settle_min_airspeed_mps;
+    }
+    if (effective) mask |= 1u << i;
+  }
+  return mask;
 }
 
 void ScenarioJudge::settle_times(ScenarioSummary& s) const {
   if (history_.empty() || crashed_) return;
   const double end_s = history_.back().time_s;
   const double window_start_s = end_s - criteria_.settle_window_s;
-  if (history_.front().time_s > window_start_s) return;  // not even one window after the onset
+  if (history_.front().time_s > window_start_s - criteria_.settle_window_s) return;  // too short after the onset
+
+  // Trailing moving means of the commands (rows are one control step apart).
+  const std::size_t n = history_.size();
+  const double step_s = n > 1 ? (end_s - history_.front().time_s) / static_cast<double>(n - 1) : 1.0;
+  const std::size_t span = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(criteria_.settle_smoothing_s / step_s)));
+  std::vector<plant::ActuatorValues> smoothed(n);
+  plant::ActuatorValues sum = plant::ActuatorValues::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    sum += history_[k].command;
+    if (k >= span) sum -= history_[k - span].command;
+    smoothed[k] = sum / static_cast<double>(std::min(k + 1, span));
+  }
 
   plant::ActuatorValues mean = plant::ActuatorValues::Zero();
   int rows = 0;
-  for (const SettleRow& r : history_) {
-    if (r.time_s < window_start_s) continue;
-    mean += r.command;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (history_[k].time_s < window_start_s) continue;
+    mean += smoothed[k];
     ++rows;
   }
   mean /= rows;
-  const plant::ActuatorValues band = criteria_.settle_band_fraction * range_;
+  plant::ActuatorValues band = criteria_.settle_band_fraction * range_;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (history_[k].time_s < window_start_s) continue;
+    for (int i = 0; i < actuator_count_; ++i) {
+      if (history_[k].effective_mask >> i & 1u) band[i] = std::max(band[i], std::abs(smoothed[k][i] - mean[i]));
+    }
+  }
 
   // Last row outside the band (commands) or above the settled attitude error; settled from
   // the row after it.
   std::size_t command_settled = 0, attitude_settled = 0;
-  for (std::size_t k = history_.size(); k-- > 0;) {
+  for (std::size_t k = n; k-- > 0;) {
     const SettleRow& r = history_[k];
     bool outside = false;
-    for (int i = 0; i < actuator_count_; ++i) outside = outside || std::abs(r.command[i] - mean[i]) > band[i];
+    for (int i = 0; i < actuator_count_; ++i) {
+      outside = outside || ((r.effective_mask >> i & 1u) && std::abs(smoothed[k][i] - mean[i]) > band[i]);
+    }
     if (outside && command_settled == 0) command_settled = k + 1;
     if (r.attitude_error_deg > criteria_.settled_attitude_error_deg && attitude_settled == 0) attitude_settled = k + 1;
     if (command_settled && attitude_settled) break;
@@ -103,7 +149,7 @@ void ScenarioJudge::settle_times(ScenarioSummary& s) const {
   s.command_settle_time_s = time_from_onset(command_settled);
   s.attitude_settle_time_s = time_from_onset(attitude_settled);
   const double settled_s = std::max(*s.command_settle_time_s, *s.attitude_settle_time_s);
-  if (failure_time_s_ + settled_s <= window_start_s) s.recovery_time_s = settled_s;
+  if (failure_time_s_ + settled_s <= window_start_s - criteria_.settle_window_s) s.recovery_time_s = settled_s;
 }
 
 ScenarioSummary ScenarioJudge::summary() const {

@@ -39,6 +39,7 @@ struct MultirotorConfig {
   double max_descent_speed_mps;
   double max_horizontal_accel_mps2;
   double setpoint_accel_mps2;            // approach profile: v <= sqrt(2 a d) to the setpoint
+  double feedforward_time_constant_s;   // low-pass of the setpoint's acceleration feedforward
   double max_up_accel_mps2;
   double max_down_accel_mps2;
   double max_tilt_rad;                  // body tilt from level for lateral acceleration
@@ -108,6 +109,7 @@ struct ControllerConfig {
   double dt_s;
   double quaternion_norm_tolerance;         // input check: |q| within 1 +- this
   Eigen::Vector3d max_moment_body_nm;       // saturation of the commanded moment
+  double moment_saturation_tolerance_nm;    // unallocated moment that freezes a rate integral
   AttitudeGains attitude_multirotor;        // multirotor, landing and transitions
   AttitudeGains attitude_fixed_wing;
   MultirotorConfig multirotor;

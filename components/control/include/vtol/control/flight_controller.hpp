@@ -56,6 +56,12 @@ class FlightController {
   // when the sample is rejected (status() says why).
   const ControllerOutput& step(const SensorEstimate& sample);
 
+  // Optional saturation feedback: the moment the allocator could not deliver on its last
+  // step (desired minus achieved, body FRD), e.g. from AllocationStatus. It holds until the
+  // next call; where it exceeds moment_saturation_tolerance_nm the rate integrators do not
+  // grow further in that direction. Without it the controller runs as before.
+  void set_unallocated_moment(const Eigen::Vector3d& unallocated_moment_body_nm);
+
   const ControllerOutput& output() const { return output_; }
   const ControllerStatus& status() const { return status_; }
   const MissionTracker& mission() const { return tracker_; }
@@ -80,6 +86,9 @@ class FlightController {
   bool started_ = false;
   ControllerOutput output_;
   ControllerStatus status_;
+  Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d clamped_positive_ = Eigen::Vector3d::Zero();  // last step's own moment limit
+  Eigen::Vector3d clamped_negative_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace vtol::control

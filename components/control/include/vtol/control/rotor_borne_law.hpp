@@ -2,7 +2,10 @@
 // landing) and the two transitions. Both run the same NED velocity loop, so its integral
 // carries over between them without a bump.
 //
-// Multirotor: position -> velocity (braking profile, slewed) -> acceleration a_sp;
+// Multirotor: position -> velocity (braking profile, slewed) -> acceleration a_sp, with the
+// slew's acceleration as a feedforward through a first-order low-pass (a raw feedforward
+// steps at every start and end of a slew: a step of the attitude setpoint, which a vehicle
+// with little moment authority left, e.g. after a motor loss, cannot follow);
 // actuator force in NED
 //   F = m (a_sp - g) - R F_aero          (gravity compensation, airframe aero removed)
 // then the thrust-vector law: the whole body tilts, force_body = (0, 0, -T).
@@ -47,6 +50,8 @@ class RotorBorneLaw {
 
  private:
   Eigen::Vector3d actuator_force_ned(const FlightState& state, const Eigen::Vector3d& accel_ned_mps2) const;
+  // The setpoint's acceleration feedforward, low-passed (multirotor.feedforward_time_constant_s).
+  Eigen::Vector3d smooth_feedforward(const Eigen::Vector3d& accel_ff_ned_mps2, double dt_s);
 
   MultirotorConfig multirotor_;
   LandingConfig landing_;
@@ -60,6 +65,7 @@ class RotorBorneLaw {
   double along_speed_setpoint_mps_ = 0.0;
   double lift_share_pitch_rad_ = 0.0;
   Eigen::Vector3d velocity_setpoint_ned_mps_ = Eigen::Vector3d::Zero();  // last, for the slew
+  Eigen::Vector3d accel_feedforward_ned_mps2_ = Eigen::Vector3d::Zero();
 };
 
 // Unit horizontal direction of the track line (north when degenerate).

@@ -8,7 +8,9 @@
 // turns that sample into a wrench and setpoint; the allocator, linearised about its
 // previous command (the operating point a node without actuator feedback has) at the
 // dynamic pressure of the measured airspeed, turns the wrench into 12 commands; the plant
-// applies them and integrates to t_k+1. Known mode gives the allocator the sim file's
+// applies them and integrates to t_k+1. The allocator's unallocated moment (desired minus
+// achieved) of step k reaches the controller before step k+1 (its saturation feedback, as
+// AllocationStatus k-1 would). Known mode gives the allocator the sim file's
 // faults from their onset step on (the FaultReport a scenario process publishes); unaware
 // mode never. The allocator's solve budget runs on a frozen clock, so results do not
 // depend on the machine's speed (a run is deterministic); solve times are not measured.
@@ -97,6 +99,7 @@ class ClosedLoop {
   allocation::FaultSet fault_set_;
   int known_faults_ = 0;
   allocation::ActuatorVector previous_command_;
+  Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();  // saturation feedback
   std::array<std::uint64_t, 4> outcomes_{};
   int steps_ = 0;
   int total_steps_ = 0;

@@ -24,7 +24,13 @@
 //     require_mission_complete: true       # optional, default true
 //     settle_band_fraction: 0.05           # optional: recovery band, fraction of each range
 //     settle_window_s: 2.0                 # optional: the final window the band is centred on
+//     settle_smoothing_s: 0.5              # optional: commands are judged as moving means
 //     settled_attitude_error_deg: 5.0      # optional: attitude error that counts as recovered
+//     recovery_window_end_s: 17.0          # optional: recovery judged up to here (default:
+//                                          # the end), e.g. before the mission flies on
+//     settle_min_thrust_fraction: 0.02     # optional: a tilt counts only while its rotor is
+//                                          # commanded more than this fraction of its maximum
+//     settle_min_airspeed_mps: 5.0         # optional: surfaces count only above this airspeed
 //
 // The failure knowledge of the "known" runs is not written here: it is the sim file's
 // injected faults (fault_schedule.hpp), so the two can never disagree. Unknown keys and
@@ -50,7 +56,13 @@ struct ScenarioCriteria {
   bool require_mission_complete = true;
   double settle_band_fraction = 0.05;       // of each actuator's range
   double settle_window_s = 2.0;
+  double settle_smoothing_s = 0.5;
   double settled_attitude_error_deg = 5.0;
+  std::optional<double> recovery_window_end_s;
+  // Commands without physical effect do not have to settle: a tilt whose rotor is (nearly)
+  // stopped, a control surface in (nearly) still air.
+  double settle_min_thrust_fraction = 0.02;
+  double settle_min_airspeed_mps = 5.0;
 };
 
 // Files the run reads besides the sim file, repository defaults unless overridden.

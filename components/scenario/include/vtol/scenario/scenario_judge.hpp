@@ -17,16 +17,29 @@
 //   max_cross_track_m       horizontal distance from the planned path (planned_path.hpp)
 //   final_position_error_m  last position vs the mission's end (planned_path.hpp)
 //   mission_complete        every waypoint reached in order (planned_path.hpp)
-//   recovery_time_s         after the failure onset t_f: the time from t_f until, for good,
-//                           (a) every actuator command stays within +-band of its mean over
-//                           the final settle_window_s of the run, band = settle_band_fraction
-//                           x the actuator's range, and (b) the attitude error stays within
-//                           settled_attitude_error_deg. Recovered only if that happens at
-//                           least one settle window before the end and without a crash;
-//                           otherwise (and without a failure) there is no recovery time.
+//   recovery_time_s         after the failure onset t_f, within the recovery window
+//                           [t_f, t_end] (t_end = recovery_window_end_s or the end of the
+//                           run): the time from t_f until, for good, (a) every effective
+//                           actuator command, as its moving mean over settle_smoothing_s
+//                           (allocation chatter at the control rate is not a change of
+//                           configuration; the paper's convergence is the trend), stays within +-band of its mean over the
+//                           window's last settle_window_s, band = the larger of
+//                           settle_band_fraction x the actuator's range and the command's
+//                           largest deviation from that mean within that last window (no
+//                           excursion larger than the steady state's own), and (b) the attitude error stays within
+//                           settled_attitude_error_deg. Effective: rotors always; a tilt
+//                           while its rotor is commanded above settle_min_thrust_fraction
+//                           of its maximum; a surface while the airspeed is above
+//                           settle_min_airspeed_mps (a command without physical effect need
+//                           not settle). Recovered only without a crash and if that happens
+//                           at least two settle windows before t_end (the band then holds for
+//                           a whole window before the one that sets it, so a command still
+//                           drifting at the end does not count as settled); otherwise (and
+//                           without a failure) there is no recovery time.
 // It reads no clock and no file; memory for the post-failure history is reserved up front.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,14 +99,19 @@ class ScenarioJudge {
   struct SettleRow {
     double time_s;
     double attitude_error_deg;
+    std::uint32_t effective_mask;  // bit i: command i has a physical effect in this row
     plant::ActuatorValues command;
   };
+  std::uint32_t effective_mask(const plant::VehicleTruth& truth, const plant::ActuatorValues& command) const;
   void settle_times(ScenarioSummary& s) const;
 
   ScenarioCriteria criteria_;
   control::Mission mission_;
   int actuator_count_;
   plant::ActuatorValues range_ = plant::ActuatorValues::Zero();
+  std::vector<vehicle::ActuatorInfo> actuators_;
+  std::vector<double> rotor_max_thrust_n_;
+  std::vector<int> rotor_thrust_index_;
   double failure_time_s_;
   std::optional<PlannedPath> path_;
   std::vector<SettleRow> history_;  // from the failure onset on
