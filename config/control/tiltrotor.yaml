@@ -63,6 +63,8 @@ landing:
   touchdown_height_m: 0.5            # the CG rests above the ground by the gear height
   touchdown_vertical_speed_mps: 0.15
   touchdown_time_s: 0.5
+  max_tilt_rad: 0.1                  # ~6 deg while descending: near the minimum thrust the tilt
+                                     # is the force's direction, and touchdown kicks it
 
 # Transitions. The tilt trim rises linearly from 0 at tilt_schedule_start_airspeed_mps to
 # tilt_fixed_wing_rad at the vehicle's transition_airspeed_mps (14 m/s), at most at its

@@ -1,4 +1,6 @@
-# Table I: left aileron locked at 15 deg in cruise at 10 s (config/sim/aileron_locked_cruise.yaml), 50 m up, heading north.
+# Table I: the left aileron locks at 15 deg in cruise at 18 m/s, 50 m up, heading north,
+# at 10 s (config/sim/aileron_locked_cruise.yaml). The right aileron, rudder and the rotors
+# must cancel its roll moment and fly the line on.
 name: cruise_aileron_lock
 description: left aileron locked at 15 deg in cruise
 sim: config/sim/aileron_locked_cruise.yaml
@@ -11,9 +13,9 @@ mission:
       position_ned_m: [250.0, 0.0, -50.0]
     - action: cruise
       position_ned_m: [560.0, 0.0, -50.0]
-criteria:
-  max_attitude_error_deg: 15.0
-  max_altitude_loss_m: 5.0
-  max_cross_track_m: 5.0
+criteria:                            # measured (seed 42): 2.0 deg, 0.08 m, 3.0 m, 2.9 m, 0.5 s
+  max_attitude_error_deg: 10.0
+  max_altitude_loss_m: 2.0
+  max_cross_track_m: 6.0             # the stuck aileron's side force: a steady 3 m offset
   max_final_position_error_m: 5.0
-  max_recovery_time_s: 15.0
+  max_recovery_time_s: 4.0

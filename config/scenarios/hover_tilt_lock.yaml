@@ -15,10 +15,10 @@ mission:
     - action: hover
       position_ned_m: [6.0, 0.0, -10.0]
       hold_s: 60.0
-criteria:
-  max_attitude_error_deg: 20.0
-  max_altitude_loss_m: 2.0
-  max_cross_track_m: 2.0
-  max_final_position_error_m: 1.0
+criteria:                            # measured (seed 42): 8.9 deg, 0.05 m, 0.71 m, 0.15 m, 0.8 s
+  max_attitude_error_deg: 15.0
+  max_altitude_loss_m: 1.0
+  max_cross_track_m: 1.5
+  max_final_position_error_m: 0.5
   recovery_window_end_s: 22.0        # the failure at 5 s, the next leg at 22 s
-  max_recovery_time_s: 10.0
+  max_recovery_time_s: 5.0

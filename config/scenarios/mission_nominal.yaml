@@ -19,8 +19,8 @@ mission:
       position_ned_m: [620.0, 0.0, -20.0]
     - action: land
       position_ned_m: [620.0, 0.0, 0.0]
-criteria:
-  max_attitude_error_deg: 20.0
-  max_altitude_loss_m: 3.0
-  max_cross_track_m: 5.0
-  max_final_position_error_m: 2.0
+criteria:                            # measured (seed 42): 8.2 deg, 0.0 m, 0.35 m, 0.10 m
+  max_attitude_error_deg: 15.0
+  max_altitude_loss_m: 1.0
+  max_cross_track_m: 2.0
+  max_final_position_error_m: 1.0    # horizontal, on the ground

@@ -82,12 +82,14 @@ MultirotorConfig parse_multirotor(const ConfigNode& n, const vehicle::VehicleDes
 }
 
 LandingConfig parse_landing(const ConfigNode& n) {
-  reject_unknown_keys(n, {"descent_speed_mps", "touchdown_height_m", "touchdown_vertical_speed_mps", "touchdown_time_s"});
+  reject_unknown_keys(n, {"descent_speed_mps", "touchdown_height_m", "touchdown_vertical_speed_mps", "touchdown_time_s",
+                          "max_tilt_rad"});
   LandingConfig c;
   c.descent_speed_mps = n.get_positive("descent_speed_mps");
   c.touchdown_height_m = n.get_positive("touchdown_height_m");
   c.touchdown_vertical_speed_mps = n.get_positive("touchdown_vertical_speed_mps");
   c.touchdown_time_s = n.get_positive("touchdown_time_s");
+  c.max_tilt_rad = n.get_double_in("max_tilt_rad", 0.01, 1.2);
   if (c.touchdown_vertical_speed_mps >= c.descent_speed_mps) {
     n.fail("touchdown_vertical_speed_mps", "must be below descent_speed_mps, or descent reads as touchdown");
   }

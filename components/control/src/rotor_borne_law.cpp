@@ -52,8 +52,12 @@ PhaseCommand RotorBorneLaw::multirotor(const FlightState& s, const MissionTarget
                                  multirotor_.max_down_accel_mps2};
   const Eigen::Vector3d a_sp = velocity_.update(v_sp, s.velocity_ned_mps, smooth_feedforward(a_ff, dt_s), accel, dt_s);
 
+  // Descending to land, the thrust nears its minimum and any horizontal correction tilts
+  // the body far (the tilt is the force's direction); at ground contact the accelerometer's
+  // impulse would ask for a tilt the gear then fights. Land near level.
+  const double max_tilt_rad = target.descend ? std::min(multirotor_.max_tilt_rad, landing_.max_tilt_rad) : multirotor_.max_tilt_rad;
   const ThrustVectorCommand tv = thrust_vector_command(actuator_force_ned(s, a_sp), target.yaw_rad, s.attitude,
-                                                       {multirotor_.max_tilt_rad, min_thrust_n_, max_thrust_n_});
+                                                       {max_tilt_rad, min_thrust_n_, max_thrust_n_});
   out.force_body_n = Eigen::Vector3d(0.0, 0.0, -tv.thrust_n);
   out.attitude_setpoint = tv.attitude_setpoint;
   out.velocity_setpoint_ned_mps = v_sp;

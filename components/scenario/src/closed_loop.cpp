@@ -2,7 +2,6 @@
 #include "vtol/scenario/closed_loop.hpp"
 
 #include <cmath>
-#include <cstdlib>
 
 namespace vtol::scenario {
 
@@ -43,6 +42,26 @@ allocation::FaultKind allocation_kind(plant::FaultKind kind) {
 }
 
 }  // namespace
+
+allocation::AllocationRequest allocation_request(const control::WrenchSetpoint& wrench, const sensing::SensorSample& sample,
+                                                 const allocation::ActuatorVector& previous_command,
+                                                 const vehicle::VehicleDescription& vehicle,
+                                                 const vehicle::EffectivenessModel& model) {
+  allocation::AllocationRequest request;
+  request.desired_wrench_body << wrench.force_body_n, wrench.moment_body_nm;
+  request.phase = static_cast<allocation::FlightPhase>(wrench.phase);  // same order (controller_io.hpp)
+  request.tilt_trim_rad = wrench.tilt_trim_rad;
+  const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
+  allocation::OperatingPoint& op = request.operating_point;
+  op.dynamic_pressure_pa = model.dynamic_pressure_pa(airspeed_mps);
+  op.previous_command = previous_command;
+  for (int r = 0; r < allocation::kRotorCount; ++r) {
+    const int thrust = vehicle.thrust_index(r), tilt = vehicle.tilt_index(r);
+    op.rotor_thrust_n[r] = sample.actuator_feedback_valid[thrust] ? sample.actuator_feedback[thrust] : previous_command[thrust];
+    op.tilt_rad[r] = sample.actuator_feedback_valid[tilt] ? sample.actuator_feedback[tilt] : previous_command[tilt];
+  }
+  return request;
+}
 
 ClosedLoop::ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& options)
     : setup_(setup),
@@ -87,19 +106,8 @@ bool ClosedLoop::step() {
   const control::ControllerOutput& out = controller_->step(estimate_from(sample));
 
   update_fault_knowledge(t);
-  allocation::AllocationRequest request;
-  request.desired_wrench_body << out.wrench.force_body_n, out.wrench.moment_body_nm;
-  request.phase = static_cast<allocation::FlightPhase>(out.wrench.phase);
-  request.tilt_trim_rad = out.wrench.tilt_trim_rad;
-  const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
-  request.operating_point.dynamic_pressure_pa = allocator_.model().dynamic_pressure_pa(airspeed_mps);
-  request.operating_point.previous_command = previous_command_;
-  for (int r = 0; r < allocation::kRotorCount; ++r) {
-    const int thrust = setup_.vehicle.thrust_index(r), tilt = setup_.vehicle.tilt_index(r);
-    const bool fb = !std::getenv("VTOL_OP_PREV");
-    request.operating_point.rotor_thrust_n[r] = fb && sample.actuator_feedback_valid[thrust] ? sample.actuator_feedback[thrust] : previous_command_[thrust];
-    request.operating_point.tilt_rad[r] = fb && sample.actuator_feedback_valid[tilt] ? sample.actuator_feedback[tilt] : previous_command_[tilt];
-  }
+  const allocation::AllocationRequest request =
+      allocation_request(out.wrench, sample, previous_command_, setup_.vehicle, allocator_.model());
   const allocation::AllocationResult& allocated = allocator_.allocate(request, fault_set_);
   ++outcomes_[static_cast<int>(allocated.status.outcome)];
   previous_command_ = allocated.command;

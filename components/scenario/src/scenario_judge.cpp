@@ -122,13 +122,7 @@ void ScenarioJudge::settle_times(ScenarioSummary& s) const {
     ++rows;
   }
   mean /= rows;
-  plant::ActuatorValues band = criteria_.settle_band_fraction * range_;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (history_[k].time_s < window_start_s) continue;
-    for (int i = 0; i < actuator_count_; ++i) {
-      if (history_[k].effective_mask >> i & 1u) band[i] = std::max(band[i], std::abs(smoothed[k][i] - mean[i]));
-    }
-  }
+  const plant::ActuatorValues band = criteria_.settle_band_fraction * range_;
 
   // Last row outside the band (commands) or above the settled attitude error; settled from
   // the row after it.

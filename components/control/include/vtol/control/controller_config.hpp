@@ -55,6 +55,7 @@ struct LandingConfig {
                                         // landing waypoint's height
   double touchdown_vertical_speed_mps;  // ... with the descent stopped below this speed
   double touchdown_time_s;              // ... for this long
+  double max_tilt_rad;                  // body tilt limit while descending to land
 };
 
 // Forward and back transition: tilt schedule against airspeed, along-track acceleration.

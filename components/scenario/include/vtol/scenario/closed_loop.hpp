@@ -5,9 +5,10 @@
 //                       \------------- ScenarioJudge(truth k, setpoint k, command k)
 //
 // Per control step k (t_k = k dt): the sensors sample the truth of t_k; the controller
-// turns that sample into a wrench and setpoint; the allocator, linearised about its
-// previous command (the operating point a node without actuator feedback has) at the
-// dynamic pressure of the measured airspeed, turns the wrench into 12 commands; the plant
+// turns that sample into a wrench and setpoint; the allocator, linearised about the
+// measured actuator state (SensorData's rotor-thrust and tilt feedback where fitted, else
+// its previous command) at the dynamic pressure of the measured airspeed, turns the
+// wrench into 12 commands; the plant
 // applies them and integrates to t_k+1. The allocator's unallocated moment (desired minus
 // achieved) of step k reaches the controller before step k+1 (its saturation feedback, as
 // AllocationStatus k-1 would). Known mode gives the allocator the sim file's
@@ -110,6 +111,20 @@ class ClosedLoop {
 // The controller's input from a sensor sample (the controller does not use the actuator
 // feedback). What the controller node does with SensorData.
 control::SensorEstimate estimate_from(const sensing::SensorSample& sample);
+
+// The allocator's request for one step, as an allocator node would build it from
+// WrenchSetpoint k and SensorData k: the wrench, phase and tilt trim, the dynamic pressure
+// of the measured airspeed (ground speed without a valid airspeed), and as operating point
+// the measured rotor thrusts and tilts where SensorData has that feedback, else the
+// previous command. The measured state matters: linearised about the previous command,
+// a rotor commanded to ~0 N makes its tilt column vanish and the allocation flips between
+// rotor pairs from step to step (in cruise with a locked elevator the vehicle dives); the
+// measured thrust lags the command (motor time constants) and keeps the linearisation
+// smooth.
+allocation::AllocationRequest allocation_request(const control::WrenchSetpoint& wrench, const sensing::SensorSample& sample,
+                                                 const allocation::ActuatorVector& previous_command,
+                                                 const vehicle::VehicleDescription& vehicle,
+                                                 const vehicle::EffectivenessModel& model);
 
 // Flies a scenario file in one call.
 ClosedLoopResult fly_scenario(const std::string& scenario_file, FaultKnowledge knowledge);

@@ -23,10 +23,8 @@
 //                           actuator command, as its moving mean over settle_smoothing_s
 //                           (allocation chatter at the control rate is not a change of
 //                           configuration; the paper's convergence is the trend), stays within +-band of its mean over the
-//                           window's last settle_window_s, band = the larger of
-//                           settle_band_fraction x the actuator's range and the command's
-//                           largest deviation from that mean within that last window (no
-//                           excursion larger than the steady state's own), and (b) the attitude error stays within
+//                           window's last settle_window_s, band = settle_band_fraction x the
+//                           actuator's range, and (b) the attitude error stays within
 //                           settled_attitude_error_deg. Effective: rotors always; a tilt
 //                           while its rotor is commanded above settle_min_thrust_fraction
 //                           of its maximum; a surface while the airspeed is above
