@@ -22,8 +22,8 @@ cost:
     surface: 0.1
 
 tracking:
-  penalty: 1.0e8               # wrench error weight against the cost: exact where achievable
-  axis_priority: [1.0, 1.0, 1.0, 100.0, 100.0, 100.0]   # Fx Fy Fz Mx My Mz: attitude before thrust
+  penalty: 1.0e6               # wrench error weight against the cost: a reachable wrench is met to ~1e-6
+  axis_priority: [1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0]   # Fx Fy Fz Mx My Mz: attitude before thrust
   saturation_tolerance: 1.0e-4 # normalised wrench error above which the outcome is "saturated"
 
 trim:
@@ -42,22 +42,30 @@ faults:
 active_bound_tolerance: 1.0e-6 # fraction of an actuator's range within which a limit counts as active
 active_set_max_iterations: 100 # working-set changes of the active-set reference
 
-ipopt:                         # the tuned linearised solver ("ipopt")
+ipopt:                         # the tuned linearised solver ("ipopt"); see docs/BENCHMARKS.md
   linear_solver: dense_ldl     # dense_ldl (our LDL^T behind the MA27 interface) | mumps
-  tol: 1.0e-9
+  tol: 1.0e-8
   max_iter: 60
-  warm_start: true
-  mehrotra: true
-  mu_init: 1.0e-4
-  warm_start_bound_push: 1.0e-6
-  warm_start_mult_bound_push: 1.0e-6
+  warm_start: true             # from the previous primal and dual solution
+  mehrotra: false              # predictor-corrector: fewer iterations, but it can cycle (measured)
+  mu_strategy: monotone
+  mu_init: 1.0e-7              # a warm start is already close to the central path
+  warm_start_bound_push: 1.0e-3
+  warm_start_mult_bound_push: 1.0e-3
+  options:                     # further Ipopt options, by name
+    nlp_scaling_method: none   # the problem is normalised already; scaling costs accuracy
+    min_refinement_steps: 0    # the dense factorisation is exact enough; Ipopt still refines on need
 
 ipopt_nlp:                     # the exact nonlinear formulation ("ipopt_nlp")
   linear_solver: dense_ldl
-  tol: 1.0e-9
+  tol: 1.0e-8
   max_iter: 60
   warm_start: true
   mehrotra: false              # not for a nonconvex problem
-  mu_init: 1.0e-4
-  warm_start_bound_push: 1.0e-6
-  warm_start_mult_bound_push: 1.0e-6
+  mu_strategy: monotone
+  mu_init: 1.0e-7
+  warm_start_bound_push: 1.0e-3
+  warm_start_mult_bound_push: 1.0e-3
+  options:
+    nlp_scaling_method: none
+    min_refinement_steps: 0

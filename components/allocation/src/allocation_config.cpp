@@ -1,6 +1,8 @@
 // Reads AllocationConfig from YAML (see allocation_config.hpp and config/allocation/).
 #include "vtol/allocation/allocation_config.hpp"
 
+#include <cstdlib>
+
 namespace vtol::allocation {
 
 namespace {
@@ -22,8 +24,39 @@ KindWeights parse_weights(const ConfigNode& n) {
   return w;
 }
 
+std::vector<IpoptOption> parse_ipopt_options(const ConfigNode& n) {
+  std::vector<IpoptOption> options;
+  if (!n.is_map()) n.fail("must be a map of Ipopt option names to values");
+  for (const std::string& key : n.keys()) {
+    const ConfigNode value = n[key];
+    IpoptOption o;
+    o.name = key;
+    const std::string text = value.as_string();
+    // Ipopt types its options: integers and numbers must be passed as such.
+    char* end = nullptr;
+    const long as_long = std::strtol(text.c_str(), &end, 10);
+    if (!text.empty() && *end == '\0') {
+      o.type = IpoptOption::Type::kInteger;
+      o.integer_value = as_long;
+    } else {
+      const double as_double = std::strtod(text.c_str(), &end);
+      if (!text.empty() && *end == '\0') {
+        o.type = IpoptOption::Type::kNumber;
+        o.number_value = as_double;
+      } else {
+        o.type = IpoptOption::Type::kString;
+        o.string_value = text;
+      }
+    }
+    options.push_back(o);
+  }
+  return options;
+}
+
 IpoptSettings parse_ipopt(const ConfigNode& n) {
   IpoptSettings s;
+  s.source_file = n.file();
+  s.section = n.path();
   s.linear_solver = n.get_string("linear_solver");
   if (s.linear_solver != "dense_ldl" && s.linear_solver != "mumps") {
     n.fail("linear_solver", "must be 'dense_ldl' or 'mumps', got '" + s.linear_solver + "'");
@@ -33,9 +66,12 @@ IpoptSettings parse_ipopt(const ConfigNode& n) {
   s.max_iter = static_cast<int>(n.get_int_in("max_iter", 1, 10000));
   s.warm_start = n.get_bool("warm_start");
   s.mehrotra = n.get_bool("mehrotra");
+  s.mu_strategy = n.get_string("mu_strategy");
+  if (s.mu_strategy != "monotone" && s.mu_strategy != "adaptive") n.fail("mu_strategy", "must be 'monotone' or 'adaptive'");
   s.mu_init = n.get_double_in("mu_init", 1e-12, 1.0);
   s.warm_start_bound_push = n.get_double_in("warm_start_bound_push", 1e-12, 0.5);
   s.warm_start_mult_bound_push = n.get_double_in("warm_start_mult_bound_push", 1e-12, 0.5);
+  if (n.has("options")) s.options = parse_ipopt_options(n["options"]);
   return s;
 }
 
@@ -58,6 +94,7 @@ const char* solver_name(SolverKind kind) {
 
 IpoptSettings default_ipopt_settings() {
   IpoptSettings s;
+  s.section = "ipopt_default";
   s.linear_solver = "mumps";
   s.tuned = false;
   s.warm_start = false;

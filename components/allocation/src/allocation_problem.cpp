@@ -18,6 +18,15 @@ ActuatorVector AllocationProblem::objective_gradient(const ActuatorVector& x) co
          2.0 * b_normalised.transpose() * weighted;
 }
 
+std::uint32_t AllocationProblem::active_bounds(const ActuatorVector& x, double tolerance) const {
+  std::uint32_t mask = 0;
+  for (int k = 0; k < free_count; ++k) {
+    const int i = free_index[k];
+    if (x[i] - lo[i] <= tolerance || hi[i] - x[i] <= tolerance) mask |= 1u << i;
+  }
+  return mask;
+}
+
 ActuatorVector AllocationProblem::physical_command(const ActuatorVector& command) const {
   ActuatorVector u = command;
   for (int i = 0; i < kActuatorCount; ++i) {

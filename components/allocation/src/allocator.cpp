@@ -99,13 +99,7 @@ void Allocator::finish(const ActuatorVector& x, SolveOutcome outcome, int iterat
   s.achieved_wrench = solver_->exact_model() ? p.exact_wrench(result_.command) : p.linear_wrench(result_.command);
   s.residual_norm = (s.desired_wrench - s.achieved_wrench).norm();
   s.failed_mask = p.removed_mask;
-  s.active_bounds_mask = 0;
-  for (int k = 0; k < p.free_count; ++k) {
-    const int i = p.free_index[k];
-    if (x[i] - p.lo[i] <= config_.active_bound_tolerance || p.hi[i] - x[i] <= config_.active_bound_tolerance) {
-      s.active_bounds_mask |= 1u << i;
-    }
-  }
+  s.active_bounds_mask = p.active_bounds(x, config_.active_bound_tolerance);
   s.solve_time_us = 1e-3 * static_cast<double>(clock_.now_ns() - start_ns);
 }
 

@@ -32,6 +32,7 @@ class IpoptAllocationSolver final : public AllocationSolver {
     if (settings.tuned) {
       o.SetNumericValue("tol", settings.tol);
       o.SetIntegerValue("max_iter", settings.max_iter);
+      o.SetStringValue("mu_strategy", settings.mu_strategy);
       o.SetNumericValue("mu_init", settings.mu_init);
       o.SetNumericValue("warm_start_bound_push", settings.warm_start_bound_push);
       o.SetNumericValue("warm_start_mult_bound_push", settings.warm_start_mult_bound_push);
@@ -41,8 +42,10 @@ class IpoptAllocationSolver final : public AllocationSolver {
         o.SetStringValue("jac_d_constant", "yes");
         if (settings.mehrotra) o.SetStringValue("mehrotra_algorithm", "yes");
       }
+      for (const IpoptOption& option : settings.options) set_option(option);
     }
-    initialised_ = app_->Initialize() == Ipopt::Solve_Succeeded;
+    // Read no ipopt.opt from the working directory: the config is the only source.
+    initialised_ = app_->Initialize(std::string()) == Ipopt::Solve_Succeeded;
   }
 
   SolverKind kind() const override { return kind_; }
@@ -81,6 +84,20 @@ class IpoptAllocationSolver final : public AllocationSolver {
   }
 
  private:
+  void set_option(const IpoptOption& option) {
+    Ipopt::OptionsList& o = *app_->Options();
+    bool accepted = false;
+    switch (option.type) {
+      case IpoptOption::Type::kString: accepted = o.SetStringValue(option.name, option.string_value); break;
+      case IpoptOption::Type::kInteger: accepted = o.SetIntegerValue(option.name, option.integer_value); break;
+      case IpoptOption::Type::kNumber: accepted = o.SetNumericValue(option.name, option.number_value); break;
+    }
+    if (!accepted) {
+      throw ConfigError(settings_.source_file, 0, settings_.section + ".options." + option.name,
+                        "Ipopt rejects this option or its value");
+    }
+  }
+
   void set_warm_start(bool on) {
     if (on == warm_start_set_) return;
     app_->Options()->SetStringValue("warm_start_init_point", on ? "yes" : "no");

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "vtol/allocation/allocation_types.hpp"
 #include "vtol/common/config.hpp"
@@ -19,16 +20,30 @@ struct KindWeights {
   double surface = 1.0;
 };
 
+// An Ipopt option by name, as Ipopt types it.
+struct IpoptOption {
+  enum class Type { kString, kInteger, kNumber };
+  std::string name;
+  Type type = Type::kString;
+  std::string string_value;
+  long integer_value = 0;
+  double number_value = 0.0;
+};
+
 struct IpoptSettings {
+  std::string source_file;    // config file and section it came from, for error messages
+  std::string section;
   std::string linear_solver = "dense_ldl";  // "dense_ldl" (our LDL^T behind the MA27 interface) or "mumps"
   bool tuned = true;          // false: Ipopt's defaults (only printing switched off)
-  double tol = 1e-9;
+  double tol = 1e-8;
   int max_iter = 100;
   bool warm_start = true;
-  bool mehrotra = true;       // predictor-corrector; only for the convex (linearised) problem
-  double mu_init = 1e-4;
-  double warm_start_bound_push = 1e-6;
-  double warm_start_mult_bound_push = 1e-6;
+  bool mehrotra = false;      // predictor-corrector (adaptive mu); only for the convex problem
+  std::string mu_strategy = "monotone";
+  double mu_init = 1e-7;
+  double warm_start_bound_push = 1e-3;
+  double warm_start_mult_bound_push = 1e-3;
+  std::vector<IpoptOption> options;  // further Ipopt options, passed through by name
 };
 
 struct AllocationConfig {

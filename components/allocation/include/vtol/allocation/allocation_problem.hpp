@@ -63,6 +63,8 @@ struct AllocationProblem {
   ActuatorVector clamp_to_window(const ActuatorVector& x) const { return x.cwiseMax(lo).cwiseMin(hi); }
   // Normalised wrench error vn - Bn x of the linearised model.
   Wrench normalised_residual(const ActuatorVector& x) const { return v_normalised - b_normalised * x; }
+  // Bit i set when free actuator i is within `tolerance` (normalised) of a window bound.
+  std::uint32_t active_bounds(const ActuatorVector& x, double tolerance) const;
   // Objective with the slack eliminated (s_j = residual_j / sigma_j).
   double objective(const ActuatorVector& x) const;
   // Gradient of objective() with respect to x (removed entries are not meaningful).

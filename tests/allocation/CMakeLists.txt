@@ -1,0 +1,10 @@
+# Allocation suite: fault handling, config, the dense LDL^T, the problem and every solver.
+vtol_gtest(allocation_core_test
+  SOURCES dense_ldl_test.cpp fault_set_test.cpp allocation_config_test.cpp
+  DEPS vtol_allocation_scenarios
+  LABELS allocation)
+vtol_gtest(allocation_solver_test
+  SOURCES allocator_test.cpp solver_agreement_test.cpp property_test.cpp recovery_test.cpp
+  DEPS vtol_allocation_scenarios
+  LABELS allocation
+  TIMEOUT 180)

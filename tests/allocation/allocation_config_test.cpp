@@ -1,0 +1,66 @@
+// The allocation config: the repository file loads, and every error names its field.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace vtol::allocation {
+namespace {
+
+std::string repository_config_text() {
+  std::ifstream in(kDefaultAllocationFile);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The repository config with one line replaced.
+ConfigNode edited(const std::string& from, const std::string& to) {
+  std::string text = repository_config_text();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return ConfigNode::parse(text, "edited.yaml");
+}
+
+void expect_field_error(const ConfigNode& root, const std::string& field) {
+  try {
+    parse_allocation_config(root);
+    ADD_FAILURE() << "no error for " << field;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_EQ(e.file(), "edited.yaml");
+  }
+}
+
+TEST(AllocationConfig, RepositoryFileLoadsWithMomentsBeforeForces) {
+  const AllocationConfig c = load_allocation_config(kDefaultAllocationFile);
+  EXPECT_EQ(c.solver, SolverKind::kIpopt);
+  for (int j = 0; j < 3; ++j) EXPECT_GT(c.axis_priority[3 + j], c.axis_priority[j]);
+  EXPECT_GT(c.solve_budget_us, 0.0);
+}
+
+TEST(AllocationConfig, ErrorsNameTheField) {
+  expect_field_error(edited("solver: ipopt ", "solver: simplex "), "solver");
+  expect_field_error(edited("    tilt: 1.0\n", "    tilt: -1.0\n"), "cost.trim_weight.tilt");
+  expect_field_error(edited("[1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0]", "[1.0, 1.0, 100.0]"), "tracking.axis_priority");
+  expect_field_error(edited("control_period_s: 0.004", "control_period_s: fast"), "control_period_s");
+  expect_field_error(edited("    landing: 1.0\n", "\n"), "trim.thrust_weight_fraction.landing");
+  expect_field_error(edited("  linear_solver: dense_ldl     #", "  linear_solver: pardiso     #"), "ipopt.linear_solver");
+}
+
+TEST(AllocationConfig, AnIpoptOptionIpoptDoesNotKnowIsAConfigErrorNamingIt) {
+  AllocationConfig c = parse_allocation_config(edited("    nlp_scaling_method: none", "    nlp_scaling_method: sideways"));
+  testing::ScriptedClock clock;
+  try {
+    Allocator a(testing::test_vehicle(), c, clock, SolverKind::kIpopt);
+    ADD_FAILURE() << "accepted a bad Ipopt option";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "ipopt.options.nlp_scaling_method") << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace vtol::allocation

@@ -1,0 +1,235 @@
+// The allocator's per-step behaviour: reachable wrenches are met with every failure, failed
+// actuators are out of the problem and their wrench is compensated, priorities hold when
+// saturated, deadlines and bad input are handled and counted.
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace vtol::allocation {
+namespace {
+
+using namespace testing;
+
+class AllocatorTest : public ::testing::Test {
+ protected:
+  const vehicle::VehicleDescription& v_ = test_vehicle();
+  AllocationConfig config_ = test_config();
+  ScriptedClock clock_;
+  std::vector<ReferenceOperatingPoint> points_ = reference_operating_points(v_);
+};
+
+// For each solver that solves the constrained problem: at hover, transition and cruise,
+// healthy and with each single failure, a wrench some command in the window produces is
+// produced (by the model the solver uses).
+TEST_F(AllocatorTest, ReachableWrenchIsAchievedHealthyAndWithEachSingleFailure) {
+  std::mt19937 rng(17);
+  for (SolverKind kind : {SolverKind::kIpopt, SolverKind::kActiveSet, SolverKind::kIpoptNlp}) {
+    Allocator allocator(v_, config_, clock_, kind);
+    for (const ReferenceOperatingPoint& point : points_) {
+      for (const FaultCase& fault_case : single_failure_cases(v_, point)) {
+        for (int draw = 0; draw < 3; ++draw) {
+          AllocationRequest request = request_at(point, point.command, Wrench::Zero());
+          const AllocationProblem p = problem_for(config_, request, fault_case.faults);
+          const ActuatorVector target = random_command_in_window(p, rng, 0.6);
+          request.desired_wrench_body = allocator.model().wrench(p.physical_command(target), p.dynamic_pressure_pa, p.efficiency);
+          if (kind != SolverKind::kIpoptNlp) request.desired_wrench_body = p.linear_wrench(target);
+          const AllocationResult& r = allocator.allocate(request, fault_case.faults);
+          const std::string where = std::string(solver_name(kind)) + " " + point.name + " " + fault_case.name;
+          EXPECT_EQ(r.status.outcome, SolveOutcome::kOptimal) << where << ": " << outcome_name(r.status.outcome);
+          const Wrench produced = kind == SolverKind::kIpoptNlp ? p.exact_wrench(r.command) : p.linear_wrench(r.command);
+          EXPECT_LT(normalised_error(p, produced, request.desired_wrench_body), config_.saturation_tolerance) << where;
+          EXPECT_LT(normalised_error(p, produced, r.status.achieved_wrench), 1e-12) << where;
+        }
+      }
+    }
+  }
+}
+
+TEST_F(AllocatorTest, LockedElevatorMomentIsCancelledByTheOtherActuators) {
+  const ReferenceOperatingPoint& cruise = points_[2];
+  const int elevator = v_.actuator_index("elevator");
+  // Small enough for the ailerons and tilts to cancel at cruise (larger locks saturate).
+  const double stuck_rad = 0.1 * v_.actuators[elevator].max;
+  FaultSet locked;
+  locked.add({elevator, FaultKind::kLock, stuck_rad});
+  // Ask for what the vehicle gives at the operating point (surfaces neutral).
+  const Wrench desired = vehicle::EffectivenessModel(v_).wrench(cruise.command, cruise.dynamic_pressure_pa);
+  Allocator allocator(v_, config_, clock_, SolverKind::kIpopt);
+  ActuatorVector previous = cruise.command;
+  AllocationResult r;
+  for (int step = 0; step < 50; ++step) {
+    r = allocator.allocate(request_at(cruise, previous, desired), locked);
+    previous = r.command;
+  }
+  EXPECT_EQ(r.status.outcome, SolveOutcome::kOptimal) << "achieved " << r.status.achieved_wrench.transpose()
+                                                      << " desired " << desired.transpose() << " command "
+                                                      << r.command.transpose();
+  // The stuck elevator's pitching moment is there in the physics ...
+  ActuatorVector elevator_only = ActuatorVector::Zero();
+  elevator_only[elevator] = stuck_rad;
+  const double elevator_pitch_nm = allocator.model().wrench(elevator_only, cruise.dynamic_pressure_pa)[4];
+  ASSERT_GT(std::abs(elevator_pitch_nm), 0.1) << "the lock must matter for this test to mean anything";
+  // ... and the others cancel it: the total with the elevator at its stuck angle is the setpoint.
+  const ActuatorVector physical = allocator.last_problem().physical_command(r.command);
+  EXPECT_DOUBLE_EQ(physical[elevator], stuck_rad);
+  const Wrench total = allocator.model().wrench(physical, cruise.dynamic_pressure_pa);
+  EXPECT_NEAR(total[4], desired[4], 1e-3 * std::abs(elevator_pitch_nm));
+  ActuatorVector others = physical;
+  others[elevator] = 0.0;
+  const double others_pitch_nm = allocator.model().wrench(others, cruise.dynamic_pressure_pa)[4] - desired[4];
+  EXPECT_NEAR(others_pitch_nm, -elevator_pitch_nm, 0.01 * std::abs(elevator_pitch_nm));
+  EXPECT_EQ(r.status.failed_mask, 1u << elevator);
+}
+
+TEST_F(AllocatorTest, RemovedActuatorsAreNeverCommanded) {
+  std::mt19937 rng(23);
+  std::normal_distribution<double> normal;
+  for (SolverKind kind : {SolverKind::kIpopt, SolverKind::kActiveSet, SolverKind::kPseudoInverse,
+                          SolverKind::kLeastNorm, SolverKind::kIpoptNlp}) {
+    Allocator allocator(v_, config_, clock_, kind);
+    for (const ReferenceOperatingPoint& point : points_) {
+      for (const FaultCase& fault_case : single_failure_cases(v_, point)) {
+        if (fault_case.faults.count == 0) continue;
+        const FaultEffect effect = fault_effect(v_, fault_case.faults, config_.lost_rotor_tilt_rad, config_.surface_trim_rad);
+        ActuatorVector previous = point.command;
+        for (int step = 0; step < 4; ++step) {
+          Wrench desired = Wrench::NullaryExpr([&] { return 20.0 * normal(rng); });
+          const AllocationRequest request = request_at(point, previous, desired);
+          const AllocationProblem p = problem_for(config_, request, fault_case.faults);
+          const AllocationResult& r = allocator.allocate(request, fault_case.faults);
+          for (int i = 0; i < kActuatorCount; ++i) {
+            if (effect.removed_mask & (1u << i)) {
+              // Parked: moving to its park value at the rate limit, whatever was asked.
+              EXPECT_DOUBLE_EQ(r.command[i], p.command(p.lo)[i]) << solver_name(kind) << " " << fault_case.name;
+            }
+          }
+          EXPECT_EQ(r.status.failed_mask, effect.removed_mask);
+          previous = r.command;
+        }
+      }
+    }
+  }
+}
+
+TEST_F(AllocatorTest, ALostMotorIsCommandedZeroThrustAndItsTiltGoesToZeroAtTheRateLimit) {
+  const ReferenceOperatingPoint& cruise = points_[2];  // tilts at 90 deg
+  const int rotor = 3;
+  FaultSet lost;
+  lost.add({v_.thrust_index(rotor), FaultKind::kLoss, 0.0});
+  Allocator allocator(v_, config_, clock_, SolverKind::kIpopt);
+  ActuatorVector previous = cruise.command;
+  const double step_rad = v_.actuators[v_.tilt_index(rotor)].rate_limit_per_s * config_.control_period_s;
+  for (int step = 0; step < 400; ++step) {
+    const AllocationResult& r = allocator.allocate(request_at(cruise, previous, Wrench::Zero()), lost);
+    EXPECT_EQ(r.command[v_.thrust_index(rotor)], 0.0);
+    const double expected_tilt = std::max(0.0, previous[v_.tilt_index(rotor)] - step_rad);
+    EXPECT_NEAR(r.command[v_.tilt_index(rotor)], expected_tilt, 1e-12) << "step " << step;
+    previous = r.command;
+  }
+  EXPECT_EQ(previous[v_.tilt_index(rotor)], 0.0);
+}
+
+TEST_F(AllocatorTest, PartialLossAndSeveralSimultaneousFailuresAreCompensated) {
+  const ReferenceOperatingPoint& transition = points_[1];
+  FaultSet faults;
+  faults.add({v_.thrust_index(0), FaultKind::kLoss, 0.5});
+  faults.add({v_.actuator_index("elevator"), FaultKind::kLock, 0.2});
+  faults.add({v_.actuator_index("aileron_left"), FaultKind::kLock, -0.1});
+  faults.add({v_.tilt_index(2), FaultKind::kLock, transition.command[v_.tilt_index(2)]});
+  ASSERT_TRUE(validate_fault_set(v_, faults).valid);
+  std::mt19937 rng(29);
+  for (SolverKind kind : {SolverKind::kIpopt, SolverKind::kActiveSet}) {
+    Allocator allocator(v_, config_, clock_, kind);
+    for (int draw = 0; draw < 10; ++draw) {
+      AllocationRequest request = request_at(transition, transition.command, Wrench::Zero());
+      const AllocationProblem p = problem_for(config_, request, faults);
+      request.desired_wrench_body = p.linear_wrench(random_command_in_window(p, rng, 0.6));
+      const AllocationResult& r = allocator.allocate(request, faults);
+      EXPECT_EQ(r.status.outcome, SolveOutcome::kOptimal) << solver_name(kind);
+      EXPECT_LT(normalised_error(p, p.linear_wrench(r.command), request.desired_wrench_body), config_.saturation_tolerance);
+      EXPECT_EQ(r.status.failed_mask, p.removed_mask);
+      EXPECT_EQ(__builtin_popcount(p.removed_mask), 3) << "the half-efficient rotor stays allocated";
+    }
+  }
+  // The half-efficient rotor's column is halved: its thrust buys half the wrench.
+  const AllocationProblem p = problem_for(config_, request_at(transition, transition.command, Wrench::Zero()), faults);
+  const vehicle::EffectivenessMatrix healthy = vehicle::EffectivenessModel(v_).matrix(p.physical_command(transition.command), p.dynamic_pressure_pa);
+  EXPECT_LT((p.b.col(v_.thrust_index(0)) - 0.5 * healthy.col(v_.thrust_index(0))).norm(), 1e-12);
+}
+
+TEST_F(AllocatorTest, WhenSaturatedAttitudeComesBeforeThrust) {
+  // More climb than all rotors can give, plus a roll moment they can: the moment is met,
+  // the thrust deficit is taken. With equal priorities the roll moment suffers more.
+  const ReferenceOperatingPoint& hover = points_[0];
+  double max_lift_n = 0.0;
+  for (int r = 0; r < kRotorCount; ++r) max_lift_n += v_.actuators[v_.thrust_index(r)].max;
+  Wrench desired;
+  desired << 0.0, 0.0, -1.3 * max_lift_n, 2.0, 0.0, 0.0;
+  AllocationConfig equal = config_;
+  equal.axis_priority = {1, 1, 1, 1, 1, 1};
+  double roll_error[2];
+  int k = 0;
+  for (const AllocationConfig* c : {&config_, &equal}) {
+    Allocator allocator(v_, *c, clock_, SolverKind::kActiveSet);
+    ActuatorVector previous = hover.command;
+    AllocationResult r;
+    for (int step = 0; step < 30; ++step) {
+      r = allocator.allocate(request_at(hover, previous, desired), {});
+      previous = r.command;
+    }
+    EXPECT_EQ(r.status.outcome, SolveOutcome::kSaturated);
+    roll_error[k++] = std::abs(r.status.achieved_wrench[3] - desired[3]);
+    if (c == &config_) {
+      EXPECT_LT(roll_error[0], 0.02 * std::abs(desired[3]));
+      EXPECT_LT(r.status.achieved_wrench[2], -0.95 * max_lift_n) << "still climbing with nearly all it has";
+      EXPECT_NE(r.status.active_bounds_mask, 0u);
+    }
+  }
+  EXPECT_LT(roll_error[0], 0.2 * roll_error[1]);
+}
+
+TEST_F(AllocatorTest, OverBudgetSolveReturnsTheBestFeasiblePointAndIsCounted) {
+  // Every clock read advances 1 ms against a 2 ms budget: Ipopt is stopped in its first
+  // iterations and the best point it evaluated is used.
+  AllocationConfig c = config_;
+  c.solve_budget_us = 2000.0;
+  ScriptedClock slow(1000000);
+  Allocator allocator(v_, c, slow, SolverKind::kIpopt);
+  const ReferenceOperatingPoint& hover = points_[0];
+  Wrench desired;
+  desired << 0.0, 0.0, -v_.weight_n(), 1.0, 1.0, 1.0;
+  const AllocationRequest request = request_at(hover, hover.command, desired);
+  const AllocationResult& r = allocator.allocate(request, {});
+  EXPECT_EQ(r.status.outcome, SolveOutcome::kDeadline);
+  EXPECT_EQ(r.status.deadline_misses, 1u);
+  const AllocationProblem& p = allocator.last_problem();
+  const ActuatorVector x = r.command.cwiseQuotient(p.range);
+  EXPECT_TRUE((x.array() >= p.lo.array() - 1e-15).all() && (x.array() <= p.hi.array() + 1e-15).all());
+  EXPECT_LE(p.objective(x), p.objective(p.clamp_to_window(p.x_previous)) + 1e-12) << "no worse than holding";
+  allocator.allocate(request, {});
+  EXPECT_EQ(allocator.allocate(request, {}).status.deadline_misses, 3u);
+}
+
+TEST_F(AllocatorTest, NonFiniteOrImpossibleInputIsRejectedCountedAndTheLastCommandHeld) {
+  Allocator allocator(v_, config_, clock_, SolverKind::kIpopt);
+  const ReferenceOperatingPoint& hover = points_[0];
+  Wrench desired;
+  desired << 0.0, 0.0, -v_.weight_n(), 0.0, 0.0, 0.0;
+  const ActuatorVector good = allocator.allocate(request_at(hover, hover.command, desired), {}).command;
+  AllocationRequest bad = request_at(hover, good, desired);
+  bad.desired_wrench_body[4] = std::nan("");
+  const AllocationResult& r = allocator.allocate(bad, {});
+  EXPECT_EQ(r.status.outcome, SolveOutcome::kFailed);
+  EXPECT_EQ(r.status.rejected_requests, 1u);
+  EXPECT_EQ(r.command, good);
+  EXPECT_STRNE(Allocator::request_problem(bad), "");
+  AllocationRequest negative_q = request_at(hover, good, desired);
+  negative_q.operating_point.dynamic_pressure_pa = -1.0;
+  EXPECT_EQ(allocator.allocate(negative_q, {}).status.rejected_requests, 2u);
+  FaultSet impossible;
+  impossible.add({v_.actuator_count() + 3, FaultKind::kLoss, 0.0});
+  EXPECT_EQ(allocator.allocate(request_at(hover, good, desired), impossible).status.rejected_requests, 3u);
+}
+
+}  // namespace
+}  // namespace vtol::allocation
