@@ -23,3 +23,9 @@ vtol_library(vtol_allocation
 vtol_library(vtol_allocation_scenarios
   SOURCES src/reference_scenarios.cpp
   DEPS vtol_allocation)
+
+# Benchmark (not a test): solve time and optimality gap of every solver over the reference
+# set; run through tools/bench.d/allocation.sh.
+vtol_benchmark(allocation_bench
+  SOURCES bench/allocation_bench.cpp
+  DEPS vtol_allocation_scenarios)

@@ -22,7 +22,7 @@ cost:
     surface: 0.1
 
 tracking:
-  penalty: 1.0e6               # wrench error weight against the cost: a reachable wrench is met to ~1e-6
+  penalty: 1.0e5               # wrench error weight against the cost: a reachable wrench is met to ~1e-5
   axis_priority: [1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0]   # Fx Fy Fz Mx My Mz: attitude before thrust
   saturation_tolerance: 1.0e-4 # normalised wrench error above which the outcome is "saturated"
 
@@ -53,7 +53,6 @@ ipopt:                         # the tuned linearised solver ("ipopt"); see docs
   warm_start_bound_push: 1.0e-3
   warm_start_mult_bound_push: 1.0e-3
   options:                     # further Ipopt options, by name
-    nlp_scaling_method: none   # the problem is normalised already; scaling costs accuracy
     min_refinement_steps: 0    # the dense factorisation is exact enough; Ipopt still refines on need
 
 ipopt_nlp:                     # the exact nonlinear formulation ("ipopt_nlp")
@@ -67,5 +66,4 @@ ipopt_nlp:                     # the exact nonlinear formulation ("ipopt_nlp")
   warm_start_bound_push: 1.0e-3
   warm_start_mult_bound_push: 1.0e-3
   options:
-    nlp_scaling_method: none
     min_refinement_steps: 0

@@ -52,13 +52,13 @@ TEST(AllocationConfig, ErrorsNameTheField) {
 }
 
 TEST(AllocationConfig, AnIpoptOptionIpoptDoesNotKnowIsAConfigErrorNamingIt) {
-  AllocationConfig c = parse_allocation_config(edited("    nlp_scaling_method: none", "    nlp_scaling_method: sideways"));
+  AllocationConfig c = parse_allocation_config(edited("    min_refinement_steps: 0    #", "    mu_oracle: sideways    #"));
   testing::ScriptedClock clock;
   try {
     Allocator a(testing::test_vehicle(), c, clock, SolverKind::kIpopt);
     ADD_FAILURE() << "accepted a bad Ipopt option";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "ipopt.options.nlp_scaling_method") << e.what();
+    EXPECT_EQ(e.field(), "ipopt.options.mu_oracle") << e.what();
   }
 }
 

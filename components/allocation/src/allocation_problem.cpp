@@ -12,6 +12,12 @@ double AllocationProblem::objective(const ActuatorVector& x) const {
   return trim_weight.dot(dt.cwiseAbs2()) + change_weight.dot(dp.cwiseAbs2()) + slack.squaredNorm();
 }
 
+double AllocationProblem::exact_objective(const ActuatorVector& x) const {
+  const ActuatorVector dt = x - x_trim, dp = x - x_previous;
+  const Wrench slack = (desired_wrench - exact_wrench(command(x))).cwiseQuotient(wrench_scale).cwiseQuotient(sigma);
+  return trim_weight.dot(dt.cwiseAbs2()) + change_weight.dot(dp.cwiseAbs2()) + slack.squaredNorm();
+}
+
 ActuatorVector AllocationProblem::objective_gradient(const ActuatorVector& x) const {
   const Wrench weighted = normalised_residual(x).cwiseQuotient(sigma.cwiseAbs2());
   return 2.0 * (trim_weight.cwiseProduct(x - x_trim) + change_weight.cwiseProduct(x - x_previous)) -

@@ -22,13 +22,6 @@ void AllocationTnlp::start(const AllocationProblem& problem, const SolveBudget& 
   iterations_ = 0;
 }
 
-double AllocationTnlp::eliminated_objective(const ActuatorVector& x_full) const {
-  const AllocationProblem& p = *problem_;
-  const Wrench slack = (constraint_rhs() - constraint_function(x_full)).cwiseQuotient(p.sigma);
-  return p.trim_weight.dot((x_full - p.x_trim).cwiseAbs2()) + p.change_weight.dot((x_full - p.x_previous).cwiseAbs2()) +
-         slack.squaredNorm();
-}
-
 ActuatorVector AllocationTnlp::full_vector(const Ipopt::Number* x) const {
   ActuatorVector full = problem_->lo;  // removed actuators sit at lo = hi
   for (int i = 0; i < kActuatorCount; ++i) {

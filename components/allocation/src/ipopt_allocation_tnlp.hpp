@@ -63,7 +63,7 @@ class AllocationTnlp : public Ipopt::TNLP {
   // the objective with the slack eliminated (to rank points by).
   virtual Wrench constraint_function(const ActuatorVector& x_full) const = 0;
   virtual Wrench constraint_rhs() const = 0;
-  double eliminated_objective(const ActuatorVector& x_full) const;
+  virtual double eliminated_objective(const ActuatorVector& x_full) const = 0;
   // Number of Hessian entries beyond the diagonal (the exact formulation's tilt-thrust terms).
   virtual int extra_hessian_entries() const { return 0; }
 

@@ -20,6 +20,7 @@ class LinearAllocationTnlp final : public AllocationTnlp {
  protected:
   Wrench constraint_function(const ActuatorVector& x_full) const override;
   Wrench constraint_rhs() const override;
+  double eliminated_objective(const ActuatorVector& x_full) const override { return problem_->objective(x_full); }
 };
 
 class NonlinearAllocationTnlp final : public AllocationTnlp {
@@ -34,6 +35,7 @@ class NonlinearAllocationTnlp final : public AllocationTnlp {
  protected:
   Wrench constraint_function(const ActuatorVector& x_full) const override;
   Wrench constraint_rhs() const override;
+  double eliminated_objective(const ActuatorVector& x_full) const override { return problem_->exact_objective(x_full); }
   // One thrust-tilt entry per rotor, always (zero when either is removed): the rotor wrench
   // T g(t) has g'' = -g and surfaces are linear, so these are the only off-diagonal terms.
   int extra_hessian_entries() const override { return kRotorCount; }

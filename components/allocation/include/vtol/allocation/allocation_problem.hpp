@@ -67,6 +67,9 @@ struct AllocationProblem {
   std::uint32_t active_bounds(const ActuatorVector& x, double tolerance) const;
   // Objective with the slack eliminated (s_j = residual_j / sigma_j).
   double objective(const ActuatorVector& x) const;
+  // The same objective with the exact wrench in place of the linearised one (what the
+  // nonlinear formulation minimises).
+  double exact_objective(const ActuatorVector& x) const;
   // Gradient of objective() with respect to x (removed entries are not meaningful).
   ActuatorVector objective_gradient(const ActuatorVector& x) const;
   // Linearised and exact wrench of a command (removed actuators at their physical value).
