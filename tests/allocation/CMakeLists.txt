@@ -8,3 +8,8 @@ vtol_gtest(allocation_solver_test
   DEPS vtol_allocation_scenarios
   LABELS allocation
   TIMEOUT 180)
+# Its own binary: it replaces the global operator new to count allocations.
+vtol_gtest(allocation_no_allocation_test
+  SOURCES no_allocation_test.cpp
+  DEPS vtol_allocation_scenarios
+  LABELS allocation)

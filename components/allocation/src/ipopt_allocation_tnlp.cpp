@@ -111,29 +111,54 @@ bool AllocationTnlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipo
   return true;
 }
 
-void AllocationTnlp::jacobian_structure(Ipopt::Index* i_row, Ipopt::Index* j_col) const {
+bool AllocationTnlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
+  const Wrench w = constraint_function(full_vector(x));
+  for (int j = 0; j < kAxes; ++j) g[j] = w[j] + problem_->sigma[j] * x[kSlack + j];
+  return true;
+}
+
+bool AllocationTnlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
+                                Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) {
+  // Dense rows over the actuators, then the slack identity scaled by sigma.
   int e = 0;
-  for (int j = 0; j < kAxes; ++j) {
-    for (int i = 0; i < kActuatorCount; ++i, ++e) {
-      i_row[e] = j;
-      j_col[e] = i;
+  if (!values) {
+    for (int j = 0; j < kAxes; ++j) {
+      for (int i = 0; i < kActuatorCount; ++i, ++e) {
+        i_row[e] = j;
+        j_col[e] = i;
+      }
     }
+    for (int j = 0; j < kAxes; ++j, ++e) {
+      i_row[e] = j;
+      j_col[e] = kSlack + j;
+    }
+    return true;
   }
-  for (int j = 0; j < kAxes; ++j, ++e) {
-    i_row[e] = j;
-    j_col[e] = kSlack + j;
+  const NormalisedMatrix jacobian = constraint_jacobian(full_vector(x));
+  for (int j = 0; j < kAxes; ++j) {
+    for (int i = 0; i < kActuatorCount; ++i) values[e++] = jacobian(j, i);
   }
+  for (int j = 0; j < kAxes; ++j) values[e++] = problem_->sigma[j];
+  return true;
 }
 
-void AllocationTnlp::hessian_diagonal_structure(Ipopt::Index* i_row, Ipopt::Index* j_col) const {
-  for (int k = 0; k < kActuatorCount + kAxes; ++k) i_row[k] = j_col[k] = k;
-}
-
-void AllocationTnlp::hessian_diagonal_values(Ipopt::Number obj_factor, Ipopt::Number* values) const {
+bool AllocationTnlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+                            const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* i_row, Ipopt::Index* j_col,
+                            Ipopt::Number* values) {
+  // The objective's Hessian is diagonal: 2 (w + d) per actuator (2 for a removed one's
+  // anchor), 2 per slack.
+  const int diagonal = kActuatorCount + kAxes;
+  if (!values) {
+    for (int k = 0; k < diagonal; ++k) i_row[k] = j_col[k] = k;
+    extra_hessian_structure(i_row + diagonal, j_col + diagonal);
+    return true;
+  }
   for (int i = 0; i < kActuatorCount; ++i) {
     values[i] = obj_factor * 2.0 * (is_free(i) ? problem_->trim_weight[i] + problem_->change_weight[i] : 1.0);
   }
   for (int j = 0; j < kAxes; ++j) values[kSlack + j] = obj_factor * 2.0;
+  add_constraint_hessian(full_vector(x), lambda, values, values + diagonal);
+  return true;
 }
 
 bool AllocationTnlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,

@@ -11,7 +11,7 @@
 // Besides the callbacks it keeps what makes a solve fast and safe in a loop: the previous
 // primal/dual solution for warm starts, the best feasible point seen (every point in the
 // window is feasible: the slack absorbs the wrench error), and the budget check that stops
-// Ipopt at the deadline. Nothing is allocated after the first solve of a problem structure.
+// Ipopt at the deadline. The TNLP allocates nothing per solve (Ipopt itself does).
 #pragma once
 
 #include <coin/IpTNLP.hpp>
@@ -48,6 +48,12 @@ class AllocationTnlp : public Ipopt::TNLP {
                           Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override;
   bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override;
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac,
+                  Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor, Ipopt::Index m,
+              const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index* i_row,
+              Ipopt::Index* j_col, Ipopt::Number* values) override;
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
                              Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
                              Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
@@ -59,21 +65,23 @@ class AllocationTnlp : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  protected:
-  // The formulation: g(x) of the full normalised actuator vector, its right-hand side, and
-  // the objective with the slack eliminated (to rank points by).
+  // The formulation: g(x) of the full normalised actuator vector, its Jacobian (removed
+  // columns zero), its right-hand side, and the objective with the slack eliminated (to
+  // rank points by).
   virtual Wrench constraint_function(const ActuatorVector& x_full) const = 0;
+  virtual NormalisedMatrix constraint_jacobian(const ActuatorVector& x_full) const = 0;
   virtual Wrench constraint_rhs() const = 0;
   virtual double eliminated_objective(const ActuatorVector& x_full) const = 0;
-  // Number of Hessian entries beyond the diagonal (the exact formulation's tilt-thrust terms).
+  // Hessian entries beyond the diagonal: their count, structure and the constraints' second
+  // derivatives weighted by lambda (added to the diagonal and the extra entries).
   virtual int extra_hessian_entries() const { return 0; }
+  virtual void extra_hessian_structure(Ipopt::Index* /*i_row*/, Ipopt::Index* /*j_col*/) const {}
+  virtual void add_constraint_hessian(const ActuatorVector& /*x_full*/, const Ipopt::Number* /*lambda*/,
+                                      Ipopt::Number* /*diagonal*/, Ipopt::Number* /*extra*/) const {}
 
   // Full normalised actuator vector from Ipopt's variables (removed actuators at lo = hi).
   ActuatorVector full_vector(const Ipopt::Number* x) const;
   bool is_free(int actuator) const { return problem_->is_free(actuator); }
-  // Writes the constant part of the Jacobian (the slack identity) and the structure.
-  void jacobian_structure(Ipopt::Index* i_row, Ipopt::Index* j_col) const;
-  void hessian_diagonal_structure(Ipopt::Index* i_row, Ipopt::Index* j_col) const;
-  void hessian_diagonal_values(Ipopt::Number obj_factor, Ipopt::Number* values) const;
 
   static constexpr int kSlack = kActuatorCount;  // index of the first slack variable
   const AllocationProblem* problem_ = nullptr;

@@ -18,61 +18,42 @@ Wrench NonlinearAllocationTnlp::constraint_rhs() const {
   return problem_->desired_wrench.cwiseQuotient(problem_->wrench_scale);
 }
 
-bool NonlinearAllocationTnlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
-  const Wrench w = constraint_function(full_vector(x));
-  for (int j = 0; j < kAxes; ++j) g[j] = w[j] + problem_->sigma[j] * x[kSlack + j];
-  return true;
+NormalisedMatrix NonlinearAllocationTnlp::constraint_jacobian(const ActuatorVector& x_full) const {
+  const AllocationProblem& p = *problem_;
+  const ActuatorVector u = p.physical_command(p.command(x_full));
+  NormalisedMatrix j = p.wrench_scale.cwiseInverse().asDiagonal() * p.model->matrix(u, p.dynamic_pressure_pa, p.efficiency) *
+                       p.range.asDiagonal();
+  for (int i = 0; i < kActuatorCount; ++i) {
+    if (!is_free(i)) j.col(i).setZero();  // a removed actuator sits at its fixed value
+  }
+  return j;
 }
 
-bool NonlinearAllocationTnlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
-                                         Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) {
-  if (!values) {
-    jacobian_structure(i_row, j_col);
-    return true;
+void NonlinearAllocationTnlp::extra_hessian_structure(Ipopt::Index* i_row, Ipopt::Index* j_col) const {
+  for (int r = 0; r < kRotorCount; ++r) {
+    i_row[r] = kRotorCount + r;  // tilt row, thrust column: lower triangle
+    j_col[r] = r;
   }
-  const AllocationProblem& p = *problem_;
-  const ActuatorVector u = p.physical_command(p.command(full_vector(x)));
-  const vehicle::EffectivenessMatrix b = p.model->matrix(u, p.dynamic_pressure_pa, p.efficiency);
-  int e = 0;
-  for (int j = 0; j < kAxes; ++j) {
-    for (int i = 0; i < kActuatorCount; ++i) {
-      values[e++] = is_free(i) ? b(j, i) * p.range[i] / p.wrench_scale[j] : 0.0;  // removed: fixed value
-    }
-  }
-  for (int j = 0; j < kAxes; ++j) values[e++] = p.sigma[j];
-  return true;
 }
 
-bool NonlinearAllocationTnlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
-                                     Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
-                                     Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) {
-  const int diagonal = kActuatorCount + kAxes;
-  if (!values) {
-    hessian_diagonal_structure(i_row, j_col);
-    for (int r = 0; r < kRotorCount; ++r) {
-      i_row[diagonal + r] = kRotorCount + r;  // tilt row, thrust column: lower triangle
-      j_col[diagonal + r] = r;
-    }
-    return true;
-  }
-  hessian_diagonal_values(obj_factor, values);
+void NonlinearAllocationTnlp::add_constraint_hessian(const ActuatorVector& x_full, const Ipopt::Number* lambda,
+                                                     Ipopt::Number* diagonal, Ipopt::Number* extra) const {
   const AllocationProblem& p = *problem_;
-  const ActuatorVector u = p.command(full_vector(x));
+  const ActuatorVector u = p.command(x_full);
   Wrench lambda_scaled;
   for (int j = 0; j < kAxes; ++j) lambda_scaled[j] = lambda[j] / p.wrench_scale[j];
   for (int r = 0; r < kRotorCount; ++r) {
     const int thrust = r, tilt = kRotorCount + r;
-    values[diagonal + r] = 0.0;
+    extra[r] = 0.0;
     if (!is_free(thrust) || !is_free(tilt)) continue;
     const double e = p.efficiency.rotor[r];
     const double tilt_rad = u[tilt];
     // d2/dT dt (e T g(t)) = e g'(t);  d2/dt2 = e T g''(t) = -e T g(t); chain rule for x = u / range.
     const double cross = e * lambda_scaled.dot(p.model->rotor_unit_wrench_tilt_derivative(r, tilt_rad));
     const double curvature = -e * u[thrust] * lambda_scaled.dot(p.model->rotor_unit_wrench(r, tilt_rad));
-    values[diagonal + r] = cross * p.range[thrust] * p.range[tilt];
-    values[tilt] += curvature * p.range[tilt] * p.range[tilt];
+    extra[r] = cross * p.range[thrust] * p.range[tilt];
+    diagonal[tilt] += curvature * p.range[tilt] * p.range[tilt];
   }
-  return true;
 }
 
 }  // namespace vtol::allocation

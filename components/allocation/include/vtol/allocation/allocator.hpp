@@ -11,8 +11,9 @@
 // for every solver: optimal (wrench achieved), saturated (tracked by axis priority),
 // deadline (over budget: the best feasible point found), failed (previous command held).
 // The command is always finite and within the position and rate limits.
-// It reads no clock of its own (the budget's clock is injected) and allocates nothing per
-// step once the solver has seen the current fault structure.
+// It reads no clock of its own (the budget's clock is injected). Its own per-step work
+// allocates nothing (fixed-size problem, solvers with fixed-capacity storage); Ipopt, when
+// it is the solver, allocates internally on every solve.
 #pragma once
 
 #include <memory>
