@@ -37,6 +37,10 @@ class Allocator {
   Allocator(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, const SolveClock& clock,
             SolverKind solver);
 
+  // Holds references into itself (problem builder, solver state): not copyable or movable.
+  Allocator(const Allocator&) = delete;
+  Allocator& operator=(const Allocator&) = delete;
+
   const AllocationResult& allocate(const AllocationRequest& request, const FaultSet& faults);
 
   // Why a request would be rejected, or an empty string (checked inside allocate as well).
