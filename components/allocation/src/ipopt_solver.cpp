@@ -2,11 +2,14 @@
 // from step to step.
 //
 // The first solve goes through OptimizeTNLP; later ones, faults included, through
-// ReOptimizeTNLP, warm-started from the previous primal and dual solution. Tuned options declare what the formulation guarantees (constant
-// Hessian and Jacobian for the linearised QP), switch on Mehrotra's predictor-corrector
-// for the convex QP, and may route the KKT factorisation to the dense LDL^T behind the MA27
-// interface. print_level 0 and no output files: nothing is printed in the loop. The
-// "ipopt_default" solver sets only print_level and the banner: Ipopt's own defaults.
+// ReOptimizeTNLP, warm-started from the previous primal and dual solution. Tuned options
+// declare what the formulation guarantees (constant Hessian and Jacobian for the
+// linearised QP), set the barrier strategy from the config (monotone by default;
+// Mehrotra's predictor-corrector on request, convex problem only), pass any further
+// options the config names, and may route the KKT factorisation to the dense LDL^T behind
+// the MA27 interface. print_level 0 and no options file: nothing is printed or read in
+// the loop. The "ipopt_default" solver sets only print_level and the banner: Ipopt's own
+// defaults, MUMPS.
 #include <coin/IpIpoptApplication.hpp>
 
 #include "ipopt_formulations.hpp"
