@@ -12,10 +12,25 @@ double AllocationProblem::objective(const ActuatorVector& x) const {
   return trim_weight.dot(dt.cwiseAbs2()) + change_weight.dot(dp.cwiseAbs2()) + slack.squaredNorm();
 }
 
+double AllocationProblem::exact_objective(const ActuatorVector& x) const {
+  const ActuatorVector dt = x - x_trim, dp = x - x_previous;
+  const Wrench slack = (desired_wrench - exact_wrench(command(x))).cwiseQuotient(wrench_scale).cwiseQuotient(sigma);
+  return trim_weight.dot(dt.cwiseAbs2()) + change_weight.dot(dp.cwiseAbs2()) + slack.squaredNorm();
+}
+
 ActuatorVector AllocationProblem::objective_gradient(const ActuatorVector& x) const {
   const Wrench weighted = normalised_residual(x).cwiseQuotient(sigma.cwiseAbs2());
   return 2.0 * (trim_weight.cwiseProduct(x - x_trim) + change_weight.cwiseProduct(x - x_previous)) -
          2.0 * b_normalised.transpose() * weighted;
+}
+
+std::uint32_t AllocationProblem::active_bounds(const ActuatorVector& x, double tolerance) const {
+  std::uint32_t mask = 0;
+  for (int k = 0; k < free_count; ++k) {
+    const int i = free_index[k];
+    if (x[i] - lo[i] <= tolerance || hi[i] - x[i] <= tolerance) mask |= 1u << i;
+  }
+  return mask;
 }
 
 ActuatorVector AllocationProblem::physical_command(const ActuatorVector& command) const {
