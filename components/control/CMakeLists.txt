@@ -24,3 +24,10 @@ vtol_library(vtol_control
 vtol_benchmark(vtol_control_bench
   SOURCES bench/bench_flight_controller.cpp
   DEPS vtol_control)
+
+# DDS node and process.
+add_library(vtol_control_node STATIC node/controller_node.cpp)
+target_include_directories(vtol_control_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node)
+target_link_libraries(vtol_control_node PUBLIC vtol_control vtol_common_dds)
+vtol_warnings(vtol_control_node)
+vtol_executable(vtol-controller SOURCES node/main.cpp DEPS vtol_control_node vtol_common_util)

@@ -16,3 +16,10 @@ vtol_gtest(vtol_control_tests
   DEPS vtol_control
   LABELS control
   TIMEOUT 120)
+
+vtol_gtest(vtol_controller_node_tests
+  SOURCES test_controller_node.cpp
+  DEPS vtol_common_dds vtol_test_support
+  LABELS control integration
+  TIMEOUT 90)
+add_dependencies(vtol_controller_node_tests vtol-controller)

@@ -1,0 +1,57 @@
+// The flight controller bound to its topics. Data-triggered: each SensorData of a new step k
+// is converted at the edge, fed to FlightController::step, and WrenchSetpoint k and
+// ControlSetpoint k are written, then k is acknowledged (lockstep). A repeated step (the
+// plant re-sends after a lost handshake) re-publishes the outputs of k without stepping the
+// controller again. Stops on SimStep.final_step or SIGTERM.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "vtol/common/lockstep.hpp"
+#include "vtol/common/log.hpp"
+#include "vtol/control/flight_controller.hpp"
+
+namespace vtol::control {
+
+struct ControllerNodeOptions {
+  std::string id = "controller";        // header.source and the lockstep component name
+  bool acknowledge_steps = true;        // take part in the lockstep handshake
+  double status_period_s = 1.0;         // ComponentStatus period, simulation time
+};
+
+class ControllerNode {
+ public:
+  ControllerNode(bus::Participant& participant, std::unique_ptr<FlightController> controller,
+                 ControllerNodeOptions options);
+  // Runs until the final step or a shutdown request. Returns the exit code.
+  int run();
+
+ private:
+  void on_sensor(const vtol_msg_SensorData& sample);
+  void publish(uint64_t step, int64_t stamp_ns);
+  void publish_status(uint64_t step, int64_t stamp_ns, vtol_msg_ComponentState state);
+
+  bus::Participant& participant_;
+  std::unique_ptr<FlightController> controller_;
+  ControllerNodeOptions options_;
+  Log log_;
+  bus::Reader<vtol_msg_SensorData> sensors_;
+  bus::Reader<vtol_msg_SimStep> steps_;
+  bus::Writer<vtol_msg_WrenchSetpoint> wrench_writer_;
+  bus::Writer<vtol_msg_ControlSetpoint> setpoint_writer_;
+  bus::Writer<vtol_msg_ComponentStatus> status_writer_;
+  std::unique_ptr<bus::StepAcknowledger> ack_;
+  bool have_step_ = false;
+  uint64_t last_step_ = 0;
+  uint64_t rejected_reported_ = 0;
+  double last_status_time_s_ = -1e9;
+  bool final_step_ = false;
+};
+
+// Edge conversions (public for tests).
+SensorEstimate to_estimate(const vtol_msg_SensorData& s);
+void to_message(const WrenchSetpoint& w, vtol_msg_WrenchSetpoint& out);
+void to_message(const ControlSetpoint& c, vtol_msg_ControlSetpoint& out);
+
+}  // namespace vtol::control

@@ -1,0 +1,28 @@
+// vtol-controller: SensorData -> flight controller -> WrenchSetpoint, ControlSetpoint.
+//
+//   vtol-controller --mission config/scenarios/X.yaml [--config config/control/tiltrotor.yaml]
+//                   [--vehicle config/vehicle/tiltrotor.yaml] [--id controller] [--no-lockstep]
+//
+// The mission is the `mission:` block of the given file (a scenario file).
+#include "controller_node.hpp"
+#include "vtol/common/cli.hpp"
+#include "vtol/common/paths.hpp"
+#include "vtol/common/shutdown.hpp"
+
+int main(int argc, char** argv) {
+  vtol::ShutdownSignal::install();
+  return vtol::run_main("vtol-controller", [&] {
+    const vtol::CommandLine args(argc, argv, {"mission", "config", "vehicle", "id"}, {"no-lockstep"});
+    const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
+    const auto config = vtol::control::load_controller_config(vtol::config_path(args.get("config", "config/control/tiltrotor.yaml")), vehicle);
+    const auto mission_file = vtol::ConfigNode::load_file(vtol::config_path(args.require("mission")));
+    auto controller = std::make_unique<vtol::control::FlightController>(config, vehicle,
+                                                                         vtol::control::parse_mission(mission_file["mission"]));
+    vtol::bus::Participant participant;
+    vtol::control::ControllerNodeOptions options;
+    options.id = args.get("id", "controller");
+    options.acknowledge_steps = !args.has("no-lockstep");
+    vtol::control::ControllerNode node(participant, std::move(controller), options);
+    return node.run();
+  });
+}
