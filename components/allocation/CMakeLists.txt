@@ -23,3 +23,5 @@ vtol_library(vtol_allocation
 vtol_library(vtol_allocation_scenarios
   SOURCES src/reference_scenarios.cpp
   DEPS vtol_allocation)
+
+add_subdirectory(node)

@@ -1,0 +1,36 @@
+// vtol-allocator: WrenchSetpoint + SensorData + FaultReport -> ActuatorCommand, AllocationStatus.
+//
+//   vtol-allocator [--config config/allocation/allocation.yaml] [--vehicle config/vehicle/tiltrotor.yaml]
+//                  [--solver ipopt|ipopt_default|ipopt_nlp|active_set|pinv|least_norm] [--id allocator] [--no-lockstep]
+#include "allocator_node.hpp"
+#include "vtol/common/cli.hpp"
+#include "vtol/common/paths.hpp"
+#include "vtol/common/shutdown.hpp"
+
+int main(int argc, char** argv) {
+  vtol::ShutdownSignal::install();
+  return vtol::run_main("vtol-allocator", [&] {
+    const vtol::CommandLine args(argc, argv, {"config", "vehicle", "solver", "id"}, {"no-lockstep"});
+    const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
+    auto config = vtol::allocation::load_allocation_config(vtol::config_path(args.get("config", "config/allocation/allocation.yaml")));
+    vtol::allocation::SolverKind solver = config.solver;
+    if (args.has("solver")) {
+      using vtol::allocation::SolverKind;
+      bool known = false;
+      for (SolverKind k : {SolverKind::kIpopt, SolverKind::kIpoptDefault, SolverKind::kIpoptNlp, SolverKind::kActiveSet,
+                           SolverKind::kPseudoInverse, SolverKind::kLeastNorm}) {
+        if (args.get("solver") == vtol::allocation::solver_name(k)) {
+          solver = k;
+          known = true;
+        }
+      }
+      if (!known) throw vtol::UsageError("unknown --solver '" + args.get("solver") + "' (ipopt, ipopt_default, ipopt_nlp, active_set, pinv, least_norm)");
+    }
+    vtol::bus::Participant participant;
+    vtol::allocation::AllocatorNodeOptions options;
+    options.id = args.get("id", "allocator");
+    options.acknowledge_steps = !args.has("no-lockstep");
+    vtol::allocation::AllocatorNode node(participant, vehicle, config, solver, options);
+    return node.run();
+  });
+}
