@@ -1,0 +1,147 @@
+#!/usr/bin/env bash
+# The main job: flies one scenario end to end with every component as its own process over
+# DDS, records every topic, prints progress and a verdict, draws the figures.
+#
+#   deploy/run.sh SCENARIO [--knowledge known|unaware|both] [--realtime] [--solver NAME] [--out DIR]
+#
+#   SCENARIO     a name under config/scenarios/ (hover_nominal, mission_nominal,
+#                hover_motor_loss, hover_tilt_lock, cruise_motor_loss, cruise_elevator_lock,
+#                cruise_aileron_lock) or a path to a scenario file
+#   --knowledge  known: the scenario tells the allocator what failed at the injection time
+#                (the paper's assumption); unaware: nobody does; both: one run of each.
+#                Default known. Nominal scenarios ignore it.
+#   --realtime   pace on the wall clock instead of lockstep
+#   --solver     allocator solver override (ipopt, pinv, ...)
+#
+# Writes out/SCENARIO/KNOWLEDGE/ (nominal: out/SCENARIO/nominal/): recording/*.csv,
+# summary.json, logs/*.log; PNG figures in out/SCENARIO/. Exit code 0 exactly when every
+# run passed. Builds first if needed. Lockstep runs are deterministic.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+usage() { sed -n '2,20p' "$0" >&2; exit 2; }
+[[ $# -ge 1 ]] || usage
+scenario=$1
+shift
+knowledge=known
+mode=lockstep
+solver=""
+out_root=out
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --knowledge) knowledge=${2:?--knowledge needs known, unaware or both}; shift 2 ;;
+    --realtime) mode=realtime; shift ;;
+    --solver) solver=${2:?--solver needs a name}; shift 2 ;;
+    --out) out_root=${2:?--out needs a directory}; shift 2 ;;
+    -h|--help) usage ;;
+    *) echo "run.sh: unknown argument '$1'" >&2; usage ;;
+  esac
+done
+case "$knowledge" in known|unaware|both) ;; *) echo "run.sh: --knowledge must be known, unaware or both" >&2; exit 2 ;; esac
+
+scenario_file=$scenario
+[[ -f "$scenario_file" ]] || scenario_file="config/scenarios/$scenario.yaml"
+[[ -f "$scenario_file" ]] || { echo "run.sh: no scenario '$scenario' (looked for $scenario_file)" >&2; exit 2; }
+name=$(basename "$scenario_file" .yaml)
+
+build_dir=${BUILD_DIR:-build}
+bin=$build_dir/bin
+needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-topic)
+missing=0
+for b in "${needed[@]}"; do [[ -x "$bin/$b" ]] || missing=1; done
+if [[ $missing -eq 1 || "${VTOL_REBUILD:-0}" == 1 ]]; then
+  echo "run.sh: building ..."
+  tools/bootstrap.sh >/dev/null
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$build_dir" -j "$(nproc)" --target "${needed[@]}" >/dev/null
+fi
+
+# What the scenario is: its plant file and whether it injects a failure.
+describe=$("$bin/vtol-scenario" --scenario "$scenario_file" --describe) || exit 2
+sim_file=$(sed -n 's/^sim_file=//p' <<<"$describe")
+has_failure=$(sed -n 's/^failure=//p' <<<"$describe")
+if [[ "$has_failure" != yes ]]; then
+  runs=(nominal)
+elif [[ "$knowledge" == both ]]; then
+  runs=(known unaware)
+else
+  runs=("$knowledge")
+fi
+
+# One DDS domain per run of this script, so parallel runs never meet.
+export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$(( (RANDOM % 200) + 20 ))}
+
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
+}
+trap cleanup EXIT INT TERM
+
+fly() {
+  local run=$1
+  local dir=$out_root/$name/$run
+  rm -rf "$dir"
+  mkdir -p "$dir/logs" "$dir/recording"
+  local lockstep_set=sensing,controller,allocator,scenario
+  local knowledge_flag=unaware
+  [[ "$run" == known ]] && knowledge_flag=known
+  local solver_flag=()
+  [[ -n "$solver" ]] && solver_flag=(--solver "$solver")
+  local plant_mode=(--mode "$mode")
+  [[ "$mode" == lockstep ]] && plant_mode+=(--lockstep "$lockstep_set")
+  echo "run.sh: $name ($run, $mode), domain $VTOL_DOMAIN_ID -> $dir"
+
+  pids=()
+  "$bin/vtol-topic" record --all --until-final-step --out "$dir/recording" >"$dir/logs/recorder.out" 2>"$dir/logs/recorder.log" &
+  pids+=($!)
+  "$bin/vtol-allocator" "${solver_flag[@]}" >"$dir/logs/allocator.out" 2>"$dir/logs/allocator.log" &
+  pids+=($!)
+  "$bin/vtol-controller" --mission "$scenario_file" >"$dir/logs/controller.out" 2>"$dir/logs/controller.log" &
+  pids+=($!)
+  "$bin/vtol-sensing" --expect-setpoints >"$dir/logs/sensing.out" 2>"$dir/logs/sensing.log" &
+  pids+=($!)
+  "$bin/vtol-scenario" --scenario "$scenario_file" --knowledge "$knowledge_flag" --summary "$dir/summary.json" \
+    2>"$dir/logs/scenario.log" | tee "$dir/logs/scenario.out" &
+  local scenario_pid=$!
+  pids+=($scenario_pid)
+  sleep 0.5   # the recorder and the components open their endpoints before step 0
+  local plant_rc=0
+  "$bin/vtol-plant" --scenario "$sim_file" "${plant_mode[@]}" >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
+  # Every component stops on the plant's final step; give them time, then insist.
+  local deadline=$((SECONDS + 20))
+  for p in "${pids[@]}"; do
+    while kill -0 "$p" 2>/dev/null && [[ $SECONDS -lt $deadline ]]; do sleep 0.2; done
+    kill "$p" 2>/dev/null || true
+    wait "$p" 2>/dev/null || true
+  done
+  pids=()
+  if [[ $plant_rc -ne 0 ]]; then
+    echo "run.sh: plant exited $plant_rc; last lines of its log:" >&2
+    tail -n 5 "$dir/logs/plant.log" >&2
+  fi
+  [[ -f "$dir/summary.json" ]] || { echo "run.sh: no summary.json written (see $dir/logs/scenario.log)" >&2; return 1; }
+  python3 - "$dir/summary.json" "$name" "$run" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+keys = ["crashed", "max_attitude_error_deg", "altitude_loss_m", "max_cross_track_m", "final_position_error_m", "recovery_time_s"]
+def fmt(v):
+    return f"{v:.2f}" if isinstance(v, float) else str(v)
+print(f"verdict: {sys.argv[2]} ({sys.argv[3]}): {'PASSED' if s.get('passed') else 'FAILED'}  " +
+      "  ".join(f"{k}={fmt(s.get(k))}" for k in keys))
+sys.exit(0 if s.get("passed") else 1)
+PY
+}
+
+status=0
+for run in "${runs[@]}"; do
+  fly "$run" || status=1
+done
+
+# Figures: under the interpreter that has matplotlib (a plain Debian python3 does).
+plotter=python3
+for candidate in /usr/bin/python3 python3; do
+  if "$candidate" -c "import matplotlib, numpy" 2>/dev/null; then plotter=$candidate; break; fi
+done
+"$plotter" tools/plot_scenario.py "$out_root/$name" || echo "run.sh: plots not drawn (see message above)" >&2
+exit $status
