@@ -61,6 +61,7 @@ fi
 describe=$("$bin/vtol-scenario" --scenario "$scenario_file" --describe) || exit 2
 sim_file=$(sed -n 's/^sim_file=//p' <<<"$describe")
 has_failure=$(sed -n 's/^failure=//p' <<<"$describe")
+duration_s=$(sed -n 's/^duration_s=//p' <<<"$describe")
 if [[ "$has_failure" != yes ]]; then
   runs=(nominal)
 elif [[ "$knowledge" == both ]]; then
@@ -107,7 +108,7 @@ fly() {
   pids+=($scenario_pid)
   sleep 0.5   # the recorder and the components open their endpoints before step 0
   local plant_rc=0
-  "$bin/vtol-plant" --scenario "$sim_file" "${plant_mode[@]}" >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
+  "$bin/vtol-plant" --scenario "$sim_file" --duration "$duration_s" "${plant_mode[@]}" >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
   # Every component stops on the plant's final step; give them time, then insist.
   local deadline=$((SECONDS + 20))
   for p in "${pids[@]}"; do
