@@ -1,6 +1,7 @@
 # Per-pair anomaly detection. vtol_detection is the DDS-free core (RLS, ARX, Z-score, pair
 # detector, detector bank fed one SignalFrame at a time); vtol_detection_config turns
-# config/detection/*.yaml into the core's plain structs.
+# config/detection/*.yaml into the core's plain structs; vtol_detection_node is the DDS shell
+# (SignalFrame topic conversion, the node) and vtol-detector the process hosting it.
 vtol_library(vtol_detection
   SOURCES
     src/recursive_least_squares.cpp
@@ -13,6 +14,14 @@ vtol_library(vtol_detection
 vtol_library(vtol_detection_config
   SOURCES src/detection_config.cpp
   DEPS vtol_detection vtol_common_config)
+
+vtol_library(vtol_detection_node
+  SOURCES src/signal_frame_message.cpp src/detector_node.cpp
+  DEPS vtol_detection vtol_common_dds)
+
+vtol_executable(vtol-detector
+  SOURCES main.cpp
+  DEPS vtol_detection_node vtol_detection_config)
 
 vtol_benchmark(detection_benchmark
   SOURCES bench/rls_benchmark.cpp

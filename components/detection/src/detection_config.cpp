@@ -1,8 +1,10 @@
 // YAML -> DetectorBankConfig, with defaults, unit conversion (s -> samples) and range checks.
 #include "vtol/detection/detection_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 namespace vtol::detection {
 
@@ -152,6 +154,26 @@ DetectorSetup load_detector_setup(const ConfigNode& detector) {
     setup.bank.pairs.push_back(std::move(c));
   }
   return setup;
+}
+
+DetectorBankConfig select_pairs(const DetectorBankConfig& bank, const std::vector<std::string>& names) {
+  std::string known;
+  for (const PairDetectorConfig& p : bank.pairs) known += (known.empty() ? "" : ", ") + p.name;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto is_named = [&](const PairDetectorConfig& p) { return p.name == names[i]; };
+    if (std::none_of(bank.pairs.begin(), bank.pairs.end(), is_named)) {
+      throw std::invalid_argument("unknown pair '" + names[i] + "' (configured: " + known + ")");
+    }
+    if (std::find(names.begin(), names.begin() + static_cast<long>(i), names[i]) != names.begin() + static_cast<long>(i)) {
+      throw std::invalid_argument("pair '" + names[i] + "' named twice");
+    }
+  }
+  DetectorBankConfig chosen;
+  chosen.angles = bank.angles;
+  for (const PairDetectorConfig& p : bank.pairs) {
+    if (std::find(names.begin(), names.end(), p.name) != names.end()) chosen.pairs.push_back(p);
+  }
+  return chosen;
 }
 
 }  // namespace vtol::detection

@@ -4,6 +4,9 @@
 // key of `defaults`. Every error is a ConfigError naming file, line and field.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "vtol/common/config.hpp"
 #include "vtol/detection/detector_bank.hpp"
 
@@ -19,5 +22,9 @@ DetectorSetup load_detector_setup(const ConfigNode& detector);
 
 // "roll.measured", "roll.commanded", "roll.error"; a ConfigError at `where` otherwise.
 SignalRef parse_signal_ref(const ConfigNode& where);
+
+// The bank with only the pairs named (kept in the configuration's order), for a process that
+// hosts a subset. std::invalid_argument on an unknown or repeated name, listing the known ones.
+DetectorBankConfig select_pairs(const DetectorBankConfig& bank, const std::vector<std::string>& names);
 
 }  // namespace vtol::detection
