@@ -1,5 +1,6 @@
 # ALFA dataset tools: CSV reading, frame assembly and the dataset's evaluation protocol
-# (library vtol_alfa, no DDS), and the `vtol-alfa` executable (eval subcommand).
+# (library vtol_alfa, no DDS), and the `vtol-alfa` executable: eval (offline, the library
+# only) and replay (publishes a flight on the bus; the DDS part lives in replay.cpp).
 vtol_library(vtol_alfa
   SOURCES
     src/topic_csv.cpp
@@ -11,5 +12,5 @@ vtol_library(vtol_alfa
   DEPS vtol_detection_config vtol_common_config)
 
 vtol_executable(vtol-alfa
-  SOURCES main.cpp
-  DEPS vtol_alfa)
+  SOURCES main.cpp replay.cpp
+  DEPS vtol_alfa vtol_detection_node)

@@ -2,11 +2,15 @@
 //
 //   vtol-alfa eval [--data DIR] [--manifest FILE] --config FILE [--timeout S] [--json]
 //                  [--trace DIR] [--sequence NAME]...
+//   vtol-alfa replay [--data DIR] --sequence NAME --config FILE [--speed X | --fast]
+//                    [--lockstep ID1,ID2] [--readers N] [--ack-timeout S] [--discovery-timeout S]
+//                    [--max-resends N] [--source ID]
 //
 // eval: manifest -> per sequence: frames (frame_assembly) -> DetectorBank::step per frame ->
-// alarms -> protocol verdict -> table or JSON. Data folder: --data, else $VTOL_ALFA_DIR, else
-// ../shared/alfa; manifest default <data>/manifest.csv. Bad flags, config or input: one line
-// on stderr, exit 2.
+// alarms -> protocol verdict -> table or JSON.
+// replay: one sequence's frames -> SignalFrame + SimStep topics (replay.hpp).
+// Data folder: --data, else $VTOL_ALFA_DIR, else ../shared/alfa; manifest default
+// <data>/manifest.csv. Bad flags, config or input: one line on stderr, exit 2.
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -14,15 +18,24 @@
 #include <string>
 #include <vector>
 
+#include "replay.hpp"
 #include "vtol/alfa/evaluation.hpp"
 #include "vtol/alfa/report.hpp"
 #include "vtol/common/errors.hpp"
+#include "vtol/common/shutdown.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: vtol-alfa eval [--data DIR] [--manifest FILE] --config FILE [--timeout S] [--json] [--trace DIR] "
-    "[--sequence NAME]...";
+    "[--sequence NAME]...\n"
+    "       vtol-alfa replay [--data DIR] --sequence NAME --config FILE [--speed X | --fast] [--lockstep ID1,ID2] "
+    "[--readers N] [--ack-timeout S] [--discovery-timeout S] [--max-resends N] [--source ID]";
+
+std::string default_data_dir() {
+  const char* env = std::getenv("VTOL_ALFA_DIR");
+  return (env != nullptr && *env != '\0') ? env : "../shared/alfa";
+}
 
 struct EvalOptions {
   std::string data;
@@ -68,10 +81,7 @@ EvalOptions parse_eval(const std::vector<std::string>& args) {
     }
   }
   if (o.config.empty()) throw vtol::UsageError("--config FILE is required");
-  if (o.data.empty()) {
-    const char* env = std::getenv("VTOL_ALFA_DIR");
-    o.data = (env != nullptr && *env != '\0') ? env : "../shared/alfa";
-  }
+  if (o.data.empty()) o.data = default_data_dir();
   if (o.manifest.empty()) o.manifest = o.data + "/manifest.csv";
   return o;
 }
@@ -101,13 +111,15 @@ int run_eval(const EvalOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  vtol::ShutdownSignal::install();
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.empty() || args[0] == "--help" || args[0] == "-h") {
       std::cerr << kUsage << "\n";
       return args.empty() ? vtol::kExitBadInput : vtol::kExitOk;
     }
-    if (args[0] != "eval") throw vtol::UsageError("unknown subcommand '" + args[0] + "' (expected eval)");
+    if (args[0] == "replay") return vtol::alfa::run_replay(vtol::alfa::parse_replay(argc - 1, argv + 1, default_data_dir()));
+    if (args[0] != "eval") throw vtol::UsageError("unknown subcommand '" + args[0] + "' (expected eval or replay)");
     return run_eval(parse_eval({args.begin() + 1, args.end()}));
   } catch (const vtol::UsageError& e) {
     std::cerr << "vtol-alfa: " << e.what() << " (vtol-alfa --help for usage)\n";
