@@ -7,6 +7,7 @@ vtol_library(vtol_detection
     src/recursive_least_squares.cpp
     src/arx_model.cpp
     src/zscore_monitor.cpp
+    src/effectiveness_estimator.cpp
     src/pair_detector.cpp
     src/detector_bank.cpp
   DEPS Eigen3::Eigen)

@@ -2,7 +2,7 @@
 # edge (topic conversion, pair subsets), the ALFA tooling (CSV, protocol, evaluation on the
 # real flights when ../shared/alfa exists), and the processes over DDS (integration).
 vtol_gtest(detection_core_test
-  SOURCES rls_test.cpp arx_test.cpp zscore_test.cpp bank_test.cpp
+  SOURCES rls_test.cpp arx_test.cpp zscore_test.cpp bank_test.cpp effectiveness_test.cpp
   DEPS vtol_detection vtol_detection_config
   LABELS detection)
 

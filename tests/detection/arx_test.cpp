@@ -73,7 +73,9 @@ TEST(ArxModel, OutputErrorOverAHorizonRevealsAGainLossTheOneStepErrorHides) {
       one_step_fault += std::abs(a.error) / 40;
       horizon_fault += std::abs(b.error) / 40;
     }
-    if (t > 100) EXPECT_TRUE(b.predicted);
+    if (t > 100) {
+      EXPECT_TRUE(b.predicted);
+    }
   }
   EXPECT_LT(one_step_healthy, 1e-6);  // exact model: no error when healthy
   EXPECT_LT(horizon_healthy, 1e-6);

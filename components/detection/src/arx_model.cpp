@@ -77,7 +77,7 @@ double ArxModel::simulate_horizon() const {
   return simulated_[static_cast<std::size_t>(horizon - 1)];
 }
 
-ArxStep ArxModel::step(double y, const double* inputs) {
+ArxStep ArxModel::step(double y, const double* inputs, bool learn) {
   for (std::size_t k = 0; k < inputs_.size(); ++k) inputs_[k].push(inputs[k]);
   ArxStep out;
   const bool have_lags = samples_ >= history_depth_;
@@ -93,7 +93,7 @@ ArxStep ArxModel::step(double y, const double* inputs) {
       out.predicted = true;
     }
     out.error = y - out.prediction;
-    rls_.update(phi_, y);
+    if (learn) rls_.update(phi_, y);
   }
   outputs_.push(y);
   theta_head_ = (theta_head_ + 1) % theta_history_.size();

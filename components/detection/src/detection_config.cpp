@@ -53,23 +53,15 @@ AlarmDirection parse_direction(const ConfigNode& n) {
   n.fail("expected both, above or below, got '" + s + "'");
 }
 
-PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigNode>& defaults, double rate_hz) {
-  const PairFields f(pair, defaults, rate_hz);
-  PairDetectorConfig c;
-  c.name = pair.get_string("name");
-  if (c.name.empty() || c.name.size() > 23) pair.fail("name", "must have 1..23 characters (Alarm.pair is string<23>)");
-  c.output = parse_signal_ref(pair["output"]);
-  const ConfigNode inputs = pair["inputs"];
-  if (!inputs.is_sequence()) inputs.fail("expected a list of {signal, nb, delay}");
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const ConfigNode in = inputs.at(i);
-    c.inputs.push_back(parse_signal_ref(in["signal"]));
-    ArxInputSpec spec;
-    spec.nb = static_cast<int>(in.get_int_in("nb", 1, kMaxRegressors));
-    spec.delay = static_cast<int>(in.get_int_or("delay", 0));
-    if (spec.delay < 0 || spec.delay > 1000) in.fail("delay", "must be in 0..1000 samples");
-    c.arx.inputs.push_back(spec);
-  }
+ChannelModel parse_model(const ConfigNode& n) {
+  const std::string s = n.as_string();
+  if (s == "arx") return ChannelModel::arx;
+  if (s == "effectiveness") return ChannelModel::effectiveness;
+  n.fail("expected arx or effectiveness, got '" + s + "'");
+}
+
+// The ARX part: orders, horizon and RLS memory.
+void load_arx(const ConfigNode& pair, const PairFields& f, PairDetectorConfig& c) {
   c.arx.na = static_cast<int>(f.integer_in("na", 0, kMaxRegressors));
   c.arx.bias = f.flag_or("bias", false);
   c.arx.horizon_samples = f.samples("horizon_s", 1, 0.0);
@@ -78,12 +70,50 @@ PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigN
   if (size < 1 || size > kMaxRegressors) {
     pair.fail("na", "regressor size " + std::to_string(size) + " outside 1.." + std::to_string(kMaxRegressors));
   }
-
   c.rls.forgetting = f.number_in("forgetting", 0.5, 1.0);
   c.rls.initial_covariance = f.number_in_or("initial_covariance", 1e-12, 1e12, c.rls.initial_covariance);
   c.rls.max_covariance_trace = f.number_in_or("max_covariance_trace", 1e-12, 1e15, c.rls.max_covariance_trace);
   if (c.rls.max_covariance_trace < c.rls.initial_covariance * size) {
     f.owner("max_covariance_trace").fail("max_covariance_trace", "must be >= initial_covariance * regressor size");
+  }
+}
+
+// The effectiveness part: one input (nb 1), its delay, excitation gate and two memories.
+void load_effectiveness(const ConfigNode& pair, const PairFields& f, PairDetectorConfig& c) {
+  if (c.inputs.size() != 1 || c.arx.inputs[0].nb != 1) pair["inputs"].fail("an effectiveness channel has one input with nb 1");
+  EffectivenessConfig& e = c.effectiveness;
+  e.delay_samples = c.arx.inputs[0].delay;
+  e.excitation_min = f.number_in("excitation_min", 0.0, 1e12);
+  e.min_rms = f.number_in("min_rms", 0.0, 1e12);
+  e.fast_memory_samples = f.samples("fast_memory_s", 1, 0.0);
+  e.reference_memory_samples = f.samples("reference_memory_s", 1, 0.0);
+  if (e.reference_memory_samples < e.fast_memory_samples) {
+    f.owner("reference_memory_s").fail("reference_memory_s", "must be at least fast_memory_s");
+  }
+}
+
+PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigNode>& defaults, double rate_hz) {
+  const PairFields f(pair, defaults, rate_hz);
+  PairDetectorConfig c;
+  c.name = pair.get_string("name");
+  if (c.name.empty() || c.name.size() > 23) pair.fail("name", "must have 1..23 characters (Alarm.pair is string<23>)");
+  if (pair.has("model")) c.model = parse_model(pair["model"]);
+  c.output = parse_signal_ref(pair["output"]);
+  const ConfigNode inputs = pair["inputs"];
+  if (!inputs.is_sequence()) inputs.fail("expected a list of {signal, nb, delay}");
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const ConfigNode in = inputs.at(i);
+    c.inputs.push_back(parse_signal_ref(in["signal"]));
+    ArxInputSpec spec;
+    spec.nb = static_cast<int>(in.has("nb") || c.model == ChannelModel::arx ? in.get_int_in("nb", 1, kMaxRegressors) : 1);
+    spec.delay = static_cast<int>(in.get_int_or("delay", 0));
+    if (spec.delay < 0 || spec.delay > 1000) in.fail("delay", "must be in 0..1000 samples");
+    c.arx.inputs.push_back(spec);
+  }
+  if (c.model == ChannelModel::arx) {
+    load_arx(pair, f, c);
+  } else {
+    load_effectiveness(pair, f, c);
   }
   c.settle_samples = f.samples("settle_s", 0, 0.0);
 
@@ -97,6 +127,18 @@ PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigN
   m.min_sigma = f.number_in_or("min_sigma", 1e-12, 1e12, m.min_sigma);
   m.direction = f.has("direction") ? parse_direction(f.node("direction")) : AlarmDirection::both;
   m.freeze_when_alarmed = f.flag_or("freeze_when_alarmed", false);
+  if (pair.has("regime")) {
+    const ConfigNode regime = pair["regime"];
+    if (!regime.is_sequence()) regime.fail("expected a list of {signal, max_abs, hold_s}");
+    for (std::size_t i = 0; i < regime.size(); ++i) {
+      const ConfigNode r = regime.at(i);
+      RegimeCondition cond;
+      cond.signal = parse_signal_ref(r["signal"]);
+      cond.max_abs = r.get_double_in("max_abs", 0.0, 1e12);
+      cond.hold_samples = static_cast<int>(std::lround(r.get_double_in("hold_s", 0.0, 1e6) * rate_hz));
+      c.regime.push_back(cond);
+    }
+  }
   return c;
 }
 

@@ -27,6 +27,7 @@ DetectorBank::DetectorBank(const DetectorBankConfig& config) {
       b.input_fields.push_back(in.field);
     }
     b.values.assign(p.inputs.size(), 0.0);
+    for (const RegimeCondition& r : p.regime) b.regime.push_back(slot_for(r.signal.signal));
     bindings_.push_back(std::move(b));
   }
   missing_.assign(pairs_.size(), 0);
@@ -112,10 +113,17 @@ const FrameResult& DetectorBank::step(const SignalFrame& frame) {
       PairResidual& r = result_.residuals[p];
       r = PairResidual{};
       r.stamp_ns = frame.stamp_ns;
-      r.alarm = pairs_[p].monitor().alarm();
+      r.alarm = pairs_[p].alarm();
       continue;
     }
-    const PairStep s = pairs_[p].step(frame.stamp_ns, field_of(slots_[b.output], b.output_field), b.values.data());
+    // A regime signal that is missing in this frame cannot show the regime holds.
+    bool in_regime = true;
+    const std::vector<RegimeCondition>& regime = pairs_[p].config().regime;
+    for (std::size_t k = 0; k < regime.size(); ++k) {
+      const SignalSlot& s = slots_[b.regime[k]];
+      in_regime = in_regime && s.present && std::abs(field_of(s, regime[k].signal.field)) <= regime[k].max_abs;
+    }
+    const PairStep s = pairs_[p].step(frame.stamp_ns, field_of(slots_[b.output], b.output_field), b.values.data(), in_regime);
     result_.residuals[p] = s.residual;
     if (s.raised || s.cleared) {
       AlarmEvent e;

@@ -8,7 +8,9 @@
 namespace vtol::detection {
 
 ZScoreMonitor::ZScoreMonitor(const ZScoreConfig& config)
-    : config_(config), window_(static_cast<std::size_t>(std::max(1, config.window_samples))) {
+    : config_(config),
+      window_(static_cast<std::size_t>(std::max(1, config.window_samples))),
+      latch_(config.persistence_samples) {
   if (config.threshold <= 0.0 || config.persistence_samples < 1 || config.window_samples < 1 ||
       config.scale_samples < 0 || config.clip_sigma < 0.0 || !(config.min_sigma > 0.0) ||
       config.stabilisation_samples < 0) {
@@ -41,11 +43,17 @@ void ZScoreMonitor::RunningMoments::learn(double value, long samples, const ZSco
   variance = (1.0 - weight) * (variance + weight * delta * delta);
 }
 
+void ZScoreMonitor::restart_window() {
+  window_.clear();
+  window_sum_ = 0.0;
+  window_pushes_ = 0;
+}
+
 ZScoreStep ZScoreMonitor::step(std::int64_t stamp_ns, double error) {
   ZScoreStep out;
   if (!std::isfinite(error)) {
     ++rejected_;
-    out.alarm = alarm_;
+    out.alarm = latch_.alarm();
     out.stabilised = samples_ >= config_.stabilisation_samples;
     return out;
   }
@@ -66,30 +74,12 @@ ZScoreStep ZScoreMonitor::step(std::int64_t stamp_ns, double error) {
 
   out.stabilised = samples_ >= config_.stabilisation_samples;
   out.beyond = out.stabilised && beyond(out.statistic);
-  if (!alarm_) {
-    if (out.beyond) {
-      if (run_ == 0) run_start_ns_ = stamp_ns;
-      ++run_;
-      if (run_ >= config_.persistence_samples) {
-        alarm_ = true;
-        out.raised = true;
-        onset_ns_ = run_start_ns_;
-        run_ = 0;
-      }
-    } else {
-      run_ = 0;
-    }
-  } else {
-    run_ = out.beyond ? 0 : run_ + 1;
-    if (run_ >= config_.persistence_samples) {
-      alarm_ = false;
-      out.cleared = true;
-      run_ = 0;
-    }
-  }
-  out.alarm = alarm_;
-  out.onset_stamp_ns = onset_ns_;
-  if (!(alarm_ && config_.freeze_when_alarmed)) {
+  const LatchStep latch = latch_.step(stamp_ns, out.beyond);
+  out.alarm = latch.alarm;
+  out.raised = latch.raised;
+  out.cleared = latch.cleared;
+  out.onset_stamp_ns = latch.onset_stamp_ns;
+  if (!(latch.alarm && config_.freeze_when_alarmed)) {
     ++samples_;
     error_.learn(error, samples_, config_);
     windowed_.learn(window_mean, samples_, config_);

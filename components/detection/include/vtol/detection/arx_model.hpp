@@ -48,8 +48,10 @@ class ArxModel {
   int regressor_size() const { return size_; }
   int input_count() const { return static_cast<int>(spec_.inputs.size()); }
 
-  // One sample: `inputs` holds u_k(t) for every input k (size input_count()).
-  ArxStep step(double y, const double* inputs);
+  // One sample: `inputs` holds u_k(t) for every input k (size input_count()). With `learn`
+  // false the model predicts and keeps its lag history but leaves its parameters untouched
+  // (a sample from outside the regime the model describes).
+  ArxStep step(double y, const double* inputs, bool learn = true);
 
   const RecursiveLeastSquares& estimator() const { return rls_; }
   const ArxSpec& spec() const { return spec_; }

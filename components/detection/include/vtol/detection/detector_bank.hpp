@@ -78,6 +78,7 @@ class DetectorBank {
     std::vector<std::size_t> inputs;
     std::vector<SignalField> input_fields;
     std::vector<double> values;   // scratch u(t)
+    std::vector<std::size_t> regime;   // slots of the regime conditions' signals
   };
 
   std::size_t slot_for(const std::string& name);

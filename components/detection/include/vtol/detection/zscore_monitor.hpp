@@ -21,6 +21,7 @@
 
 #include <cstdint>
 
+#include "vtol/detection/alarm_latch.hpp"
 #include "vtol/detection/sample_history.hpp"
 
 namespace vtol::detection {
@@ -58,11 +59,15 @@ class ZScoreMonitor {
   // nothing.
   ZScoreStep step(std::int64_t stamp_ns, double error);
 
+  // Forgets the samples of the current window (not the running statistics): after a gap in
+  // the error series the window mean must not join errors from before and after it.
+  void restart_window();
+
   double mean() const { return error_.mean; }
   double sigma() const { return error_.sigma(config_.min_sigma); }
   long samples() const { return samples_; }
   long rejected() const { return rejected_; }
-  bool alarm() const { return alarm_; }
+  bool alarm() const { return latch_.alarm(); }
   const ZScoreConfig& config() const { return config_; }
 
  private:
@@ -83,10 +88,7 @@ class ZScoreMonitor {
   SampleHistory window_;
   double window_sum_ = 0.0;
   long window_pushes_ = 0;
-  int run_ = 0;          // consecutive samples beyond (or within, while alarmed)
-  bool alarm_ = false;
-  std::int64_t run_start_ns_ = 0;
-  std::int64_t onset_ns_ = 0;
+  AlarmLatch latch_;
 };
 
 }  // namespace vtol::detection
