@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Plot one ALFA sequence's detection trace: commanded/measured signals, each pair's
-measured output against its prediction, and each pair's statistic (windowed Z-score) with its
-threshold, the ground-truth onset (red) and the alarms (black) marked. Writes a PNG.
+measured output against its prediction, and each pair's statistic (windowed Z-score, or the
+effectiveness ratio of an effectiveness channel) with its threshold, the ground-truth onset
+(red) and the alarms (black) marked. Writes a PNG.
 
 The trace is what `vtol-alfa eval --trace DIR` writes: DIR/<sequence>.csv (signals and
 residuals per frame) and DIR/<sequence>.json (onset, pairs, alarms).
@@ -101,11 +102,12 @@ def main():
         k += 1
         ax.plot(t, data[:, col[p + ".statistic"]], label="statistic", lw=1, color="tab:purple")
         th, direction = thresholds[p]
-        if direction in ("both", "above"):
+        if direction in ("both", "above", "ratio_below"):
             ax.axhline(th, color="gray", ls=":")
         if direction in ("both", "below"):
             ax.axhline(-th, color="gray", ls=":")
-        ax.set_ylabel(p + "\nZ-score", fontsize=8)
+        # An effectiveness channel's statistic is the ratio of its current gain to its history.
+        ax.set_ylabel(p + ("\nratio" if direction == "ratio_below" else "\nZ-score"), fontsize=8)
         for rt, rp in raises:
             if rp == p:
                 ax.axvline(rt, color="black", ls="--", lw=1)

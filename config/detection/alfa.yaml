@@ -8,11 +8,25 @@
 #             energy controller reacts to: vertical specific force (lift, hence induced
 #             drag), airspeed and altitude errors, the pitch command and the bank angle. An
 #             engine that quits removes T at once: f_x falls below the model. One-sided.
+#             Regime: the model is linear in what drives the throttle, so it holds only while
+#             the energy controller does not saturate. A pitch command beyond 15 deg (the
+#             order of ArduPlane's default pitch limit in automatic throttle modes,
+#             TECS_PITCH_MAX) marks a climb or dive at full or idle throttle; the channel
+#             neither learns nor alarms then and for 10 s after (the throttle recovering).
+#             Without it, idle throttle in a dive looks exactly like a dead engine.
 #   sideforce lateral specific force explained by yaw and roll rates. A stuck rudder
 #             produces sideslip, hence a side force no turn explains.
 #   pitch_oe  measured pitch simulated 1 s ahead from the pitch commands with the
 #             parameters held (output error): a stuck elevator makes pitch stop following
 #             its command, which a one-step model would absorb within samples.
+#   roll_effect  roll effectiveness: roll rate (IMU) per degree of roll command error 0.2 s
+#             earlier, estimated only in turns (|error| > 5 deg, error RMS >= 7 deg over the
+#             last 2 s), against its own 60 s history. With ailerons stuck the roll rate
+#             bought per degree of error drops (one of two: about half before the loop
+#             compensates; both: to near zero). Alarm when the ratio stays below 0.5 (half
+#             the control power) for 1 s. It judges turns against turns, so straight flight
+#             and turn entries cost nothing; a failure in straight flight waits for the
+#             next turn.
 # Scoring: errors are averaged over 1 s (a fault is a persistent bias, sensor noise is
 # not), the average is Z-scored against its own running mean and spread over 60 s, and the
 # statistics learn only errors clipped at 3 sigma, so a fault cannot hide by inflating the
@@ -21,9 +35,11 @@
 # statistics, before any alarm.
 #
 # Thresholds differ per channel because their error distributions differ (the pitch
-# channel's error has heavy tails from the 2.5 Hz attitude updates); they were chosen as
-# round values above the largest healthy excursion seen on these flights, which is tuning
-# on this data: see docs/DETECTION.md for the margins and what that means for other flights.
+# channel's error has heavy tails from the 2.5 Hz attitude updates); the Z-score ones were
+# chosen as round values above the largest healthy excursion seen on these flights, which is
+# tuning on this data; the effectiveness ratio's 0.5 is physical (half the control power) and
+# every value from 0.35 to 0.65 gives the same result. See docs/DETECTION.md for the margins,
+# the sensitivity of each number and what that means for other flights.
 frames:
   clock_topic: mavros-nav_info-roll      # ~20 Hz, one frame per message
   max_age_s: 1.0
@@ -65,6 +81,7 @@ detector:
         - {signal: roll.measured, nb: 1}
       direction: below
       threshold: 4.5
+      regime: [{signal: pitch.commanded, max_abs: 15, hold_s: 10}]
     - name: sideforce
       output: accel_y.measured
       inputs:
@@ -77,3 +94,14 @@ detector:
       inputs: [{signal: pitch.commanded, nb: 3}]
       horizon_s: 1.0
       threshold: 7.0
+    - name: roll_effect
+      model: effectiveness
+      output: gyro_x.measured              # roll rate, rad/s (FLU x = FRD x); the ratio has no unit
+      inputs: [{signal: roll.error, delay: 4}]   # roll command - roll, deg, 4 samples = 0.2 s earlier
+      excitation_min: 5                    # deg
+      min_rms: 7                           # deg
+      fast_memory_s: 2
+      reference_memory_s: 60
+      persistence_s: 1.0
+      threshold: 0.5
+      freeze_when_alarmed: true            # a detected loss is not learnt as the new normal

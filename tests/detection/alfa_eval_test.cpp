@@ -26,13 +26,15 @@ TEST(AlfaEvaluation, OurDetectorKeepsItsAccuracyOnTheRealFlights) {
   if (!have_data()) GTEST_SKIP() << "ALFA data not found at " << kData << " (the dataset is not in the repository)";
   const EvaluationReport r = run("config/detection/alfa.yaml", 5.0);
   ASSERT_EQ(r.total.sequences, 22);
-  // Achieved: 15 of 22 (68.2 %); a regression in any channel fails here.
-  EXPECT_GE(r.total.tp + r.total.tn, 15);
+  // Achieved: 17 of 22 (77.3 %), no false positive, mean 1.28 s; a regression in any channel
+  // fails here.
+  EXPECT_GE(r.total.tp + r.total.tn, 17);
   ASSERT_TRUE(r.total.mean_detection_s.has_value());
   EXPECT_LE(*r.total.mean_detection_s, 2.0);
-  EXPECT_EQ(r.by_failure.at("none").fp, 0) << "a no-failure flight raised an alarm";
+  EXPECT_EQ(r.total.fp, 0) << "an alarm before the onset (or on a no-failure flight)";
   EXPECT_EQ(r.by_failure.at("rudder").tp, 3);
-  EXPECT_GE(r.by_failure.at("engines").tp, 6);
+  EXPECT_EQ(r.by_failure.at("engines").tp, 7) << "thrust channel (with its regime condition)";
+  EXPECT_GE(r.by_failure.at("aileron").tp, 1) << "roll effectiveness channel";
 }
 
 TEST(AlfaEvaluation, FaithfulBaselineRunsAndIsBeaten) {

@@ -30,6 +30,7 @@ EvalConfig load_eval_config(const std::string& path) {
     const detection::PairDetectorConfig& p = c.detector.bank.pairs[i];
     std::vector<std::string> used{p.output.signal};
     for (const auto& in : p.inputs) used.push_back(in.signal);
+    for (const auto& r : p.regime) used.push_back(r.signal.signal);
     for (const std::string& s : used) {
       if (!carried.count(s)) pairs.at(i).fail("signal '" + s + "' is not in frames.signals");
     }
@@ -54,7 +55,7 @@ class TraceWriter {
     for (std::size_t p = 0; p < bank.pair_count(); ++p) {
       const std::string& n = bank.pair_name(p);
       out_ << ',' << n << ".prediction," << n << ".measured," << n << ".error," << n << ".z," << n
-           << ".statistic," << n << ".alarm";
+           << ".statistic," << n << ".stabilised," << n << ".alarm";
     }
     out_ << '\n';
   }
@@ -69,9 +70,10 @@ class TraceWriter {
     }
     for (const detection::PairResidual& p : r.residuals) {
       if (p.valid) {
-        out_ << ',' << p.prediction << ',' << p.measured << ',' << p.error << ',' << p.z_score << ',' << p.statistic;
+        out_ << ',' << p.prediction << ',' << p.measured << ',' << p.error << ',' << p.z_score << ',' << p.statistic
+             << ',' << (p.stabilised ? 1 : 0);
       } else {
-        out_ << ",nan,nan,nan,nan,nan";
+        out_ << ",nan,nan,nan,nan,nan,0";
       }
       out_ << ',' << (p.alarm ? 1 : 0);
     }
@@ -102,11 +104,16 @@ void write_trace_meta(const std::string& path, const SequenceResult& r, const Ev
   out << ", \"first_alarm_pair\": " << json_quoted(r.first_alarm_pair) << ", \"pairs\": [";
   for (std::size_t i = 0; i < config.detector.bank.pairs.size(); ++i) {
     const auto& p = config.detector.bank.pairs[i];
-    const char* dir = p.monitor.direction == detection::AlarmDirection::above   ? "above"
+    const bool effectiveness = p.model == detection::ChannelModel::effectiveness;
+    // An effectiveness channel alarms when its ratio falls below the (positive) threshold.
+    const char* dir = effectiveness                                             ? "ratio_below"
+                      : p.monitor.direction == detection::AlarmDirection::above ? "above"
                       : p.monitor.direction == detection::AlarmDirection::below ? "below"
                                                                                 : "both";
-    out << (i ? ", " : "") << "{\"name\": " << json_quoted(p.name) << ", \"output\": " << json_quoted(p.output.signal)
-        << ", \"threshold\": " << p.monitor.threshold << ", \"direction\": \"" << dir << "\"}";
+    out << (i ? ", " : "") << "{\"name\": " << json_quoted(p.name) << ", \"model\": \""
+        << (effectiveness ? "effectiveness" : "arx") << "\", \"output\": " << json_quoted(p.output.signal)
+        << ", \"threshold\": " << p.monitor.threshold << ", \"direction\": \"" << dir
+        << "\", \"persistence_samples\": " << p.monitor.persistence_samples << "}";
   }
   out << "], \"alarms\": [";
   for (std::size_t i = 0; i < r.alarms.size(); ++i) {
