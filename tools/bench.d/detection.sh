@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Detection benchmarks: RLS pair update (na = nb = 5) and a full pair step, each beside the
-# naive batch least-squares refit per sample measured in the same run. Prints one row per
-# figure: name<TAB>value<TAB>unit<TAB>baseline_name<TAB>baseline_value (CPU time, ns).
+# Detection benchmarks: RLS pair update (na = nb = 5), a full pair step and an effectiveness
+# channel step, each beside the naive batch least-squares refit per sample measured in the
+# same run. Prints one row per figure:
+# name<TAB>value<TAB>unit<TAB>baseline_name<TAB>baseline_value (CPU time, ns).
 #
 #   tools/bench.d/detection.sh [build_dir]
 set -euo pipefail
@@ -20,7 +21,8 @@ def ns(b):
     scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[b["time_unit"]]
     return b["cpu_time"] * scale
 for name, label in (("BM_RlsUpdate", "detection_rls_update_na5_nb5"),
-                    ("BM_PairDetectorStep", "detection_pair_step_na5_nb5")):
+                    ("BM_PairDetectorStep", "detection_pair_step_na5_nb5"),
+                    ("BM_EffectivenessStep", "detection_effectiveness_step")):
     b = runs[name]
     print(f"{label}\t{ns(b):.1f}\tns\tbatch_ls_refit_per_sample_w200\t{ns(base):.1f}")
     print(f"{label}_rate\t{b['items_per_second']:.0f}\tupdates/s/core\tbatch_ls_refit_per_sample_w200\t{base['items_per_second']:.0f}")

@@ -1,6 +1,7 @@
-// Cost of one pair update: recursive least squares (na = nb = 5, bias: 11 parameters) and a
-// full PairDetector step (ARX + Z-score), beside the naive alternative measured in the same
-// run: a batch least-squares refit over the last 200 samples at every sample.
+// Cost of one pair update: recursive least squares (na = nb = 5, bias: 11 parameters), a
+// full PairDetector step (ARX + Z-score) and an effectiveness channel step (the roll
+// effectiveness of config/detection/alfa.yaml), beside the naive alternative measured in the
+// same run: a batch least-squares refit over the last 200 samples at every sample.
 // items_per_second = pair-updates per second on one core.
 #include <benchmark/benchmark.h>
 
@@ -81,6 +82,26 @@ void BM_PairDetectorStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PairDetectorStep);
+
+void BM_EffectivenessStep(benchmark::State& state) {
+  const Data& d = data();
+  vtol::detection::PairDetectorConfig c;
+  c.name = "bench";
+  c.model = vtol::detection::ChannelModel::effectiveness;
+  c.inputs = {{"u", vtol::detection::SignalField::error}};
+  c.effectiveness = {4, 0.5, 40, 1200, 0.7};
+  c.monitor.threshold = 0.5;
+  c.monitor.persistence_samples = 20;
+  vtol::detection::PairDetector pair(c);
+  std::size_t i = 0;
+  std::int64_t stamp = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pair.step(stamp++, d.y[i], &d.u[i]));
+    i = (i + 1) % d.y.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EffectivenessStep);
 
 // Naive baseline: at every sample, rebuild the normal equations over the last window and
 // solve them (what RLS replaces).
