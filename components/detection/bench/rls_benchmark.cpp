@@ -60,8 +60,20 @@ void BM_RlsUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_RlsUpdate);
 
-void BM_PairDetectorStep(benchmark::State& state) {
+// Steps one pair over the cycled data, one sample per iteration.
+void step_pair(benchmark::State& state, const vtol::detection::PairDetectorConfig& c) {
   const Data& d = data();
+  vtol::detection::PairDetector pair(c);
+  std::size_t i = 0;
+  std::int64_t stamp = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pair.step(stamp++, d.y[i], &d.u[i]));
+    i = (i + 1) % d.y.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_PairDetectorStep(benchmark::State& state) {
   vtol::detection::PairDetectorConfig c;
   c.name = "bench";
   c.inputs = {{"u", vtol::detection::SignalField::commanded}};
@@ -72,19 +84,11 @@ void BM_PairDetectorStep(benchmark::State& state) {
   c.monitor.window_samples = 20;
   c.monitor.scale_samples = 1200;
   c.monitor.clip_sigma = 3.0;
-  vtol::detection::PairDetector pair(c);
-  std::size_t i = 0;
-  std::int64_t stamp = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(pair.step(stamp++, d.y[i], &d.u[i]));
-    i = (i + 1) % d.y.size();
-  }
-  state.SetItemsProcessed(state.iterations());
+  step_pair(state, c);
 }
 BENCHMARK(BM_PairDetectorStep);
 
 void BM_EffectivenessStep(benchmark::State& state) {
-  const Data& d = data();
   vtol::detection::PairDetectorConfig c;
   c.name = "bench";
   c.model = vtol::detection::ChannelModel::effectiveness;
@@ -92,14 +96,7 @@ void BM_EffectivenessStep(benchmark::State& state) {
   c.effectiveness = {4, 0.5, 40, 1200, 0.7};
   c.monitor.threshold = 0.5;
   c.monitor.persistence_samples = 20;
-  vtol::detection::PairDetector pair(c);
-  std::size_t i = 0;
-  std::int64_t stamp = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(pair.step(stamp++, d.y[i], &d.u[i]));
-    i = (i + 1) % d.y.size();
-  }
-  state.SetItemsProcessed(state.iterations());
+  step_pair(state, c);
 }
 BENCHMARK(BM_EffectivenessStep);
 
