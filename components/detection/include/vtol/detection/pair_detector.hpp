@@ -12,10 +12,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "vtol/detection/alarm_latch.hpp"
 #include "vtol/detection/arx_model.hpp"
@@ -33,8 +32,8 @@ struct SignalRef {
   SignalField field = SignalField::measured;
 };
 
-// The flight regime a channel's model describes: |signal| <= max_abs, and for `hold_samples`
-// after it last left that range (transients settle). Outside it the channel neither learns
+// The flight regime a channel's model describes: |signal| <= max_abs, and not within
+// `hold_samples` after it last left that range (transients settle). Outside it the channel neither learns
 // nor scores nor raises an alarm: a linear model of a saturating autopilot loop is only
 // valid where the loop does not saturate.
 struct RegimeCondition {
