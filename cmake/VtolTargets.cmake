@@ -38,8 +38,15 @@ function(vtol_gtest name)
   vtol_warnings(${name})
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${VTOL_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
+  # Labels are set after discovery: a list inside PROPERTIES reaches the discovery script
+  # split at its semicolons (CMake 3.25), so every label after the first became a property
+  # name and `ctest -L integration` found nothing. The discovered names are in <name>_TESTS.
+  set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_script}
+    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
 endfunction()
 
 # vtol_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark binary in build/bin/.
