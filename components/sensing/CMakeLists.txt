@@ -1,5 +1,7 @@
 # Sensing: plant truth -> what a flight computer sees (SensorData), and the commanded vs
-# measured pairs the detectors watch (SignalFrame). DDS-free core library.
+# measured pairs the detectors watch (SignalFrame).
+#   vtol_sensing        DDS-free core (sensor models, pairing)
+#   vtol_sensing_node   the core bound to topics; vtol-sensing its tiny main
 
 # Plant truth types (header only). Here rather than in sim/ because sim/ is optional
 # (VTOL_BUILD_SIM) and sensing consumes them; the plant produces them.
@@ -7,9 +9,24 @@ add_library(vtol_plant_truth INTERFACE)
 target_include_directories(vtol_plant_truth INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vtol_plant_truth INTERFACE Eigen3::Eigen)
 
+# Truth <-> VehicleState/ActuatorState, shared by the plant node (writer) and sensing (reader).
+vtol_library(vtol_plant_truth_messages
+  SOURCES src/truth_messages.cpp
+  DEPS vtol_plant_truth vtol_idl)
+
 vtol_library(vtol_sensing
   SOURCES
     src/sensor_config.cpp
     src/sensor_model.cpp
     src/signal_pairing.cpp
   DEPS vtol_plant_truth vtol_vehicle vtol_common_config Eigen3::Eigen)
+
+vtol_library(vtol_sensing_node
+  SOURCES
+    src/sensing_messages.cpp
+    src/sensing_node.cpp
+  DEPS vtol_sensing vtol_plant_truth_messages vtol_common_dds)
+
+vtol_executable(vtol-sensing
+  SOURCES src/sensing_main.cpp
+  DEPS vtol_sensing_node)

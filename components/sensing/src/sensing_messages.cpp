@@ -1,0 +1,76 @@
+#include "sensing_messages.hpp"
+
+#include <cstdio>
+
+#include "vtol/sensing/signal_pairing.hpp"
+
+namespace vtol::sensing {
+
+namespace {
+
+void put3(const Eigen::Vector3d& v, double (&out)[3]) {
+  for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+
+Eigen::Vector3d get3(const double (&in)[3]) { return Eigen::Vector3d(in[0], in[1], in[2]); }
+
+}  // namespace
+
+void to_message(const SensorSample& s, vtol_msg_SensorData& out) {
+  put3(s.accel_body_mps2, out.accel_body_mps2);
+  put3(s.gyro_body_radps, out.gyro_body_radps);
+  out.attitude_q_wxyz[0] = s.attitude_body_to_ned.w();
+  out.attitude_q_wxyz[1] = s.attitude_body_to_ned.x();
+  out.attitude_q_wxyz[2] = s.attitude_body_to_ned.y();
+  out.attitude_q_wxyz[3] = s.attitude_body_to_ned.z();
+  put3(s.euler_rpy_rad, out.euler_rpy_rad);
+  out.airspeed_valid = s.airspeed_valid;
+  out.airspeed_mps = s.airspeed_mps;
+  out.gnss_valid = s.gnss_valid;
+  put3(s.position_ned_m, out.position_ned_m);
+  put3(s.velocity_ned_mps, out.velocity_ned_mps);
+  out.actuator_count = s.actuator_count;
+  for (int i = 0; i < kMaxActuators; ++i) {
+    out.actuator_feedback_valid[i] = s.actuator_feedback_valid[i];
+    out.actuator_feedback[i] = s.actuator_feedback[i];
+  }
+}
+
+void to_message(const SignalFrame& f, vtol_msg_SignalFrame& out) {
+  out.count = f.count;
+  for (int i = 0; i < kMaxSignalPairs; ++i) {
+    const SignalPair& p = f.pairs[i];
+    std::snprintf(out.pairs[i].name, sizeof out.pairs[i].name, "%s", i < f.count ? p.name : "");
+    out.pairs[i].commanded = p.commanded;
+    out.pairs[i].measured = p.measured;
+    out.pairs[i].valid = i < f.count && p.valid;
+  }
+}
+
+SignalFrame frame_without_setpoint(const SensorSample& sample) {
+  SignalFrame frame;
+  frame.physics_step = sample.physics_step;
+  frame.time_s = sample.time_s;
+  frame.count = kSignalPairCount;
+  for (int i = 0; i < kSignalPairCount; ++i) frame.pairs[i] = SignalPair{kSignalPairNames[i], 0.0, 0.0, false};
+  return frame;
+}
+
+std::optional<CommandedSetpoint> from_message(const vtol_msg_ControlSetpoint& m) {
+  if (m.phase < vtol_msg_PHASE_GROUND || m.phase > vtol_msg_PHASE_LANDING) return std::nullopt;
+  CommandedSetpoint sp;
+  // FlightPhase follows the IDL enumeration's order.
+  sp.phase = static_cast<FlightPhase>(static_cast<int>(m.phase) - static_cast<int>(vtol_msg_PHASE_GROUND));
+  sp.position_ned_m = get3(m.position_ned_m);
+  sp.velocity_ned_mps = get3(m.velocity_ned_mps);
+  sp.euler_rpy_rad = get3(m.euler_rpy_rad);
+  sp.body_rate_radps = get3(m.body_rate_radps);
+  sp.airspeed_mps = m.airspeed_mps;
+  sp.altitude_m = m.altitude_m;
+  const bool finite = sp.velocity_ned_mps.allFinite() && sp.euler_rpy_rad.allFinite() && sp.body_rate_radps.allFinite() &&
+                      std::isfinite(sp.airspeed_mps);
+  if (!finite) return std::nullopt;
+  return sp;
+}
+
+}  // namespace vtol::sensing
