@@ -28,3 +28,15 @@ contact:
       centre_body_m: [0.0, 0.0, 0.0]
     - size_m: [0.3, 2.0, 0.03]
       centre_body_m: [-0.02, 0.0, -0.05]
+
+# The plant node (vtol-plant), not the physics: lockstep timing and reporting.
+node:
+  resend_after_s: 1.0          # a step's acks or command missing this long (wall clock): re-send the step
+  give_up_after_s: 30.0        # still missing after this long, or not discovered before step 0: exit 1
+  end_after_crash_s: 1.0       # simulated time from a crash to the final step
+  status_period_s: 1.0         # simulated time between ComponentStatus samples
+  # With --wait-readers N: once N readers of VehicleState and SimStep are matched, wait this
+  # long more before step 0. Discovery is asymmetric (the plant can see a recorder's reader
+  # before that reader knows the plant) and a volatile reader loses what came before it
+  # matched; late matches of up to ~0.4 s were seen on a loaded 2-core machine.
+  observer_settle_s: 0.5

@@ -10,17 +10,6 @@ Eigen::Vector3d vector3_or_zero(const ConfigNode& n, const std::string& key) {
   return n.has(key) ? n.get_vector3(key) : Eigen::Vector3d::Zero();
 }
 
-const char* describe(InjectResult r) {
-  switch (r) {
-    case InjectResult::kAccepted: return "accepted";
-    case InjectResult::kUnknownActuator: return "unknown actuator";
-    case InjectResult::kKindMismatch: return "a rotor can only lose efficiency (loss), a servo only lock (lock)";
-    case InjectResult::kValueOutOfRange: return "value outside the actuator's range (efficiency 0..1, lock angle within travel)";
-    case InjectResult::kTooManyFaults: return "too many faults";
-  }
-  return "invalid";
-}
-
 InitialCondition parse_initial(const ConfigNode& n, const vehicle::VehicleDescription& vehicle) {
   InitialCondition ic;
   const std::string trim = n.get_string_or("trim", "none");
@@ -98,6 +87,17 @@ ActuatorFault parse_fault(const ConfigNode& n, const vehicle::VehicleDescription
 }
 
 }  // namespace
+
+const char* describe(InjectResult r) {
+  switch (r) {
+    case InjectResult::kAccepted: return "accepted";
+    case InjectResult::kUnknownActuator: return "unknown actuator";
+    case InjectResult::kKindMismatch: return "a rotor can only lose efficiency (loss), a servo only lock (lock)";
+    case InjectResult::kValueOutOfRange: return "value outside the actuator's range (efficiency 0..1, lock angle within travel)";
+    case InjectResult::kTooManyFaults: return "too many faults";
+  }
+  return "invalid";
+}
 
 InjectResult check_fault(const ActuatorFault& f, const vehicle::VehicleDescription& vehicle) {
   if (f.actuator < 0 || f.actuator >= vehicle.actuator_count()) return InjectResult::kUnknownActuator;

@@ -309,6 +309,7 @@ const PlantCounters& TiltrotorPlant::counters() const { return impl_->counters; 
 const ActuatorCommand& TiltrotorPlant::command() const { return impl_->command; }
 double TiltrotorPlant::time_s() const { return static_cast<double>(impl_->step) * impl_->dt_s; }
 double TiltrotorPlant::physics_dt_s() const { return impl_->dt_s; }
+double TiltrotorPlant::control_period_s() const { return impl_->config.substeps_per_control_period() * impl_->dt_s; }
 const vehicle::VehicleDescription& TiltrotorPlant::vehicle() const { return impl_->vehicle; }
 
 }  // namespace vtol::sim

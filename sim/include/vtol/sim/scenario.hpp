@@ -49,5 +49,7 @@ Scenario load_scenario(const std::string& path, const vehicle::VehicleDescriptio
 
 // Checks a fault against the vehicle: kind fits the actuator, value in range.
 InjectResult check_fault(const ActuatorFault& fault, const vehicle::VehicleDescription& vehicle);
+// Why a fault was refused, in words for a log line or a config error.
+const char* describe(InjectResult result);
 
 }  // namespace vtol::sim

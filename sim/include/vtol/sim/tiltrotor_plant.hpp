@@ -50,6 +50,7 @@ class TiltrotorPlant {
   const ActuatorCommand& command() const;  // the command in force after checks
   double time_s() const;
   double physics_dt_s() const;
+  double control_period_s() const;  // what step_control_period() advances
   const vehicle::VehicleDescription& vehicle() const;
 
  private:

@@ -1,0 +1,308 @@
+#include "vtol/sim/plant_node.hpp"
+
+#include <chrono>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <thread>
+
+#include "plant_messages.hpp"
+#include "vtol/common/endpoint.hpp"
+#include "vtol/common/lockstep.hpp"
+#include "vtol/common/log.hpp"
+#include "vtol/common/shutdown.hpp"
+#include "vtol/common/waitset.hpp"
+#include "vtol/plant/truth_messages.hpp"
+
+namespace vtol::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Waits are cut into slices this long so that a shutdown request is seen promptly.
+constexpr double kWaitSlice_s = 0.1;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", s);
+  return buf;
+}
+
+// A recurring complaint is logged the first few times, then every thousandth time.
+bool worth_logging(std::uint64_t count) { return count <= 10 || count % 1000 == 0; }
+
+}  // namespace
+
+PlantNodeConfig parse_plant_node_config(const ConfigNode& root) {
+  const ConfigNode n = root["node"];
+  PlantNodeConfig c;
+  c.resend_after_s = n.get_double_in("resend_after_s", 0.01, 60.0);
+  c.give_up_after_s = n.get_double_in("give_up_after_s", c.resend_after_s, 3600.0);
+  c.end_after_crash_s = n.get_double_in("end_after_crash_s", 0.0, 60.0);
+  c.status_period_s = n.get_double_in("status_period_s", 0.01, 3600.0);
+  c.observer_settle_s = n.get_double_in("observer_settle_s", 0.0, 60.0);
+  return c;
+}
+
+struct PlantNode::Impl {
+  Impl(bus::Participant& p, TiltrotorPlant& pl, PlantNodeOptions o)
+      : plant(pl), options(std::move(o)), log(options.id), control_dt_s(plant.control_period_s()),
+        control_period_ns(std::llround(control_dt_s * 1e9)), last_step(static_cast<std::uint64_t>(std::llround(options.duration_s / control_dt_s))),
+        command(p, "ActuatorCommand"), injection(p, "FaultInjection"), vehicle_state(p, "VehicleState"),
+        actuator_state(p, "ActuatorState"), sim_step(p, "SimStep"), status(p, "ComponentStatus"), command_waitset(p) {
+    command_waitset.attach(command);
+    if (options.mode == ClockMode::kLockstep && !options.lockstep_components.empty()) {
+      barrier.emplace(p, options.lockstep_components);
+    }
+  }
+
+  enum class StepOutcome { kProceed, kShutdown, kGaveUp };
+
+  TiltrotorPlant& plant;
+  const PlantNodeOptions options;
+  Log log;
+  const double control_dt_s;
+  const std::int64_t control_period_ns;
+  const std::uint64_t last_step;
+  bus::Reader<vtol_msg_ActuatorCommand> command;
+  bus::Reader<vtol_msg_FaultInjection> injection;
+  bus::Writer<vtol_msg_VehicleState> vehicle_state;
+  bus::Writer<vtol_msg_ActuatorState> actuator_state;
+  bus::Writer<vtol_msg_SimStep> sim_step;
+  bus::Writer<vtol_msg_ComponentStatus> status;
+  std::optional<bus::LockstepBarrier> barrier;
+  bus::WaitSet command_waitset;
+
+  vtol_msg_VehicleState vehicle_msg{};
+  vtol_msg_ActuatorState actuator_msg{};
+  vtol_msg_SimStep step_msg{};
+  vtol_msg_ActuatorCommand command_msg{};
+  std::uint64_t step = 0;
+  std::optional<double> crash_time_s;
+  double next_status_time_s = 0.0;
+  std::uint64_t bad_commands = 0;
+  std::uint64_t realtime_overruns = 0;
+
+  double time_s() const { return static_cast<double>(step) * control_dt_s; }
+  std::int64_t stamp_ns() const { return static_cast<std::int64_t>(step) * control_period_ns; }
+  bool is_final() const {
+    return step >= last_step || (crash_time_s && time_s() + 1e-9 >= *crash_time_s + options.config.end_after_crash_s);
+  }
+
+  void publish_step(bool final_step);
+  void publish_status(vtol_msg_ComponentState state);
+  void apply(const vtol_msg_ActuatorCommand& c);
+  void take_injections();
+  bool wait_discovery();
+  bool wait_command(double timeout_s);
+  StepOutcome await_step(bool final_step);
+  void pace_realtime(Clock::time_point start);
+  int run();
+};
+
+void PlantNode::Impl::publish_step(bool final_step) {
+  plant::to_message(plant.vehicle_state(), vehicle_msg);
+  plant::to_message(plant.actuator_state(), actuator_msg);
+  bus::stamp(vehicle_msg, step, stamp_ns(), options.id);
+  bus::stamp(actuator_msg, step, stamp_ns(), options.id);
+  bus::stamp(step_msg, step, stamp_ns(), options.id);
+  step_msg.dt_s = control_dt_s;
+  step_msg.final_step = final_step;
+  vehicle_state.write(vehicle_msg);
+  actuator_state.write(actuator_msg);
+  sim_step.write(step_msg);
+}
+
+void PlantNode::Impl::publish_status(vtol_msg_ComponentState state) {
+  const PlantCounters& c = plant.counters();
+  vtol_msg_ComponentStatus s{};
+  bus::stamp(s, step, stamp_ns(), options.id);
+  std::snprintf(s.component, sizeof s.component, "%s", options.id.c_str());
+  s.rejected_samples = c.values_rejected + c.commands_rejected + c.faults_rejected;
+  s.clamped_samples = c.values_clamped;
+  s.deadline_misses = command.status().deadline_missed_total + realtime_overruns;
+  s.state = state;
+  if (state == vtol_msg_COMPONENT_RUNNING && s.rejected_samples > 0) s.state = vtol_msg_COMPONENT_DEGRADED;
+  std::snprintf(s.message, sizeof s.message,
+                "t=%.3f s: rejected %" PRIu64 " NaN/Inf values, %" PRIu64 " wrong-size commands, %" PRIu64 " faults; clamped %" PRIu64,
+                time_s(), c.values_rejected, c.commands_rejected, c.faults_rejected, c.values_clamped);
+  status.write(s);
+}
+
+void PlantNode::Impl::apply(const vtol_msg_ActuatorCommand& c) {
+  const CommandReport r = plant.apply_command(from_message(c));
+  if (r.accepted && r.rejected_nonfinite == 0 && r.clamped == 0) return;
+  if (!worth_logging(++bad_commands)) return;
+  const std::string from = "step " + std::to_string(step) + ": ActuatorCommand from '" + c.header.source + "'";
+  if (!r.accepted) {
+    log.warn(from + " rejected: " + std::to_string(c.count) + " values for " + std::to_string(plant.vehicle().actuator_count()) +
+             " actuators");
+  } else {
+    log.warn(from + ": " + std::to_string(r.rejected_nonfinite) + " NaN/Inf values rejected (previous value held), " +
+             std::to_string(r.clamped) + " clamped to the actuator range");
+  }
+}
+
+void PlantNode::Impl::take_injections() {
+  injection.take_each([&](const vtol_msg_FaultInjection& m) {
+    const ActuatorFault fault = from_message(m);
+    const InjectResult result = plant.inject(fault);
+    const auto& actuators = plant.vehicle().actuators;
+    const std::string name = fault.actuator >= 0 && fault.actuator < static_cast<int>(actuators.size())
+                                 ? actuators[fault.actuator].name
+                                 : "actuator " + std::to_string(fault.actuator);
+    if (result != InjectResult::kAccepted) {
+      log.warn("FaultInjection from '" + std::string(m.header.source) + "' on " + name + " rejected: " + describe(result));
+      return;
+    }
+    std::string when = "at " + seconds_text(fault.at_time_s);
+    if (fault.at_time_s < time_s()) when += " (already past: from now on)";
+    log.info("FaultInjection on " + name + (fault.kind == FaultKind::kLoss ? " loss, efficiency " : " lock at ") +
+             std::to_string(fault.value) + " " + when);
+  });
+}
+
+bool PlantNode::Impl::wait_discovery() {
+  const auto start = Clock::now();
+  if (barrier) log.info("waiting for lockstep components: " + join(options.lockstep_components) + " and an ActuatorCommand writer");
+  const auto readers = static_cast<std::uint32_t>(options.wait_readers);
+  while (!ShutdownSignal::requested()) {
+    const bool acks = !barrier || barrier->wait_discovered(kWaitSlice_s);
+    const bool commander = !barrier || command.status().matched_writers > 0;
+    const bool observed = vehicle_state.matched_readers() >= readers && sim_step.matched_readers() >= readers;
+    if (acks && commander && observed) {
+      if (readers > 0) {
+        const auto settled = Clock::now();
+        while (!ShutdownSignal::requested() && seconds_since(settled) < options.config.observer_settle_s) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+      }
+      return !ShutdownSignal::requested();
+    }
+    if (seconds_since(start) >= options.config.give_up_after_s) {
+      std::string what;
+      if (!acks) what += "StepAck writers of " + join(options.lockstep_components) + " (not all found); ";
+      if (!commander) what += "an ActuatorCommand writer; ";
+      if (!observed) what += std::to_string(readers) + " readers of VehicleState and SimStep; ";
+      log.error("not discovered after " + seconds_text(seconds_since(start)) + ": " + what.substr(0, what.size() - 2));
+      return false;
+    }
+    if (!barrier) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+bool PlantNode::Impl::wait_command(double timeout_s) {
+  const auto start = Clock::now();
+  for (;;) {
+    bool found = false;
+    command.take_each([&](const vtol_msg_ActuatorCommand& c) {
+      if (c.header.step == step) {
+        command_msg = c;
+        found = true;
+      }
+    });
+    if (found) return true;
+    const double left = timeout_s - seconds_since(start);
+    if (left <= 0.0 || ShutdownSignal::requested()) return false;
+    command_waitset.wait(std::min(left, kWaitSlice_s));
+  }
+}
+
+PlantNode::Impl::StepOutcome PlantNode::Impl::await_step(bool final_step) {
+  const auto start = Clock::now();
+  for (;;) {
+    std::vector<std::string> missing;
+    const auto attempt = Clock::now();
+    do {
+      missing = barrier->wait_all(step, kWaitSlice_s);
+    } while (!missing.empty() && !ShutdownSignal::requested() && seconds_since(attempt) < options.config.resend_after_s);
+    if (ShutdownSignal::requested()) return StepOutcome::kShutdown;
+    if (missing.empty()) {
+      // The final step is not integrated: it needs no command.
+      if (final_step || wait_command(options.config.resend_after_s)) return StepOutcome::kProceed;
+      if (ShutdownSignal::requested()) return StepOutcome::kShutdown;
+      missing.push_back("ActuatorCommand of step " + std::to_string(step));
+    }
+    const double waited = seconds_since(start);
+    if (waited >= options.config.give_up_after_s) {
+      log.error("step " + std::to_string(step) + ": still missing " + join(missing) + " after " + seconds_text(waited) +
+                ": giving up");
+      return StepOutcome::kGaveUp;
+    }
+    log.warn("step " + std::to_string(step) + ": missing " + join(missing) + " after " + seconds_text(waited) + "; re-sending the step");
+    publish_step(final_step);
+  }
+}
+
+void PlantNode::Impl::pace_realtime(Clock::time_point start) {
+  const auto due = start + std::chrono::nanoseconds(stamp_ns());
+  while (!ShutdownSignal::requested()) {
+    const auto now = Clock::now();
+    if (now >= due) break;
+    std::this_thread::sleep_for(std::min<Clock::duration>(due - now, std::chrono::milliseconds(100)));
+  }
+}
+
+int PlantNode::Impl::run() {
+  if ((barrier || options.wait_readers > 0) && !wait_discovery()) return ShutdownSignal::requested() ? 0 : 1;
+  log.info("running " + std::to_string(last_step + 1) + " steps of " + seconds_text(control_dt_s) +
+           (options.mode == ClockMode::kRealtime ? " in realtime" : barrier ? " in lockstep" : " free-running"));
+  const auto start = Clock::now();
+  while (!ShutdownSignal::requested()) {
+    if (!crash_time_s && plant.vehicle_state().crashed) {
+      crash_time_s = time_s();
+      log.warn("crashed at " + seconds_text(time_s()));
+    }
+    const bool final_step = is_final();
+    if (options.mode == ClockMode::kRealtime) pace_realtime(start);
+    publish_step(final_step);
+    if (time_s() + 1e-9 >= next_status_time_s) {
+      publish_status(vtol_msg_COMPONENT_RUNNING);
+      while (next_status_time_s <= time_s() + 1e-9) next_status_time_s += options.config.status_period_s;
+    }
+    take_injections();
+    if (barrier) {
+      const StepOutcome outcome = await_step(final_step);
+      if (outcome == StepOutcome::kGaveUp) {
+        publish_status(vtol_msg_COMPONENT_FAILED);
+        return 1;
+      }
+      if (outcome == StepOutcome::kShutdown) break;
+      if (!final_step) apply(command_msg);
+    } else if (command.take_latest(command_msg)) {
+      apply(command_msg);
+    }
+    if (final_step) {
+      log.info("final step " + std::to_string(step) + " at " + seconds_text(time_s()) + " after " + seconds_text(seconds_since(start)) +
+               " wall clock");
+      break;
+    }
+    plant.step_control_period();
+    ++step;
+    if (options.mode == ClockMode::kRealtime && Clock::now() > start + std::chrono::nanoseconds(stamp_ns() + control_period_ns)) {
+      ++realtime_overruns;
+    }
+  }
+  publish_status(vtol_msg_COMPONENT_STOPPING);
+  return 0;
+}
+
+PlantNode::PlantNode(bus::Participant& participant, TiltrotorPlant& plant, PlantNodeOptions options)
+    : impl_(std::make_unique<Impl>(participant, plant, std::move(options))) {}
+
+PlantNode::~PlantNode() = default;
+
+int PlantNode::run() { return impl_->run(); }
+
+}  // namespace vtol::sim
