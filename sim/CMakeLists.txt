@@ -2,6 +2,7 @@
 #
 # vtol_sim: the plant core (DART world, actuator dynamics, aerodynamics, wind, failures,
 # trim) and its config readers. No DDS: the plant node binds it to topics separately.
+# vtol_sim_node: the core bound to topics, the lockstep clock; vtol-plant its tiny main.
 find_package(DART 6 REQUIRED CONFIG)
 
 vtol_library(vtol_sim
@@ -18,6 +19,22 @@ vtol_library(vtol_sim
   DEPS vtol_vehicle vtol_common_config vtol_plant_truth Eigen3::Eigen)
 # DART's headers stay private: the public headers do not include them.
 target_link_libraries(vtol_sim PRIVATE dart)
+
+vtol_library(vtol_sim_node
+  SOURCES
+    src/plant_messages.cpp
+    src/plant_node.cpp
+  DEPS vtol_sim vtol_plant_truth_messages vtol_common_dds)
+
+vtol_executable(vtol-plant
+  SOURCES src/plant_main.cpp
+  DEPS vtol_sim_node)
+
+# A stand-in for the control chain in lockstep (tests and benchmarks only, never a product).
+add_library(vtol_sim_lockstep_commander STATIC testing/lockstep_commander.cpp)
+target_include_directories(vtol_sim_lockstep_commander PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing/include)
+target_link_libraries(vtol_sim_lockstep_commander PUBLIC vtol_common_dds)
+vtol_warnings(vtol_sim_lockstep_commander)
 
 vtol_benchmark(vtol_sim_benchmark
   SOURCES bench/plant_benchmark.cpp
