@@ -37,5 +37,8 @@ target_link_libraries(vtol_sim_lockstep_commander PUBLIC vtol_common_dds)
 vtol_warnings(vtol_sim_lockstep_commander)
 
 vtol_benchmark(vtol_sim_benchmark
-  SOURCES bench/plant_benchmark.cpp
-  DEPS vtol_sim dart)
+  SOURCES bench/plant_benchmark.cpp bench/plant_lockstep_benchmark.cpp
+  DEPS vtol_sim vtol_sim_lockstep_commander vtol_test_support dart)
+if(TARGET vtol_sim_benchmark)
+  add_dependencies(vtol_sim_benchmark vtol-plant)
+endif()
