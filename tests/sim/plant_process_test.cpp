@@ -173,6 +173,28 @@ TEST_F(PlantProcess, FaultInjectionStopsThatMotorAndBadInjectionsAreRefused) {
   EXPECT_TRUE(log_has("on elevator rejected: value outside the actuator's range"));
 }
 
+TEST_F(PlantProcess, ACrashEndsTheRunOneSimulatedSecondLater) {
+  // Motors off at 4 m: the touchdown at ~8.9 m/s is far beyond the 3 m/s crash limit.
+  const std::string scenario = ::testing::TempDir() + "/drop_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(scenario) << "name: drop\nseed: 1\nduration_s: 30\ninitial:\n  position_ned_m: [0, 0, -4]\n";
+  testing::LockstepCommander commander(*participant);
+  auto plant = start_plant({"--scenario", scenario, "--lockstep", "commander"});
+  ASSERT_TRUE(commander.wait_for_plant(10.0));
+  const std::vector<double> off(tiltrotor().actuator_count(), 0.0);
+  const long steps = fly(commander, [&](std::uint64_t) { return off; });
+  EXPECT_EQ(finish(*plant), 0);
+  commander.drain_truth();
+  double crash_time_s = -1.0;
+  for (const auto& s : commander.vehicle_states()) {
+    if (s.crashed && crash_time_s < 0.0) crash_time_s = static_cast<double>(s.header.stamp_ns) * 1e-9;
+  }
+  ASSERT_GT(crash_time_s, 0.5) << "no crash seen";
+  // Final step 1 s after the crash was first published, not at the scenario's 30 s.
+  const double end_s = static_cast<double>(steps - 1) * 0.004;
+  EXPECT_NEAR(end_s, crash_time_s + 1.0, 0.02);  // a few steps: truth is best effort
+  EXPECT_TRUE(log_has("crashed at"));
+}
+
 TEST_F(PlantProcess, LostAckIsRecoveredByResendingTheStep) {
   testing::LockstepCommander commander(*participant);
   auto plant = start_plant({"--scenario", "config/sim/hover.yaml", "--lockstep", "commander", "--duration", "0.1"});
