@@ -38,8 +38,13 @@ function(vtol_gtest name)
   vtol_warnings(${name})
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${VTOL_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
+  # Labels are a list, and gtest_discover_tests flattens its PROPERTIES (a second label was
+  # read as a property name and TIMEOUT lost): set them on the discovered tests afterwards.
+  set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${label_file} "if(DEFINED ${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
 # vtol_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark binary in build/bin/.
