@@ -2,19 +2,13 @@
 
 #include <cstdio>
 
+#include "array3.hpp"
 #include "vtol/sensing/signal_pairing.hpp"
 
 namespace vtol::sensing {
 
-namespace {
-
-void put3(const Eigen::Vector3d& v, double (&out)[3]) {
-  for (int i = 0; i < 3; ++i) out[i] = v[i];
-}
-
-Eigen::Vector3d get3(const double (&in)[3]) { return Eigen::Vector3d(in[0], in[1], in[2]); }
-
-}  // namespace
+using detail::get3;
+using detail::put3;
 
 void to_message(const SensorSample& s, vtol_msg_SensorData& out) {
   put3(s.accel_body_mps2, out.accel_body_mps2);

@@ -1,14 +1,13 @@
 #include "vtol/plant/truth_messages.hpp"
 
+#include "array3.hpp"
+
 namespace vtol::plant {
 
 namespace {
 
-void put3(const Eigen::Vector3d& v, double (&out)[3]) {
-  for (int i = 0; i < 3; ++i) out[i] = v[i];
-}
-
-Eigen::Vector3d get3(const double (&in)[3]) { return Eigen::Vector3d(in[0], in[1], in[2]); }
+using detail::get3;
+using detail::put3;
 
 vtol_msg_FaultKind to_message(FaultKind kind) {
   switch (kind) {
