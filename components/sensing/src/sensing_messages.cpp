@@ -2,21 +2,19 @@
 
 #include <cstdio>
 
-#include "array3.hpp"
+#include "message_arrays.hpp"
 #include "vtol/sensing/signal_pairing.hpp"
 
 namespace vtol::sensing {
 
 using detail::get3;
 using detail::put3;
+using detail::put_wxyz;
 
 void to_message(const SensorSample& s, vtol_msg_SensorData& out) {
   put3(s.accel_body_mps2, out.accel_body_mps2);
   put3(s.gyro_body_radps, out.gyro_body_radps);
-  out.attitude_q_wxyz[0] = s.attitude_body_to_ned.w();
-  out.attitude_q_wxyz[1] = s.attitude_body_to_ned.x();
-  out.attitude_q_wxyz[2] = s.attitude_body_to_ned.y();
-  out.attitude_q_wxyz[3] = s.attitude_body_to_ned.z();
+  put_wxyz(s.attitude_body_to_ned, out.attitude_q_wxyz);
   put3(s.euler_rpy_rad, out.euler_rpy_rad);
   out.airspeed_valid = s.airspeed_valid;
   out.airspeed_mps = s.airspeed_mps;

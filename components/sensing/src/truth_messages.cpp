@@ -1,13 +1,15 @@
 #include "vtol/plant/truth_messages.hpp"
 
-#include "array3.hpp"
+#include "message_arrays.hpp"
 
 namespace vtol::plant {
 
 namespace {
 
 using detail::get3;
+using detail::get_wxyz;
 using detail::put3;
+using detail::put_wxyz;
 
 vtol_msg_FaultKind to_message(FaultKind kind) {
   switch (kind) {
@@ -33,10 +35,7 @@ void to_message(const VehicleTruth& t, vtol_msg_VehicleState& out) {
   put3(t.position_ned_m, out.position_ned_m);
   put3(t.velocity_ned_mps, out.velocity_ned_mps);
   put3(t.acceleration_ned_mps2, out.acceleration_ned_mps2);
-  out.attitude_q_wxyz[0] = t.attitude_body_to_ned.w();
-  out.attitude_q_wxyz[1] = t.attitude_body_to_ned.x();
-  out.attitude_q_wxyz[2] = t.attitude_body_to_ned.y();
-  out.attitude_q_wxyz[3] = t.attitude_body_to_ned.z();
+  put_wxyz(t.attitude_body_to_ned, out.attitude_q_wxyz);
   put3(t.euler_rpy_rad, out.euler_rpy_rad);
   put3(t.angular_velocity_body_radps, out.angular_velocity_body_radps);
   put3(t.angular_acceleration_body_radps2, out.angular_acceleration_body_radps2);
@@ -65,7 +64,7 @@ VehicleTruth from_message(const vtol_msg_VehicleState& m) {
   t.position_ned_m = get3(m.position_ned_m);
   t.velocity_ned_mps = get3(m.velocity_ned_mps);
   t.acceleration_ned_mps2 = get3(m.acceleration_ned_mps2);
-  t.attitude_body_to_ned = Eigen::Quaterniond(m.attitude_q_wxyz[0], m.attitude_q_wxyz[1], m.attitude_q_wxyz[2], m.attitude_q_wxyz[3]);
+  t.attitude_body_to_ned = get_wxyz(m.attitude_q_wxyz);
   t.euler_rpy_rad = get3(m.euler_rpy_rad);
   t.angular_velocity_body_radps = get3(m.angular_velocity_body_radps);
   t.angular_acceleration_body_radps2 = get3(m.angular_acceleration_body_radps2);
