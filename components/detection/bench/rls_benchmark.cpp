@@ -1,6 +1,7 @@
-// Cost of one pair update: recursive least squares (na = nb = 5, bias: 11 parameters) and a
-// full PairDetector step (ARX + Z-score), beside the naive alternative measured in the same
-// run: a batch least-squares refit over the last 200 samples at every sample.
+// Cost of one pair update: recursive least squares (na = nb = 5, bias: 11 parameters), a
+// full PairDetector step (ARX + Z-score) and an effectiveness channel step (the roll
+// effectiveness of config/detection/alfa.yaml), beside the naive alternative measured in the
+// same run: a batch least-squares refit over the last 200 samples at every sample.
 // items_per_second = pair-updates per second on one core.
 #include <benchmark/benchmark.h>
 
@@ -59,8 +60,20 @@ void BM_RlsUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_RlsUpdate);
 
-void BM_PairDetectorStep(benchmark::State& state) {
+// Steps one pair over the cycled data, one sample per iteration.
+void step_pair(benchmark::State& state, const vtol::detection::PairDetectorConfig& c) {
   const Data& d = data();
+  vtol::detection::PairDetector pair(c);
+  std::size_t i = 0;
+  std::int64_t stamp = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pair.step(stamp++, d.y[i], &d.u[i]));
+    i = (i + 1) % d.y.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_PairDetectorStep(benchmark::State& state) {
   vtol::detection::PairDetectorConfig c;
   c.name = "bench";
   c.inputs = {{"u", vtol::detection::SignalField::commanded}};
@@ -71,16 +84,21 @@ void BM_PairDetectorStep(benchmark::State& state) {
   c.monitor.window_samples = 20;
   c.monitor.scale_samples = 1200;
   c.monitor.clip_sigma = 3.0;
-  vtol::detection::PairDetector pair(c);
-  std::size_t i = 0;
-  std::int64_t stamp = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(pair.step(stamp++, d.y[i], &d.u[i]));
-    i = (i + 1) % d.y.size();
-  }
-  state.SetItemsProcessed(state.iterations());
+  step_pair(state, c);
 }
 BENCHMARK(BM_PairDetectorStep);
+
+void BM_EffectivenessStep(benchmark::State& state) {
+  vtol::detection::PairDetectorConfig c;
+  c.name = "bench";
+  c.model = vtol::detection::ChannelModel::effectiveness;
+  c.inputs = {{"u", vtol::detection::SignalField::error}};
+  c.effectiveness = {4, 0.5, 40, 1200, 0.7};
+  c.monitor.threshold = 0.5;
+  c.monitor.persistence_samples = 20;
+  step_pair(state, c);
+}
+BENCHMARK(BM_EffectivenessStep);
 
 // Naive baseline: at every sample, rebuild the normal equations over the last window and
 // solve them (what RLS replaces).
