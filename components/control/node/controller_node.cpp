@@ -130,10 +130,10 @@ int ControllerNode::run() {
   std::printf("ready\n");
   std::fflush(stdout);
   log_.info("running; mission of " + std::to_string(controller_->mission().mission().waypoints.size()) + " waypoints");
-  while (!ShutdownSignal::requested() && !final_step_) {
+  while (!ShutdownSignal::requested() && !final_step_done()) {
     ws.wait(0.5);
     sensors_.take_each([&](const vtol_msg_SensorData& s) { on_sensor(s); });
-    steps_.take_each([&](const vtol_msg_SimStep& s) { final_step_ = final_step_ || s.final_step; });
+    steps_.take_each([&](const vtol_msg_SimStep& s) { note_final_step(s); });
   }
   publish_status(last_step_, 0, vtol_msg_COMPONENT_STOPPING);
   const ControllerStatus& st = controller_->status();

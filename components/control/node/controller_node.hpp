@@ -28,6 +28,9 @@ class ControllerNode {
   int run();
 
  private:
+  void note_final_step(const vtol_msg_SimStep& s) { final_step_.note(s); }
+  bool final_step_done() const { return final_step_.done(have_step_, last_step_); }
+
   void on_sensor(const vtol_msg_SensorData& sample);
   void publish(uint64_t step, int64_t stamp_ns);
   void publish_status(uint64_t step, int64_t stamp_ns, vtol_msg_ComponentState state);
@@ -46,7 +49,7 @@ class ControllerNode {
   uint64_t last_step_ = 0;
   uint64_t rejected_reported_ = 0;
   double last_status_time_s_ = -1e9;
-  bool final_step_ = false;
+  bus::FinalStepWatch final_step_;
 };
 
 // Edge conversions (public for tests).

@@ -11,6 +11,7 @@
 // StepAcknowledger is the component side; LockstepBarrier the plant side.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -30,6 +31,32 @@ void stamp(T& sample, uint64_t step, int64_t stamp_ns, const std::string& source
   sample.header.stamp_ns = stamp_ns;
   std::snprintf(sample.header.source, sizeof sample.header.source, "%s", source.c_str());
 }
+
+// A component stops after it has answered the final step, not on hearing of it: the
+// SimStep announcing the final step can arrive before that step's inputs do. If the final
+// step's inputs never come (a component upstream died), it stops after a grace period.
+class FinalStepWatch {
+ public:
+  explicit FinalStepWatch(double grace_s = 2.0) : grace_s_(grace_s) {}
+  void note(const vtol_msg_SimStep& s) {
+    if (!s.final_step || seen_) return;
+    seen_ = true;
+    step_ = s.header.step;
+    seen_at_ = std::chrono::steady_clock::now();
+  }
+  bool done(bool answered_any, uint64_t last_answered_step) const {
+    if (!seen_) return false;
+    if (answered_any && last_answered_step >= step_) return true;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - seen_at_).count() > grace_s_;
+  }
+  bool seen() const { return seen_; }
+
+ private:
+  double grace_s_;
+  bool seen_ = false;
+  uint64_t step_ = 0;
+  std::chrono::steady_clock::time_point seen_at_{};
+};
 
 class StepAcknowledger {
  public:
