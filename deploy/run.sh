@@ -108,7 +108,7 @@ fly() {
   pids+=($scenario_pid)
   sleep 0.5   # the recorder and the components open their endpoints before step 0
   local plant_rc=0
-  "$bin/vtol-plant" --scenario "$sim_file" --duration "$duration_s" "${plant_mode[@]}" >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
+  "$bin/vtol-plant" --scenario "$sim_file" --duration "$duration_s" --wait-readers 3 "${plant_mode[@]}" >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
   # Every component stops on the plant's final step; give them time, then insist.
   local deadline=$((SECONDS + 20))
   for p in "${pids[@]}"; do
