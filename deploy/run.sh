@@ -90,7 +90,8 @@ fly() {
   local solver_flag=()
   [[ -n "$solver" ]] && solver_flag=(--solver "$solver")
   local plant_mode=(--mode "$mode")
-  [[ "$mode" == lockstep ]] && plant_mode+=(--lockstep "$lockstep_set")
+  # Lockstep runs are deterministic: no wall-clock solve deadline in the allocator either.
+  [[ "$mode" == lockstep ]] && plant_mode+=(--lockstep "$lockstep_set") && solver_flag+=(--no-deadline)
   echo "run.sh: $name ($run, $mode), domain $VTOL_DOMAIN_ID -> $dir"
 
   pids=()
