@@ -22,3 +22,5 @@ if(VTOL_BUILD_SIM)
     SOURCES src/loop_main.cpp
     DEPS vtol_scenario_loop vtol_common_util)
 endif()
+
+add_subdirectory(node)

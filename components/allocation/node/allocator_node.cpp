@@ -184,7 +184,7 @@ int AllocatorNode::run() {
   std::printf("ready\n");
   std::fflush(stdout);
   log_.info(std::string("running with solver ") + solver_name(allocator_.solver_kind()));
-  while (!ShutdownSignal::requested() && !final_step_) {
+  while (!ShutdownSignal::requested() && !final_step_done()) {
     ws.wait(0.5);
     // Faults first: a report received before this step's inputs applies to this step.
     fault_reader_.take_each([&](const vtol_msg_FaultReport& r) { on_fault_report(r); });
@@ -195,7 +195,7 @@ int AllocatorNode::run() {
       if (!pending_wrench_ || w.header.step >= pending_wrench_->header.step) pending_wrench_ = w;
     });
     try_solve();
-    step_reader_.take_each([&](const vtol_msg_SimStep& s) { final_step_ = final_step_ || s.final_step; });
+    step_reader_.take_each([&](const vtol_msg_SimStep& s) { note_final_step(s); });
   }
   publish_component_status(last_step_, 0, vtol_msg_COMPONENT_STOPPING);
   const AllocationStatus& a = last_.status;

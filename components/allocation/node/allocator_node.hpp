@@ -29,12 +29,15 @@ class AllocatorNode {
                 const AllocationConfig& config, SolverKind solver, AllocatorNodeOptions options);
   int run();
 
+ private:
+  void note_final_step(const vtol_msg_SimStep& s) { final_step_.note(s); }
+  bool final_step_done() const { return final_step_.done(have_step_, last_step_); }
+
   // Edge conversions and checks (public for tests).
   static std::optional<FaultSet> to_fault_set(const vtol_msg_FaultReport& report, std::string& reason);
   static OperatingPoint operating_point(const vtol_msg_SensorData& sensors, const ActuatorVector& previous_command,
                                         double air_density_kgpm3);
 
- private:
   void on_fault_report(const vtol_msg_FaultReport& report);
   void try_solve();
   void publish(uint64_t step, int64_t stamp_ns);
@@ -63,7 +66,7 @@ class AllocatorNode {
   bool have_step_ = false;
   uint64_t last_step_ = 0;
   double last_status_time_s_ = -1e9;
-  bool final_step_ = false;
+  bus::FinalStepWatch final_step_;
 };
 
 }  // namespace vtol::allocation

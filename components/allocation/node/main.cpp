@@ -1,7 +1,12 @@
 // vtol-allocator: WrenchSetpoint + SensorData + FaultReport -> ActuatorCommand, AllocationStatus.
 //
 //   vtol-allocator [--config config/allocation/allocation.yaml] [--vehicle config/vehicle/tiltrotor.yaml]
-//                  [--solver ipopt|ipopt_default|ipopt_nlp|active_set|pinv|least_norm] [--id allocator] [--no-lockstep]
+//                  [--solver ipopt|ipopt_default|ipopt_nlp|active_set|pinv|least_norm] [--id allocator]
+//                  [--no-lockstep] [--no-deadline]
+//
+// --no-deadline: solves run to convergence (or the iteration cap) however long they take.
+// Lockstep runs use it: a wall-clock budget would make a run's commands depend on how busy
+// the machine is, and lockstep runs must be deterministic. Solve times are still measured.
 #include "allocator_node.hpp"
 #include "vtol/common/cli.hpp"
 #include "vtol/common/paths.hpp"
@@ -10,9 +15,10 @@
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-allocator", [&] {
-    const vtol::CommandLine args(argc, argv, {"config", "vehicle", "solver", "id"}, {"no-lockstep"});
+    const vtol::CommandLine args(argc, argv, {"config", "vehicle", "solver", "id"}, {"no-lockstep", "no-deadline"});
     const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
     auto config = vtol::allocation::load_allocation_config(vtol::config_path(args.get("config", "config/allocation/allocation.yaml")));
+    if (args.has("no-deadline")) config.solve_budget_us = 1e12;
     vtol::allocation::SolverKind solver = config.solver;
     if (args.has("solver")) {
       using vtol::allocation::SolverKind;

@@ -1,0 +1,45 @@
+// vtol-scenario: the experimenter of a run: tells the allocator the injected failure
+// ("known" runs), judges the flight, writes summary.json.
+//
+//   vtol-scenario --scenario config/scenarios/X.yaml --knowledge known|unaware [--summary FILE] [--id scenario]
+//   vtol-scenario --scenario config/scenarios/X.yaml --describe    (sim_file=, duration_s=, failure=yes|no)
+//
+// Exit code: 0 when the flight passed its criteria, 1 when not, 2 on bad input.
+#include <cmath>
+#include <cstdio>
+
+#include "scenario_node.hpp"
+#include "vtol/common/cli.hpp"
+#include "vtol/common/paths.hpp"
+#include "vtol/common/shutdown.hpp"
+
+int main(int argc, char** argv) {
+  vtol::ShutdownSignal::install();
+  return vtol::run_main("vtol-scenario", [&] {
+    const vtol::CommandLine args(argc, argv, {"scenario", "knowledge", "summary", "id"}, {"describe", "no-lockstep"});
+    const auto setup = vtol::scenario::load_scenario_run(vtol::config_path(args.require("scenario")));
+    const bool has_failure = !setup.faults.empty();
+    if (args.has("describe")) {
+      std::printf("name=%s\nsim_file=%s\nduration_s=%.6f\nfailure=%s\n", setup.definition.name.c_str(),
+                  setup.definition.sim_file.c_str(), setup.definition.run_duration_s(), has_failure ? "yes" : "no");
+      return 0;
+    }
+    vtol::scenario::ScenarioNodeOptions options;
+    options.id = args.get("id", "scenario");
+    options.summary_file = args.get("summary");
+    options.acknowledge_steps = !args.has("no-lockstep");
+    const std::string knowledge = args.get("knowledge", has_failure ? "known" : "nominal");
+    if (!has_failure) {
+      options.knowledge = vtol::scenario::Knowledge::kNominal;
+    } else if (knowledge == "known") {
+      options.knowledge = vtol::scenario::Knowledge::kKnown;
+    } else if (knowledge == "unaware") {
+      options.knowledge = vtol::scenario::Knowledge::kUnaware;
+    } else {
+      throw vtol::UsageError("--knowledge must be known or unaware, got '" + knowledge + "'");
+    }
+    vtol::bus::Participant participant;
+    vtol::scenario::ScenarioNode node(participant, setup, options);
+    return node.run();
+  });
+}

@@ -1,0 +1,174 @@
+#include "scenario_node.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "vtol/common/shutdown.hpp"
+#include "vtol/control/controller_config.hpp"
+
+namespace vtol::scenario {
+
+const char* to_string(Knowledge k) {
+  switch (k) {
+    case Knowledge::kKnown: return "known";
+    case Knowledge::kUnaware: return "unaware";
+    case Knowledge::kNominal: return "nominal";
+  }
+  return "?";
+}
+
+namespace {
+template <int N>
+Eigen::Matrix<double, N, 1> vec(const double (&a)[N]) {
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v[i] = a[i];
+  return v;
+}
+}  // namespace
+
+plant::VehicleTruth to_truth(const vtol_msg_VehicleState& s) {
+  plant::VehicleTruth t;
+  t.time_s = static_cast<double>(s.header.stamp_ns) * 1e-9;
+  t.position_ned_m = vec(s.position_ned_m);
+  t.velocity_ned_mps = vec(s.velocity_ned_mps);
+  t.acceleration_ned_mps2 = vec(s.acceleration_ned_mps2);
+  t.attitude_body_to_ned = Eigen::Quaterniond(s.attitude_q_wxyz[0], s.attitude_q_wxyz[1], s.attitude_q_wxyz[2], s.attitude_q_wxyz[3]);
+  t.euler_rpy_rad = vec(s.euler_rpy_rad);
+  t.angular_velocity_body_radps = vec(s.angular_velocity_body_radps);
+  t.angular_acceleration_body_radps2 = vec(s.angular_acceleration_body_radps2);
+  t.specific_force_body_mps2 = vec(s.specific_force_body_mps2);
+  t.wind_ned_mps = vec(s.wind_ned_mps);
+  t.airspeed_mps = s.airspeed_mps;
+  t.angle_of_attack_rad = s.angle_of_attack_rad;
+  t.sideslip_rad = s.sideslip_rad;
+  t.on_ground = s.on_ground;
+  t.crashed = s.crashed;
+  return t;
+}
+
+control::ControlSetpoint to_setpoint(const vtol_msg_ControlSetpoint& s) {
+  control::ControlSetpoint c;
+  c.phase = static_cast<control::FlightPhase>(s.phase);
+  c.position_ned_m = vec(s.position_ned_m);
+  c.velocity_ned_mps = vec(s.velocity_ned_mps);
+  c.euler_rpy_rad = vec(s.euler_rpy_rad);
+  c.body_rate_radps = vec(s.body_rate_radps);
+  c.airspeed_mps = s.airspeed_mps;
+  c.altitude_m = s.altitude_m;
+  return c;
+}
+
+ScenarioRun load_scenario_run(const std::string& scenario_file) {
+  ScenarioRun run{load_scenario_definition(scenario_file), {}, {}, 0.0};
+  run.vehicle = vehicle::load_vehicle(run.definition.files.vehicle);
+  run.faults = read_fault_schedule(run.definition.sim_file, run.vehicle);
+  run.control_dt_s = control::load_controller_config(run.definition.files.controller, run.vehicle).dt_s;
+  return run;
+}
+
+ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& setup, ScenarioNodeOptions options)
+    : participant_(participant),
+      setup_(setup),
+      options_(std::move(options)),
+      log_(options_.id),
+      dt_s_(setup.control_dt_s),
+      judge_(setup.definition.criteria, setup.definition.mission, setup.vehicle, first_fault_time_s(setup.faults),
+             setup.definition.run_duration_s(), setup.control_dt_s),
+      truth_reader_(participant, "VehicleState"),
+      setpoint_reader_(participant, "ControlSetpoint"),
+      command_reader_(participant, "ActuatorCommand"),
+      step_reader_(participant, "SimStep"),
+      fault_writer_(participant, "FaultReport") {
+  if (options_.acknowledge_steps) ack_.emplace(participant, options_.id);
+}
+
+void ScenarioNode::publish_faults(uint64_t step, int64_t stamp_ns, int count) {
+  vtol_msg_FaultReport r{};
+  bus::stamp(r, step, stamp_ns, options_.id);
+  r.report_id = ++report_id_;
+  r.count = count;
+  for (int i = 0; i < count; ++i) {
+    const ScheduledFault& f = setup_.faults[i];
+    r.faults[i].actuator = f.actuator;
+    r.faults[i].kind = static_cast<vtol_msg_FaultKind>(f.kind);
+    r.faults[i].value = f.value;
+    r.faults[i].confidence = 1.0;
+    r.faults[i].detected_stamp_ns = static_cast<int64_t>(std::llround(f.at_time_s * 1e9));
+  }
+  fault_writer_.write(r);
+  log_.info("told the allocator: " + std::to_string(count) + " fault(s), latest " + setup_.faults[count - 1].actuator_name +
+            " at " + std::to_string(setup_.faults[count - 1].at_time_s) + " s");
+}
+
+void ScenarioNode::on_truth(const vtol_msg_VehicleState& s) {
+  if (options_.knowledge != Knowledge::kKnown) return;
+  // Tell one step ahead: the allocator then solves the onset step knowing the fault.
+  const double next_t_s = static_cast<double>(s.header.stamp_ns) * 1e-9 + dt_s_;
+  const int count = known_fault_count(setup_.faults, next_t_s, dt_s_);
+  if (count > faults_told_) {
+    faults_told_ = count;
+    publish_faults(s.header.step, s.header.stamp_ns, count);
+  }
+}
+
+void ScenarioNode::try_judge() {
+  if (!truth_ || !setpoint_ || !command_) return;
+  const uint64_t step = truth_->header.step;
+  if (setpoint_->header.step != step || command_->header.step != step) return;  // wait for the partners
+  if (!have_step_ || step > last_step_) {
+    plant::ActuatorValues command = plant::ActuatorValues::Zero();
+    for (int i = 0; i < command_->count && i < plant::kMaxActuators; ++i) command[i] = command_->command[i];
+    const plant::VehicleTruth truth = to_truth(*truth_);
+    judge_.update(truth.time_s, truth, to_setpoint(*setpoint_), command);
+    have_step_ = true;
+    last_step_ = step;
+    if (truth.time_s - last_progress_s_ >= options_.progress_period_s) {
+      last_progress_s_ = truth.time_s;
+      std::printf("t %6.1f s  phase %-22s  height %6.1f m  speed %5.1f m/s  attitude error %5.1f deg%s\n", truth.time_s,
+                  control::to_string(static_cast<control::FlightPhase>(setpoint_->phase)), -truth.position_ned_m.z(),
+                  truth.velocity_ned_mps.norm(), judge_.last_attitude_error_deg(), truth.crashed ? "  CRASHED" : "");
+      std::fflush(stdout);
+    }
+  }
+  if (ack_ && step == last_step_) ack_->ack(step);
+  truth_.reset();
+}
+
+bool ScenarioNode::write_summary() {
+  const ScenarioSummary s = judge_.summary();
+  if (!options_.summary_file.empty()) {
+    std::ofstream out(options_.summary_file);
+    out << to_json(s, setup_.definition.name, to_string(options_.knowledge)) << '\n';
+    if (!out) throw std::runtime_error("cannot write " + options_.summary_file);
+  }
+  log_.info(std::string("judged ") + std::to_string(judge_.samples()) + " steps: " + (s.passed ? "passed" : "failed"));
+  return s.passed;
+}
+
+int ScenarioNode::run() {
+  bus::WaitSet ws(participant_);
+  ws.attach(truth_reader_);
+  ws.attach(setpoint_reader_);
+  ws.attach(command_reader_);
+  ws.attach(step_reader_);
+  log_.info(std::string("judging ") + setup_.definition.name + " (" + to_string(options_.knowledge) + ")");
+  while (!ShutdownSignal::requested() && !final_step_done()) {
+    ws.wait(0.5);
+    truth_reader_.take_each([&](const vtol_msg_VehicleState& s) {
+      on_truth(s);
+      if (!truth_ || s.header.step >= truth_->header.step) truth_ = s;
+    });
+    setpoint_reader_.take_each([&](const vtol_msg_ControlSetpoint& s) {
+      if (!setpoint_ || s.header.step >= setpoint_->header.step) setpoint_ = s;
+    });
+    command_reader_.take_each([&](const vtol_msg_ActuatorCommand& c) {
+      if (!command_ || c.header.step >= command_->header.step) command_ = c;
+    });
+    try_judge();
+    step_reader_.take_each([&](const vtol_msg_SimStep& s) { note_final_step(s); });
+  }
+  return write_summary() ? 0 : 1;
+}
+
+}  // namespace vtol::scenario
