@@ -12,3 +12,12 @@ vtol_gtest(test_allocator_node
   LABELS allocation integration
   TIMEOUT 120)
 add_dependencies(test_allocator_node vtol-allocator)
+
+if(VTOL_BUILD_SIM)
+  vtol_gtest(test_main_job
+    SOURCES test_main_job.cpp
+    DEPS vtol_test_support
+    LABELS control integration
+    TIMEOUT 900)
+  add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-topic)
+endif()

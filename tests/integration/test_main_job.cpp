@@ -1,0 +1,83 @@
+// The main job end to end: deploy/run.sh starts every component as its own process over DDS
+// in lockstep, records every topic and judges the flight. A motor lost in hover is survived
+// when the allocator is told (the paper's known-failure case) and not when it is unaware;
+// two lockstep runs of the same scenario record identical streams.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "vtol/testing/child_process.hpp"
+
+using namespace std::chrono_literals;
+using vtol::testing::ChildProcess;
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A top-level JSON value of summary.json as text (the files are flat and ours).
+std::string json_value(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": ([^,\\n}]+)");
+  std::smatch m;
+  return std::regex_search(json, m, re) ? m[1].str() : "";
+}
+
+class MainJob : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    vtol::testing::isolate_dds_domain();
+    out_ = ::testing::TempDir() + "/vtol_main_job_" + std::to_string(getpid());
+    std::filesystem::remove_all(out_);
+  }
+  void TearDown() override { std::filesystem::remove_all(out_); }
+
+  // Runs the main job; returns its exit code.
+  int run(const std::string& scenario, const std::string& knowledge, const std::string& out) {
+    const std::string bin_dir = VTOL_BIN_DIR;
+    const std::string build_dir = bin_dir.substr(0, bin_dir.rfind('/'));
+    ChildProcess job({"/bin/bash", "deploy/run.sh", scenario, "--knowledge", knowledge, "--out", out},
+                     {"BUILD_DIR=" + build_dir});
+    while (auto line = job.read_line(600s)) std::printf("%s\n", line->c_str());
+    const auto rc = job.wait(30s);
+    return rc ? *rc : -1;
+  }
+  std::string out_;
+};
+
+}  // namespace
+
+TEST_F(MainJob, MotorLostInHoverIsSurvivedOnlyWhenTheAllocatorKnows) {
+  run("hover_motor_loss", "both", out_);
+  const std::string known = read_file(out_ + "/hover_motor_loss/known/summary.json");
+  const std::string unaware = read_file(out_ + "/hover_motor_loss/unaware/summary.json");
+  ASSERT_FALSE(known.empty()) << "no summary for the known run";
+  ASSERT_FALSE(unaware.empty()) << "no summary for the unaware run";
+  EXPECT_EQ(json_value(known, "crashed"), "false") << known;
+  EXPECT_LT(std::stod(json_value(known, "altitude_loss_m")), 2.0) << known;
+  // Unaware, the allocator keeps commanding the dead motor: the vehicle goes down.
+  const bool crashed = json_value(unaware, "crashed") == "true";
+  const double loss = std::stod(json_value(unaware, "altitude_loss_m"));
+  EXPECT_TRUE(crashed || loss > 5.0) << unaware;
+  // Every topic was recorded, and the figures were drawn.
+  EXPECT_TRUE(std::filesystem::exists(out_ + "/hover_motor_loss/known/recording/ActuatorCommand.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out_ + "/hover_motor_loss/known/recording/FaultReport.csv"));
+}
+
+TEST_F(MainJob, TwoLockstepRunsRecordIdenticalStreams) {
+  ASSERT_EQ(run("hover_nominal", "known", out_ + "/a"), run("hover_nominal", "known", out_ + "/b"));
+  for (const char* topic : {"VehicleState", "SensorData", "WrenchSetpoint", "ActuatorCommand"}) {
+    const std::string a = read_file(out_ + "/a/hover_nominal/nominal/recording/" + topic + ".csv");
+    const std::string b = read_file(out_ + "/b/hover_nominal/nominal/recording/" + topic + ".csv");
+    ASSERT_GT(a.size(), 1000u) << topic << " was not recorded";
+    EXPECT_TRUE(a == b) << topic << ".csv differs between two runs of the same scenario";
+  }
+}
