@@ -71,16 +71,20 @@ int subscribe(bus::Participant& p, const std::string& topic, const CommandLine& 
   std::fflush(stdout);
   const long count = args.get_int("count", 10);
   const auto deadline = Clock::now() + std::chrono::duration<double>(args.get_double("timeout", 10.0));
+  // Done when the last sample (step count-1) arrived: a keep-last reader may legitimately
+  // skip intermediate samples when it is slower than the writer, never the last one.
   long received = 0;
-  while (received < count && Clock::now() < deadline && !ShutdownSignal::requested()) {
+  bool last_seen = false;
+  while (!last_seen && Clock::now() < deadline && !ShutdownSignal::requested()) {
     ws.wait(0.1);
-    received += reader.take_each([](const T& s) {
+    received += reader.take_each([&](const T& s) {
       std::printf("step %llu\n", static_cast<unsigned long long>(s.header.step));
+      last_seen = last_seen || static_cast<long>(s.header.step) >= count - 1;
     });
     std::fflush(stdout);
   }
   std::printf("done %ld\n", received);
-  return received >= count ? 0 : 1;
+  return last_seen ? 0 : 1;
 }
 
 int member(bus::Participant& p, const CommandLine& args) {
