@@ -29,3 +29,4 @@ vtol_library(vtol_allocation_scenarios
 vtol_benchmark(allocation_bench
   SOURCES bench/allocation_bench.cpp
   DEPS vtol_allocation_scenarios)
+add_subdirectory(node)

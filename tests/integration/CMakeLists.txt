@@ -5,3 +5,19 @@ vtol_gtest(test_hil_partition
   LABELS common integration
   TIMEOUT 120)
 add_dependencies(test_hil_partition vtol-bus-peer)
+
+vtol_gtest(test_allocator_node
+  SOURCES test_allocator_node.cpp
+  DEPS vtol_common_dds vtol_vehicle vtol_test_support
+  LABELS allocation integration
+  TIMEOUT 120)
+add_dependencies(test_allocator_node vtol-allocator)
+
+if(VTOL_BUILD_SIM)
+  vtol_gtest(test_main_job
+    SOURCES test_main_job.cpp
+    DEPS vtol_test_support
+    LABELS control integration
+    TIMEOUT 900)
+  add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-topic)
+endif()
