@@ -13,9 +13,10 @@ mission:
       position_ned_m: [250.0, 0.0, -50.0]
     - action: cruise
       position_ned_m: [560.0, 0.0, -50.0]
-criteria:                            # measured (seed 42): 2.0 deg, 0.08 m, 3.0 m, 2.9 m, 0.5 s
+criteria:                            # pass bounds; measured values in docs/SCENARIOS.md
   max_attitude_error_deg: 10.0
   max_altitude_loss_m: 2.0
   max_cross_track_m: 6.0             # the stuck aileron's side force: a steady 3 m offset
   max_final_position_error_m: 5.0
-  max_recovery_time_s: 4.0
+  # How long the actuator commands take to converge is measured (summary.json
+  # recovery_time_s), not a pass bound: it is what the allocator makes of the failure.

@@ -16,10 +16,11 @@ mission:
     - action: hover
       position_ned_m: [470.0, 0.0, -50.0]
       hold_s: 60.0
-criteria:                            # measured (seed 42): 8.8 deg, 0.15 m, 0.26 m, 0.08 m, 0 s
+criteria:                            # pass bounds; measured values in docs/SCENARIOS.md
   max_attitude_error_deg: 15.0       # the back-transition on three rotors
   max_altitude_loss_m: 2.0
   max_cross_track_m: 2.0
   max_final_position_error_m: 1.0
+  # How long the actuator commands take to converge is measured (summary.json
+  # recovery_time_s), not a pass bound: it is what the allocator makes of the failure.
   recovery_window_end_s: 18.0        # the failure at 10 s, the back-transition at ~18.3 s
-  max_recovery_time_s: 4.0

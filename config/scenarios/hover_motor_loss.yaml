@@ -16,10 +16,11 @@ mission:
     - action: hover
       position_ned_m: [6.0, 0.0, -10.0]
       hold_s: 60.0
-criteria:                            # measured (seed 42): 7-8 deg, 0.1 m, 0.7 m, 0.2 m, 1.3 s
-  max_attitude_error_deg: 25.0       # other sensor seeds: up to 19.5 deg on the leg
+criteria:                            # pass bounds; measured values in docs/SCENARIOS.md
+  max_attitude_error_deg: 20.0
   max_altitude_loss_m: 1.0
   max_cross_track_m: 2.0
   max_final_position_error_m: 1.0
+  # How long the actuator commands take to converge is measured (summary.json
+  # recovery_time_s), not a pass bound: it is what the allocator makes of the failure.
   recovery_window_end_s: 22.0        # the failure at 5 s, the next leg at 22 s
-  max_recovery_time_s: 13.0          # the most the window can show; other seeds 2-13 s

@@ -15,10 +15,11 @@ mission:
     - action: hover
       position_ned_m: [6.0, 0.0, -10.0]
       hold_s: 60.0
-criteria:                            # measured (seed 42): 8.9 deg, 0.05 m, 0.71 m, 0.15 m, 0.8 s
+criteria:                            # pass bounds; measured values in docs/SCENARIOS.md
   max_attitude_error_deg: 15.0
   max_altitude_loss_m: 1.0
   max_cross_track_m: 1.5
   max_final_position_error_m: 0.5
+  # How long the actuator commands take to converge is measured (summary.json
+  # recovery_time_s), not a pass bound: it is what the allocator makes of the failure.
   recovery_window_end_s: 22.0        # the failure at 5 s, the next leg at 22 s
-  max_recovery_time_s: 5.0

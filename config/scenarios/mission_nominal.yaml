@@ -19,7 +19,7 @@ mission:
       position_ned_m: [620.0, 0.0, -20.0]
     - action: land
       position_ned_m: [620.0, 0.0, 0.0]
-criteria:                            # measured (seed 42): 8.2 deg, 0.0 m, 0.35 m, 0.10 m
+criteria:                            # pass bounds; measured values in docs/SCENARIOS.md
   max_attitude_error_deg: 15.0
   max_altitude_loss_m: 1.0
   max_cross_track_m: 2.0

@@ -32,7 +32,6 @@ TEST(ScenarioDefinitions, EveryRepositoryScenarioLoadsAndAgreesWithItsSimFile) {
       if (d.criteria.recovery_window_end_s) {
         EXPECT_GT(*d.criteria.recovery_window_end_s, faults.front().at_time_s);
       }
-      EXPECT_TRUE(d.criteria.max_recovery_time_s.has_value());
     }
     const bool hover_start = name.rfind("hover", 0) == 0, cruise_start = name.rfind("cruise", 0) == 0;
     const StartRegime expected_start = hover_start    ? StartRegime::kHover

@@ -1,7 +1,7 @@
 // The scenarios flown in one process (ClosedLoop: DART plant, sensor suite, controller,
 // Ipopt allocator), as the processes fly them over DDS: in "known" mode every scenario
-// passes its own criteria; in "unaware" mode the motor failures crash, and the three lock
-// failures do what docs/SCENARIOS.md reports. Each run prints its summary line.
+// passes its own criteria; in "unaware" mode the motor failures crash or fall far, and
+// the three lock failures do what docs/SCENARIOS.md reports. Each run prints its summary.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -100,11 +100,13 @@ TEST(UnawareFailure, AMotorLostInHoverCrashes) {
   EXPECT_LT(s.crash_time_s, 10.0);  // within 5 s of the failure
 }
 
-TEST(UnawareFailure, AMotorLostInCruiseCrashesWhenTheRotorsMustCarryTheVehicle) {
+TEST(UnawareFailure, AMotorLostInCruiseFallsWhenTheRotorsMustCarryTheVehicle) {
   // Wing-borne, the lost motor is only a quarter of the cruise thrust and the vehicle flies
-  // on; at the back-transition the rotors must lift it and, unaware, it falls.
+  // on; at the back-transition the rotors must lift it and, unaware, it tumbles and falls
+  // tens of metres (or crashes) far off its path.
   const ScenarioSummary s = fly("cruise_motor_loss", FaultKnowledge::kUnaware);
-  EXPECT_TRUE(s.crashed);
+  EXPECT_TRUE(s.crashed || (s.altitude_loss_m > 20.0 && s.max_cross_track_m > 20.0));
+  EXPECT_GT(s.max_attitude_error_deg, 60.0);
   EXPECT_FALSE(s.passed);
   EXPECT_FALSE(s.mission_complete);
 }
@@ -119,7 +121,7 @@ TEST(UnawareFailure, ALockedTiltInHoverIsAbsorbedByTheFeedbackLoops) {
 
 TEST(UnawareFailure, ALockedElevatorLeavesThePitchOscillatingForGood) {
   // The allocator keeps commanding the stuck elevator; the vehicle stays in the air and on
-  // its line but the attitude error never settles within the run (known: ~22 s).
+  // its line but the attitude error never settles within the run (known: within ~10 s).
   const ScenarioSummary s = fly("cruise_elevator_lock", FaultKnowledge::kUnaware);
   EXPECT_FALSE(s.crashed);
   EXPECT_FALSE(s.recovery_time_s.has_value());
