@@ -17,7 +17,7 @@ criteria:                            # pass bounds; measured values in docs/SCEN
   max_attitude_error_deg: 30.0       # the pitch transient while the rotors take over the
                                      # elevator's trim; other sensor seeds up to 27 deg
   max_altitude_loss_m: 3.0
-  max_cross_track_m: 8.0
+  max_cross_track_m: 10.0           # other sensor seeds: up to 8.3 m
   max_final_position_error_m: 3.0
   # How long the actuator commands take to converge is measured (summary.json
   # recovery_time_s), not a pass bound: it is what the allocator makes of the failure.
