@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "vtol/common/shutdown.hpp"
+#include "vtol/plant/truth_messages.hpp"
 #include "vtol/control/controller_config.hpp"
 
 namespace vtol::scenario {
@@ -26,26 +27,6 @@ Eigen::Matrix<double, N, 1> vec(const double (&a)[N]) {
   return v;
 }
 }  // namespace
-
-plant::VehicleTruth to_truth(const vtol_msg_VehicleState& s) {
-  plant::VehicleTruth t;
-  t.time_s = static_cast<double>(s.header.stamp_ns) * 1e-9;
-  t.position_ned_m = vec(s.position_ned_m);
-  t.velocity_ned_mps = vec(s.velocity_ned_mps);
-  t.acceleration_ned_mps2 = vec(s.acceleration_ned_mps2);
-  t.attitude_body_to_ned = Eigen::Quaterniond(s.attitude_q_wxyz[0], s.attitude_q_wxyz[1], s.attitude_q_wxyz[2], s.attitude_q_wxyz[3]);
-  t.euler_rpy_rad = vec(s.euler_rpy_rad);
-  t.angular_velocity_body_radps = vec(s.angular_velocity_body_radps);
-  t.angular_acceleration_body_radps2 = vec(s.angular_acceleration_body_radps2);
-  t.specific_force_body_mps2 = vec(s.specific_force_body_mps2);
-  t.wind_ned_mps = vec(s.wind_ned_mps);
-  t.airspeed_mps = s.airspeed_mps;
-  t.angle_of_attack_rad = s.angle_of_attack_rad;
-  t.sideslip_rad = s.sideslip_rad;
-  t.on_ground = s.on_ground;
-  t.crashed = s.crashed;
-  return t;
-}
 
 control::ControlSetpoint to_setpoint(const vtol_msg_ControlSetpoint& s) {
   control::ControlSetpoint c;
@@ -119,7 +100,7 @@ void ScenarioNode::try_judge() {
   if (!have_step_ || step > last_step_) {
     plant::ActuatorValues command = plant::ActuatorValues::Zero();
     for (int i = 0; i < command_->count && i < plant::kMaxActuators; ++i) command[i] = command_->command[i];
-    const plant::VehicleTruth truth = to_truth(*truth_);
+    const plant::VehicleTruth truth = plant::from_message(*truth_);
     judge_.update(truth.time_s, truth, to_setpoint(*setpoint_), command);
     have_step_ = true;
     last_step_ = step;

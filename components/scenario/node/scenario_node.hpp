@@ -76,8 +76,7 @@ class ScenarioNode {
   bus::FinalStepWatch final_step_;
 };
 
-// Edge conversions (public for tests).
-plant::VehicleTruth to_truth(const vtol_msg_VehicleState& s);
+// Edge conversion (public for tests); the plant truth uses plant::from_message.
 control::ControlSetpoint to_setpoint(const vtol_msg_ControlSetpoint& s);
 
 }  // namespace vtol::scenario
