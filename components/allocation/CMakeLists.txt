@@ -15,9 +15,17 @@ vtol_library(vtol_allocation
     src/ipopt_allocation_tnlp.cpp
     src/ipopt_linear_tnlp.cpp
     src/ipopt_nonlinear_tnlp.cpp
+    src/ipopt_task_clock.cpp
     src/ipopt_solver.cpp
     src/allocator.cpp
   DEPS vtol_vehicle vtol_common_config Eigen3::Eigen PkgConfig::IPOPT)
+# Every executable exports Ipopt's task clock (src/ipopt_task_clock.cpp) so libipopt binds
+# to it instead of its getrusage() versions (vtol/allocation/ipopt_task_clock.hpp). ld
+# exports a symbol that a linked shared library also names anyway; the options make it
+# explicit (test IpoptTaskClock.LibipoptBindsToTheLibrarysTimers checks the binding).
+target_link_options(vtol_allocation INTERFACE
+  "LINKER:--export-dynamic-symbol=_ZN5Ipopt7CpuTimeEv"
+  "LINKER:--export-dynamic-symbol=_ZN5Ipopt7SysTimeEv")
 
 # Reference operating points and setpoint sequences for tests and the benchmark.
 vtol_library(vtol_allocation_scenarios

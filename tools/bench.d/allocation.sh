@@ -27,7 +27,7 @@ figures = [("median", "median_us", "us"), ("p99", "p99_us", "us"), ("max", "max_
            ("tracking_median", "tracking_median_us", "us"), ("saturated_median", "saturated_median_us", "us"),
            ("mean_iterations", "mean_iterations", "iterations"), ("over_budget", "over_budget", "solves"),
            ("gap_median", "gap_median", "relative"), ("gap_max", "gap_max", "relative")]
-order = ["ipopt", "ipopt_mumps", "ipopt_default", "ipopt_nlp", "active_set", "pinv", "least_norm"]
+order = ["ipopt", "ipopt_rusage_timers", "ipopt_mumps", "ipopt_default", "ipopt_nlp", "active_set", "pinv", "least_norm"]
 for solver in order:
     if solver not in sets:
         continue

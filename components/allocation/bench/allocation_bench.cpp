@@ -28,6 +28,7 @@
 
 #include "vtol/allocation/allocator.hpp"
 #include "vtol/allocation/dense_ldl.hpp"
+#include "vtol/allocation/ipopt_task_clock.hpp"
 #include "vtol/allocation/reference_scenarios.hpp"
 
 namespace vtol::allocation {
@@ -65,6 +66,18 @@ class ThreadCpuClock final : public SolveClock {
 
 // "ipopt_mumps": the tuned solver with MUMPS instead of the dense LDL^T, to price the swap.
 constexpr int kIpoptMumps = 100;
+// "ipopt_rusage_timers": the tuned solver with Ipopt's own task timers (two getrusage()
+// system calls per timed task; vtol/allocation/ipopt_task_clock.hpp), to price the clock.
+constexpr int kIpoptRusageTimers = 101;
+
+// Selects Ipopt's task clock for one pass and restores the default after it.
+class TaskClockScope {
+ public:
+  explicit TaskClockScope(IpoptTaskClock clock) { set_ipopt_task_clock(clock); }
+  ~TaskClockScope() { set_ipopt_task_clock(IpoptTaskClock::kMonotonic); }
+  TaskClockScope(const TaskClockScope&) = delete;
+  TaskClockScope& operator=(const TaskClockScope&) = delete;
+};
 
 void BM_ReferenceSet(benchmark::State& state) {
   const auto& v = bench_vehicle();
@@ -72,9 +85,11 @@ void BM_ReferenceSet(benchmark::State& state) {
   const double budget_us = config.solve_budget_us;
   config.solve_budget_us = 1e9;
   const bool mumps = state.range(0) == kIpoptMumps;
-  const SolverKind kind = mumps ? SolverKind::kIpopt : static_cast<SolverKind>(state.range(0));
+  const bool rusage_timers = state.range(0) == kIpoptRusageTimers;
+  const SolverKind kind = mumps || rusage_timers ? SolverKind::kIpopt : static_cast<SolverKind>(state.range(0));
   if (mumps) config.ipopt.linear_solver = "mumps";
-  state.SetLabel(mumps ? "ipopt_mumps" : solver_name(kind));
+  state.SetLabel(mumps ? "ipopt_mumps" : rusage_timers ? "ipopt_rusage_timers" : solver_name(kind));
+  const TaskClockScope task_clock(rusage_timers ? IpoptTaskClock::kGetrusage : IpoptTaskClock::kMonotonic);
 
   AllocationConfig reference_config = config;
   reference_config.ipopt_nlp.tol = 1e-12;
@@ -153,6 +168,7 @@ void BM_ReferenceSet(benchmark::State& state) {
 BENCHMARK(BM_ReferenceSet)
     ->ArgName("solver")
     ->Arg(static_cast<int>(SolverKind::kIpopt))
+    ->Arg(kIpoptRusageTimers)
     ->Arg(kIpoptMumps)
     ->Arg(static_cast<int>(SolverKind::kIpoptDefault))
     ->Arg(static_cast<int>(SolverKind::kIpoptNlp))

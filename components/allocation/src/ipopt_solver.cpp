@@ -15,6 +15,7 @@
 #include "ipopt_formulations.hpp"
 #include "solver_factories.hpp"
 #include "vtol/allocation/dense_ldl.hpp"
+#include "vtol/allocation/ipopt_task_clock.hpp"
 
 namespace vtol::allocation {
 
@@ -25,6 +26,9 @@ class IpoptAllocationSolver final : public AllocationSolver {
   IpoptAllocationSolver(SolverKind kind, const IpoptSettings& settings, Ipopt::SmartPtr<AllocationTnlp> tnlp,
                         bool linear)
       : kind_(kind), settings_(settings), tnlp_(tnlp), app_(IpoptApplicationFactory()) {
+    // Referencing the task clock links src/ipopt_task_clock.cpp into every executable that
+    // solves with Ipopt, so libipopt's timers bind to it (vtol/allocation/ipopt_task_clock.hpp).
+    static_cast<void>(ipopt_task_clock_interposed());
     Ipopt::OptionsList& o = *app_->Options();
     o.SetIntegerValue("print_level", 0);
     o.SetStringValue("sb", "yes");  // no banner
