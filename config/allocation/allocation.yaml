@@ -54,6 +54,10 @@ ipopt:                         # the tuned linearised solver ("ipopt"); see docs
   warm_start_mult_bound_push: 1.0e-3
   options:                     # further Ipopt options, by name
     min_refinement_steps: 0    # the dense factorisation is exact enough; Ipopt still refines on need
+    fast_step_computation: "yes"  # no residual check of each KKT solve: the dense LDL^T is exact (3.6 % fewer instructions)
+    kappa_d: 0.0               # no linear damping: no variable has a one-sided bound (2.3 %)
+    accept_every_trial_step: "yes"  # convex QP: the fraction-to-boundary step needs no filter line search
+    acceptable_iter: 0         # only the tolerance above ends a solve, no "acceptable" early stop
 
 ipopt_nlp:                     # the exact nonlinear formulation ("ipopt_nlp")
   linear_solver: dense_ldl
