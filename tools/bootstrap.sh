@@ -11,6 +11,7 @@ packages=(
   build-essential cmake pkg-config git
   cyclonedds-dev cyclonedds-tools          # DDS C core, idlc, ddsperf
   coinor-libipopt-dev                      # Ipopt (pkg-config name ipopt)
+  libgoogle-perftools-dev                  # tcmalloc for the processes that run Ipopt
   libdart-dev libdart-external-ikfast-dev  # DART 6 and the headers dart.hpp needs
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -27,6 +27,14 @@ target_link_options(vtol_allocation INTERFACE
   "LINKER:--export-dynamic-symbol=_ZN5Ipopt7CpuTimeEv"
   "LINKER:--export-dynamic-symbol=_ZN5Ipopt7SysTimeEv")
 
+# tcmalloc for every executable that runs Ipopt in its loop: Ipopt allocates and frees
+# its vectors and cache entries at every iteration, and glibc's malloc/free were 30 % of
+# a tuned solve's instructions (tcmalloc: 19 % fewer instructions per solve, 15-20 % less
+# wall time; docs/BENCHMARKS.md). Linked without --as-needed: nothing calls it by name,
+# it replaces malloc by being loaded.
+add_library(vtol_fast_malloc INTERFACE)
+target_link_libraries(vtol_fast_malloc INTERFACE "-Wl,--push-state,--no-as-needed" PkgConfig::TCMALLOC "-Wl,--pop-state")
+
 # Reference operating points and setpoint sequences for tests and the benchmark.
 vtol_library(vtol_allocation_scenarios
   SOURCES src/reference_scenarios.cpp
@@ -35,6 +43,10 @@ vtol_library(vtol_allocation_scenarios
 # Benchmark (not a test): solve time and optimality gap of every solver over the reference
 # set; run through tools/bench.d/allocation.sh.
 vtol_benchmark(allocation_bench
+  SOURCES bench/allocation_bench.cpp
+  DEPS vtol_allocation_scenarios vtol_fast_malloc)
+# The same benchmark on glibc's malloc: the baseline of the allocator choice.
+vtol_benchmark(allocation_bench_glibc_malloc
   SOURCES bench/allocation_bench.cpp
   DEPS vtol_allocation_scenarios)
 add_subdirectory(node)

@@ -20,7 +20,7 @@ if(VTOL_BUILD_SIM)
     DEPS vtol_scenario vtol_sim vtol_sensing vtol_allocation)
   vtol_executable(vtol-scenario-loop
     SOURCES src/loop_main.cpp
-    DEPS vtol_scenario_loop vtol_common_util)
+    DEPS vtol_scenario_loop vtol_common_util vtol_fast_malloc)
 endif()
 
 add_subdirectory(node)

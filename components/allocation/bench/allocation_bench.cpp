@@ -19,6 +19,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
@@ -163,6 +164,8 @@ void BM_ReferenceSet(benchmark::State& state) {
   state.counters["gap_median"] = percentile(gaps, 0.5);
   state.counters["gap_p99"] = percentile(gaps, 0.99);
   state.counters["gap_max"] = *std::max_element(gaps.begin(), gaps.end());
+  // Which malloc this binary runs on (allocation_bench: tcmalloc; allocation_bench_glibc_malloc: glibc).
+  state.counters["tcmalloc"] = dlsym(RTLD_DEFAULT, "tc_version") != nullptr;
 }
 
 BENCHMARK(BM_ReferenceSet)
