@@ -2,7 +2,6 @@
 // generated field tables): what the topic tool needs to echo, count and record any topic.
 #pragma once
 
-#include <array>
 #include <functional>
 #include <string>
 
@@ -21,25 +20,7 @@ class UntypedReader : public bus::Endpoint {
 
   // Calls fn(sample pointer) for each valid sample available, oldest first.
   int take_each(const std::function<void(const void*)>& fn) {
-    int handled = 0;
-    for (;;) {
-      std::array<void*, 32> samples{};
-      std::array<dds_sample_info_t, 32> infos{};
-      const dds_return_t n = bus::check(dds_take(entity_, samples.data(), infos.data(), 32, 32), "take " + topic_);
-      if (n == 0) return handled;
-      struct LoanGuard {
-        dds_entity_t reader;
-        void** buf;
-        int32_t n;
-        ~LoanGuard() { dds_return_loan(reader, buf, n); }
-      } guard{entity_, samples.data(), n};
-      for (int i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        fn(samples[i]);
-        ++handled;
-      }
-      if (n < 32) return handled;
-    }
+    return bus::take_loaned<32>(entity_, topic_, [&](const void* sample, const dds_sample_info_t&) { fn(sample); });
   }
 
  private:

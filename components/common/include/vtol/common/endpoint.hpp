@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "vtol/common/dds_error.hpp"
 #include "vtol/common/participant.hpp"
@@ -58,6 +59,33 @@ struct ReaderStatus {
 ReaderStatus reader_status(dds_entity_t reader);
 uint32_t matched_readers(dds_entity_t writer);
 
+// Takes every available sample of `reader` with loans, `batch` at a time, and calls
+// fn(const void* sample, const dds_sample_info_t&) for each valid one, oldest first. The
+// loans are returned even when fn throws. Returns how many valid samples were handled.
+// The one take loop of the layer: typed readers and the topic tool's untyped reader use it.
+template <int batch, typename Fn>
+int take_loaned(dds_entity_t reader, const std::string& topic, Fn&& fn) {
+  int handled = 0;
+  for (;;) {
+    std::array<void*, batch> samples{};
+    std::array<dds_sample_info_t, batch> infos{};
+    const dds_return_t n = check(dds_take(reader, samples.data(), infos.data(), batch, batch), "take " + topic);
+    if (n == 0) return handled;
+    struct LoanGuard {
+      dds_entity_t reader;
+      void** buf;
+      int32_t n;
+      ~LoanGuard() { dds_return_loan(reader, buf, n); }
+    } guard{reader, samples.data(), n};
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      fn(static_cast<const void*>(samples[i]), infos[i]);
+      ++handled;
+    }
+    if (n < batch) return handled;
+  }
+}
+
 template <typename T>
 class Writer : public Endpoint {
  public:
@@ -80,29 +108,13 @@ class Reader : public Endpoint {
   // fn(const T&) for each, oldest first. Returns how many valid samples were handled.
   template <typename Fn>
   int take_each(Fn&& fn) {
-    int handled = 0;
-    for (;;) {
-      std::array<void*, kBatch> samples{};
-      std::array<dds_sample_info_t, kBatch> infos{};
-      const dds_return_t n = check(dds_take(entity_, samples.data(), infos.data(), kBatch, kBatch), "take " + topic_);
-      if (n == 0) return handled;
-      struct LoanGuard {
-        dds_entity_t reader;
-        void** buf;
-        int32_t n;
-        ~LoanGuard() { dds_return_loan(reader, buf, n); }
-      } guard{entity_, samples.data(), n};
-      for (int i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        if constexpr (std::is_invocable_v<Fn, const T&, const dds_sample_info_t&>) {
-          fn(*static_cast<const T*>(samples[i]), infos[i]);
-        } else {
-          fn(*static_cast<const T*>(samples[i]));
-        }
-        ++handled;
+    return take_loaned<kBatch>(entity_, topic_, [&](const void* sample, const dds_sample_info_t& info) {
+      if constexpr (std::is_invocable_v<Fn, const T&, const dds_sample_info_t&>) {
+        fn(*static_cast<const T*>(sample), info);
+      } else {
+        fn(*static_cast<const T*>(sample));
       }
-      if (n < kBatch) return handled;
-    }
+    });
   }
 
   // Takes everything available and keeps the newest valid sample in `out`.
