@@ -38,6 +38,10 @@ profiles:
     history: keep_all
     durability: transient_local
     durability_service_depth: 16
+  feedback:         # allocator -> controller saturation feedback: a lockstep step waits for it
+    reliability: reliable
+    history: keep_last
+    depth: 4
   status:
     reliability: best_effort
     history: keep_last
@@ -63,7 +67,7 @@ topics:
   PairResidual:     {type: PairResidual, profile: residual}
   Alarm:            {type: Alarm, profile: alarm}
   FaultReport:      {type: FaultReport, profile: fault}
-  AllocationStatus: {type: AllocationStatus, profile: status}
+  AllocationStatus: {type: AllocationStatus, profile: feedback}
   FaultInjection:   {type: FaultInjection, profile: fault}
   SimStep:          {type: SimStep, profile: lockstep}
   StepAck:          {type: StepAck, profile: lockstep}

@@ -30,7 +30,7 @@ services:
     command: ["vtol-allocator"]
   controller:
     <<: *component
-    command: ["vtol-controller", "--mission", "config/scenarios/${SCENARIO:-hover_motor_loss}.yaml"]
+    command: ["vtol-controller", "--mission", "config/scenarios/${SCENARIO:-hover_motor_loss}.yaml", "--allocation-feedback"]
   sensing:
     <<: *component
     command: ["vtol-sensing", "--expect-setpoints"]

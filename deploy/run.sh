@@ -99,7 +99,7 @@ fly() {
   pids+=($!)
   "$bin/vtol-allocator" "${solver_flag[@]}" >"$dir/logs/allocator.out" 2>"$dir/logs/allocator.log" &
   pids+=($!)
-  "$bin/vtol-controller" --mission "$scenario_file" >"$dir/logs/controller.out" 2>"$dir/logs/controller.log" &
+  "$bin/vtol-controller" --mission "$scenario_file" --allocation-feedback >"$dir/logs/controller.out" 2>"$dir/logs/controller.log" &
   pids+=($!)
   "$bin/vtol-sensing" --expect-setpoints >"$dir/logs/sensing.out" 2>"$dir/logs/sensing.log" &
   pids+=($!)

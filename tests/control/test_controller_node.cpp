@@ -1,7 +1,8 @@
 // vtol-controller as a real process over DDS: each SensorData of step k yields
 // WrenchSetpoint k and ControlSetpoint k, then StepAck k; a repeated step is answered
 // again without stepping twice; a NaN sample is rejected, counted, and the last good output
-// is held; bad flags and files exit 2.
+// is held; with saturation feedback a lockstep step waits for the allocation of the step
+// before it; bad flags and files exit 2.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -111,6 +112,56 @@ TEST_F(ControllerNode, AnswersEachStepOnceWithWrenchSetpointAndAck) {
   uint64_t rejected = 0;
   status.take_each([&](const vtol_msg_ComponentStatus& s) { rejected = std::max<uint64_t>(rejected, s.rejected_samples); });
   EXPECT_EQ(rejected, 1u);
+}
+
+TEST_F(ControllerNode, WithAllocationFeedbackALockstepStepWaitsForTheAllocationBeforeIt) {
+  vtol::bus::Participant p;
+  vtol::bus::Writer<vtol_msg_SensorData> sensors(p, "SensorData");
+  vtol::bus::Writer<vtol_msg_AllocationStatus> allocation(p, "AllocationStatus");
+  vtol::bus::Reader<vtol_msg_WrenchSetpoint> wrench(p, "WrenchSetpoint");
+  ChildProcess node({bin_path("vtol-controller"), "--mission", write_mission(), "--allocation-feedback"});
+  ASSERT_TRUE(node.wait_for_line("ready", 20s));
+  const auto until = Clock::now() + 10s;
+  while ((sensors.matched_readers() == 0 || allocation.matched_readers() == 0 || wrench.status().matched_writers == 0) &&
+         Clock::now() < until) {
+    std::this_thread::sleep_for(10ms);
+  }
+  auto answered = [&](uint64_t step, std::chrono::milliseconds within) {
+    bool got = false;
+    const auto deadline = Clock::now() + within;
+    while (!got && Clock::now() < deadline) {
+      wrench.take_each([&](const vtol_msg_WrenchSetpoint& w) { got = got || w.header.step == step; });
+      std::this_thread::sleep_for(1ms);
+    }
+    return got;
+  };
+  auto status_of = [](uint64_t step, double unallocated_roll_nm) {
+    vtol_msg_AllocationStatus a{};
+    a.header.step = step;
+    a.desired_wrench[3] = unallocated_roll_nm;
+    return a;
+  };
+
+  // The first step needs no feedback.
+  sensors.write(hover_sample(0));
+  ASSERT_TRUE(answered(0, 5s));
+  // Step 1 waits for the allocation of step 0, however long it takes.
+  sensors.write(hover_sample(1));
+  EXPECT_FALSE(answered(1, 500ms)) << "stepped without the allocation of the step before";
+  allocation.write(status_of(0, 0.5));
+  EXPECT_TRUE(answered(1, 5s));
+  // A status with a non-finite moment still releases the next step (the last good feedback is kept).
+  allocation.write(status_of(1, std::nan("")));
+  sensors.write(hover_sample(2));
+  EXPECT_TRUE(answered(2, 5s));
+  // A status that arrives first lets the step run at once.
+  allocation.write(status_of(2, 0.0));
+  std::this_thread::sleep_for(50ms);
+  sensors.write(hover_sample(3));
+  EXPECT_TRUE(answered(3, 5s));
+
+  node.signal(SIGTERM);
+  EXPECT_EQ(node.wait(10s), 0);
 }
 
 TEST_F(ControllerNode, BadMissionOrFlagExitsTwo) {

@@ -69,6 +69,33 @@ ControllerNode::ControllerNode(bus::Participant& participant, std::unique_ptr<Fl
       setpoint_writer_(participant, "ControlSetpoint"),
       status_writer_(participant, "ComponentStatus") {
   if (options_.acknowledge_steps) ack_ = std::make_unique<bus::StepAcknowledger>(participant, options_.id);
+  if (options_.allocation_feedback) {
+    allocation_status_ = std::make_unique<bus::Reader<vtol_msg_AllocationStatus>>(participant, "AllocationStatus");
+  }
+}
+
+void ControllerNode::on_allocation_status(const vtol_msg_AllocationStatus& status) {
+  Eigen::Vector3d unallocated_body_nm;
+  for (int i = 0; i < 3; ++i) unallocated_body_nm[i] = status.desired_wrench[3 + i] - status.achieved_wrench[3 + i];
+  // The step counts as known even when its moment is unusable: waiting longer would stall
+  // the lockstep, and the controller keeps the last good feedback.
+  if (!have_feedback_ || status.header.step > feedback_step_) {
+    have_feedback_ = true;
+    feedback_step_ = status.header.step;
+  }
+  if (!unallocated_body_nm.allFinite()) {
+    ++rejected_feedback_;
+    log_.warn("AllocationStatus of step " + std::to_string(status.header.step) +
+              " has a non-finite wrench; keeping the previous saturation feedback (" + std::to_string(rejected_feedback_) +
+              " rejected so far)");
+    return;
+  }
+  controller_->set_unallocated_moment(unallocated_body_nm);
+}
+
+bool ControllerNode::feedback_ready_for(uint64_t step) const {
+  if (!allocation_status_ || !ack_ || !have_step_ || step <= last_step_) return true;
+  return have_feedback_ && feedback_step_ + 1 >= step;
 }
 
 void ControllerNode::publish(uint64_t step, int64_t stamp_ns) {
@@ -105,6 +132,11 @@ void ControllerNode::on_sensor(const vtol_msg_SensorData& sample) {
     }
     return;
   }
+  if (!feedback_ready_for(step)) {
+    waiting_sensor_ = sample;
+    return;
+  }
+  waiting_sensor_.reset();
   controller_->step(to_estimate(sample));
   const ControllerStatus& st = controller_->status();
   if (st.samples_rejected > rejected_reported_) {
@@ -127,18 +159,25 @@ int ControllerNode::run() {
   bus::WaitSet ws(participant_);
   ws.attach(sensors_);
   ws.attach(steps_);
+  if (allocation_status_) ws.attach(*allocation_status_);
   std::printf("ready\n");
   std::fflush(stdout);
   log_.info("running; mission of " + std::to_string(controller_->mission().mission().waypoints.size()) + " waypoints");
   while (!ShutdownSignal::requested() && !final_step_done()) {
     ws.wait(0.5);
+    // Feedback first: the allocation of step k-1 applies to step k.
+    if (allocation_status_) {
+      allocation_status_->take_each([&](const vtol_msg_AllocationStatus& a) { on_allocation_status(a); });
+    }
     sensors_.take_each([&](const vtol_msg_SensorData& s) { on_sensor(s); });
+    if (waiting_sensor_ && feedback_ready_for(waiting_sensor_->header.step)) on_sensor(*waiting_sensor_);
     steps_.take_each([&](const vtol_msg_SimStep& s) { note_final_step(s); });
   }
   publish_status(last_step_, 0, vtol_msg_COMPONENT_STOPPING);
   const ControllerStatus& st = controller_->status();
   log_.info("stopped at step " + std::to_string(last_step_) + "; " + std::to_string(st.samples_accepted) +
-            " samples accepted, " + std::to_string(st.samples_rejected) + " rejected; phase " + to_string(st.phase));
+            " samples accepted, " + std::to_string(st.samples_rejected) + " rejected; phase " + to_string(st.phase) +
+            (allocation_status_ ? "; " + std::to_string(rejected_feedback_) + " allocation statuses rejected" : ""));
   return 0;
 }
 

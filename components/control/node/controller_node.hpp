@@ -3,9 +3,17 @@
 // ControlSetpoint k are written, then k is acknowledged (lockstep). A repeated step (the
 // plant re-sends after a lost handshake) re-publishes the outputs of k without stepping the
 // controller again. Stops on SimStep.final_step or SIGTERM.
+//
+// Saturation feedback (option allocation_feedback): the moment the allocator could not
+// deliver (AllocationStatus desired minus achieved) reaches the controller before its next
+// step, as in the in-process loop (vtol/scenario/closed_loop.hpp). In lockstep, step k waits
+// for AllocationStatus k-1, so a run does not depend on which of the two samples the network
+// delivers first; without lockstep the newest status is used. A status with a non-finite
+// moment is not applied (the controller keeps the previous one) and is counted.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "vtol/common/lockstep.hpp"
@@ -18,6 +26,7 @@ struct ControllerNodeOptions {
   std::string id = "controller";        // header.source and the lockstep component name
   bool acknowledge_steps = true;        // take part in the lockstep handshake
   double status_period_s = 1.0;         // ComponentStatus period, simulation time
+  bool allocation_feedback = false;     // use AllocationStatus as saturation feedback
 };
 
 class ControllerNode {
@@ -32,6 +41,9 @@ class ControllerNode {
   bool final_step_done() const { return final_step_.done(have_step_, last_step_); }
 
   void on_sensor(const vtol_msg_SensorData& sample);
+  void on_allocation_status(const vtol_msg_AllocationStatus& status);
+  // Lockstep with feedback: a new step may run once the allocation of the step before it is known.
+  bool feedback_ready_for(uint64_t step) const;
   void publish(uint64_t step, int64_t stamp_ns);
   void publish_status(uint64_t step, int64_t stamp_ns, vtol_msg_ComponentState state);
 
@@ -41,6 +53,7 @@ class ControllerNode {
   Log log_;
   bus::Reader<vtol_msg_SensorData> sensors_;
   bus::Reader<vtol_msg_SimStep> steps_;
+  std::unique_ptr<bus::Reader<vtol_msg_AllocationStatus>> allocation_status_;
   bus::Writer<vtol_msg_WrenchSetpoint> wrench_writer_;
   bus::Writer<vtol_msg_ControlSetpoint> setpoint_writer_;
   bus::Writer<vtol_msg_ComponentStatus> status_writer_;
@@ -50,6 +63,10 @@ class ControllerNode {
   uint64_t rejected_reported_ = 0;
   double last_status_time_s_ = -1e9;
   bus::FinalStepWatch final_step_;
+  bool have_feedback_ = false;
+  uint64_t feedback_step_ = 0;            // step of the newest AllocationStatus applied
+  uint64_t rejected_feedback_ = 0;
+  std::optional<vtol_msg_SensorData> waiting_sensor_;  // a new step waiting for its feedback
 };
 
 // Edge conversions (public for tests).

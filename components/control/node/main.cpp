@@ -2,7 +2,11 @@
 //
 //   vtol-controller --mission config/scenarios/X.yaml [--config config/control/tiltrotor.yaml]
 //                   [--vehicle config/vehicle/tiltrotor.yaml] [--id controller] [--no-lockstep]
+//                   [--allocation-feedback]
 //
+// --allocation-feedback: the allocator's undelivered moment (AllocationStatus) holds the
+// rate integrators (saturation feedback); in lockstep each step then waits for the
+// allocation of the step before it, so an allocator must be running.
 // The mission is the `mission:` block of the given file (a scenario file).
 #include "controller_node.hpp"
 #include "vtol/common/cli.hpp"
@@ -12,7 +16,7 @@
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-controller", [&] {
-    const vtol::CommandLine args(argc, argv, {"mission", "config", "vehicle", "id"}, {"no-lockstep"});
+    const vtol::CommandLine args(argc, argv, {"mission", "config", "vehicle", "id"}, {"no-lockstep", "allocation-feedback"});
     const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
     const auto config = vtol::control::load_controller_config(vtol::config_path(args.get("config", "config/control/tiltrotor.yaml")), vehicle);
     const auto mission_file = vtol::ConfigNode::load_file(vtol::config_path(args.require("mission")));
@@ -22,6 +26,7 @@ int main(int argc, char** argv) {
     vtol::control::ControllerNodeOptions options;
     options.id = args.get("id", "controller");
     options.acknowledge_steps = !args.has("no-lockstep");
+    options.allocation_feedback = args.has("allocation-feedback");
     vtol::control::ControllerNode node(participant, std::move(controller), options);
     return node.run();
   });
