@@ -39,6 +39,10 @@ trim:
 faults:
   lost_rotor_tilt_rad: 0.0     # a lost motor's tilt is driven here, as in the paper
 
+relinearisation:               # sequential QP: linearise again about the solution when it lands far from the point
+  max_passes: 1                # the problem was linearised about (one pass removes the three-rotor limit cycle)
+  threshold: 0.005            # fraction of a rotor's thrust or tilt range (0.01 lets part of the cycle back)
+
 active_bound_tolerance: 1.0e-6 # fraction of an actuator's range within which a limit counts as active
 active_set_max_iterations: 100 # working-set changes of the active-set reference
 

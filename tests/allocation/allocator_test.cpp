@@ -36,7 +36,10 @@ TEST_F(AllocatorTest, ReachableWrenchIsAchievedHealthyAndWithEachSingleFailure) 
           const AllocationResult& r = allocator.allocate(request, fault_case.faults);
           const std::string where = std::string(solver_name(kind)) + " " + point.name + " " + fault_case.name;
           EXPECT_EQ(r.status.outcome, SolveOutcome::kOptimal) << where << ": " << outcome_name(r.status.outcome);
-          const Wrench produced = kind == SolverKind::kIpoptNlp ? p.exact_wrench(r.command) : p.linear_wrench(r.command);
+          // The linearised solvers' model is the problem of their last pass (re-linearised
+          // about the first solution when it moved far from the linearisation point).
+          const Wrench produced = kind == SolverKind::kIpoptNlp ? p.exact_wrench(r.command)
+                                                                : allocator.last_problem().linear_wrench(r.command);
           EXPECT_LT(normalised_error(p, produced, request.desired_wrench_body), config_.saturation_tolerance) << where;
           EXPECT_LT(normalised_error(p, produced, r.status.achieved_wrench), 1e-12) << where;
         }
@@ -129,6 +132,44 @@ TEST_F(AllocatorTest, ALostMotorIsCommandedZeroThrustAndItsTiltGoesToZeroAtTheRa
   EXPECT_EQ(previous[v_.tilt_index(rotor)], 0.0);
 }
 
+// A setpoint that needs the rotors far from the measured state (the linearisation point):
+// one linearised solve meets it in its linear model only; re-linearising about the solution
+// brings the exact wrench of the command closer to the setpoint, and the status reports the
+// model of the last pass.
+TEST_F(AllocatorTest, RelinearisationBringsTheExactWrenchCloserToTheSetpoint) {
+  const ReferenceOperatingPoint& transition = points_[1];
+  AllocationConfig single = config_;
+  single.relinearisation_passes = 0;
+  std::mt19937 rng(41);
+  int improved = 0, relinearised = 0;
+  const int draws = 20;
+  for (int draw = 0; draw < draws; ++draw) {
+    AllocationRequest request = request_at(transition, transition.command, Wrench::Zero());
+    const AllocationProblem p = problem_for(config_, request, {});
+    // A reachable wrench of the exact model, from a command well inside the window.
+    const ActuatorVector target = random_command_in_window(p, rng, 0.9);
+    request.desired_wrench_body = p.exact_wrench(p.physical_command(target));
+    double exact_error[2];
+    int k = 0;
+    for (const AllocationConfig* c : {&single, &config_}) {
+      Allocator allocator(v_, *c, clock_, SolverKind::kActiveSet);
+      const AllocationResult& r = allocator.allocate(request, {});
+      ASSERT_NE(r.status.outcome, SolveOutcome::kFailed);
+      exact_error[k++] = normalised_error(p, p.exact_wrench(r.command), request.desired_wrench_body);
+      EXPECT_LT(normalised_error(p, allocator.last_problem().linear_wrench(r.command), r.status.achieved_wrench), 1e-12);
+      if (c == &single) {
+        EXPECT_EQ(r.status.linearisations, 1);
+      } else {
+        EXPECT_LE(r.status.linearisations, 1 + config_.relinearisation_passes);
+        relinearised += r.status.linearisations > 1;
+      }
+    }
+    improved += exact_error[1] < exact_error[0];
+  }
+  EXPECT_GE(relinearised, draws / 2) << "setpoints this far from the operating point should be re-linearised";
+  EXPECT_GE(improved, relinearised * 9 / 10) << "re-linearising should bring the exact wrench closer";
+}
+
 TEST_F(AllocatorTest, PartialLossAndSeveralSimultaneousFailuresAreCompensated) {
   const ReferenceOperatingPoint& transition = points_[1];
   FaultSet faults;
@@ -146,7 +187,8 @@ TEST_F(AllocatorTest, PartialLossAndSeveralSimultaneousFailuresAreCompensated) {
       request.desired_wrench_body = p.linear_wrench(random_command_in_window(p, rng, 0.6));
       const AllocationResult& r = allocator.allocate(request, faults);
       EXPECT_EQ(r.status.outcome, SolveOutcome::kOptimal) << solver_name(kind);
-      EXPECT_LT(normalised_error(p, p.linear_wrench(r.command), request.desired_wrench_body), config_.saturation_tolerance);
+      EXPECT_LT(normalised_error(p, allocator.last_problem().linear_wrench(r.command), request.desired_wrench_body),
+                config_.saturation_tolerance);
       EXPECT_EQ(r.status.failed_mask, p.removed_mask);
       EXPECT_EQ(__builtin_popcount(p.removed_mask), 3) << "the half-efficient rotor stays allocated";
     }

@@ -46,9 +46,9 @@ for label, rs in passes.items():
 figures = [("median", "median_us", "us"), ("p99", "p99_us", "us"), ("max", "max_us", "us"),
            ("cpu_median", "cpu_median_us", "us"), ("cpu_p99", "cpu_p99_us", "us"),
            ("tracking_median", "tracking_median_us", "us"), ("saturated_median", "saturated_median_us", "us"),
-           ("mean_iterations", "mean_iterations", "iterations"), ("over_budget", "over_budget", "solves"),
+           ("mean_iterations", "mean_iterations", "iterations"), ("mean_linearisations", "mean_linearisations", "QPs"), ("over_budget", "over_budget", "solves"),
            ("gap_median", "gap_median", "relative"), ("gap_max", "gap_max", "relative")]
-order = ["ipopt", "ipopt_glibc_malloc", "ipopt_rusage_timers", "ipopt_mumps", "ipopt_default", "ipopt_nlp", "active_set", "pinv", "least_norm"]
+order = ["ipopt", "ipopt_one_linearisation", "ipopt_glibc_malloc", "ipopt_rusage_timers", "ipopt_mumps", "ipopt_default", "ipopt_nlp", "active_set", "pinv", "least_norm"]
 for solver in order:
     if solver not in sets:
         continue

@@ -10,7 +10,8 @@
 //   BM_ReferenceSet/<solver>   one pass; counters: median/p99/max solve time (us, wall clock
 //                              around the whole allocate() call; medians of the tracking and
 //                              the saturated halves too), median/p99 of the thread's CPU time
-//                              for the same calls, mean and max iterations, solves over the
+//                              for the same calls, mean and max iterations (summed over a
+//                              step's QPs), mean QPs per step, solves over the
 //                              configured budget, optimality gap against the reference
 // The reference is the active-set solution of the same problem (linearised solvers) or a
 // tight-tolerance (1e-12) Ipopt solve of the exact formulation (ipopt_nlp); the gap is
@@ -70,6 +71,9 @@ constexpr int kIpoptMumps = 100;
 // "ipopt_rusage_timers": the tuned solver with Ipopt's own task timers (two getrusage()
 // system calls per timed task; vtol/allocation/ipopt_task_clock.hpp), to price the clock.
 constexpr int kIpoptRusageTimers = 101;
+// "ipopt_one_linearisation": the tuned solver without the allocator's re-linearisation
+// pass (config relinearisation.max_passes 0): one QP per step, to price the second pass.
+constexpr int kIpoptOneLinearisation = 102;
 
 // Selects Ipopt's task clock for one pass and restores the default after it.
 class TaskClockScope {
@@ -87,9 +91,15 @@ void BM_ReferenceSet(benchmark::State& state) {
   config.solve_budget_us = 1e9;
   const bool mumps = state.range(0) == kIpoptMumps;
   const bool rusage_timers = state.range(0) == kIpoptRusageTimers;
-  const SolverKind kind = mumps || rusage_timers ? SolverKind::kIpopt : static_cast<SolverKind>(state.range(0));
+  const bool one_linearisation = state.range(0) == kIpoptOneLinearisation;
+  const SolverKind kind =
+      mumps || rusage_timers || one_linearisation ? SolverKind::kIpopt : static_cast<SolverKind>(state.range(0));
   if (mumps) config.ipopt.linear_solver = "mumps";
-  state.SetLabel(mumps ? "ipopt_mumps" : rusage_timers ? "ipopt_rusage_timers" : solver_name(kind));
+  if (one_linearisation) config.relinearisation_passes = 0;
+  state.SetLabel(mumps                ? "ipopt_mumps"
+                 : rusage_timers      ? "ipopt_rusage_timers"
+                 : one_linearisation  ? "ipopt_one_linearisation"
+                                      : solver_name(kind));
   const TaskClockScope task_clock(rusage_timers ? IpoptTaskClock::kGetrusage : IpoptTaskClock::kMonotonic);
 
   AllocationConfig reference_config = config;
@@ -97,7 +107,7 @@ void BM_ReferenceSet(benchmark::State& state) {
   const bool exact = kind == SolverKind::kIpoptNlp;
   const ThreadCpuClock cpu_clock;
   std::vector<double> times_us, cpu_times_us, gaps, sequence_times_us[2];
-  int iterations_sum = 0, iterations_max = 0, over_budget = 0, saturated = 0, deadline = 0, failed = 0;
+  int iterations_sum = 0, linearisations_sum = 0, iterations_max = 0, over_budget = 0, saturated = 0, deadline = 0, failed = 0;
   for (auto _ : state) {
     Allocator allocator(v, config, cpu_clock, kind);
     const auto linear_reference = make_solver(SolverKind::kActiveSet, reference_config);
@@ -125,6 +135,7 @@ void BM_ReferenceSet(benchmark::State& state) {
             cpu_times_us.push_back(r.status.solve_time_us);
             sequence_times_us[sequence == SequenceKind::kSaturated].push_back(wall_us);
             iterations_sum += r.status.iterations;
+            linearisations_sum += r.status.linearisations;
             iterations_max = std::max(iterations_max, r.status.iterations);
             over_budget += wall_us > budget_us;
             saturated += r.status.outcome == SolveOutcome::kSaturated;
@@ -157,6 +168,7 @@ void BM_ReferenceSet(benchmark::State& state) {
   state.counters["saturated_median_us"] = percentile(sequence_times_us[1], 0.5);
   state.counters["mean_iterations"] = iterations_sum / n;
   state.counters["max_iterations"] = iterations_max;
+  state.counters["mean_linearisations"] = linearisations_sum / n;
   state.counters["over_budget"] = over_budget;
   state.counters["saturated"] = saturated;
   state.counters["deadline"] = deadline;
@@ -171,6 +183,7 @@ void BM_ReferenceSet(benchmark::State& state) {
 BENCHMARK(BM_ReferenceSet)
     ->ArgName("solver")
     ->Arg(static_cast<int>(SolverKind::kIpopt))
+    ->Arg(kIpoptOneLinearisation)
     ->Arg(kIpoptRusageTimers)
     ->Arg(kIpoptMumps)
     ->Arg(static_cast<int>(SolverKind::kIpoptDefault))

@@ -133,6 +133,9 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
 
   c.active_bound_tolerance = root.get_double_in("active_bound_tolerance", 0.0, 0.1);
   c.active_set_max_iterations = static_cast<int>(root.get_int_in("active_set_max_iterations", 1, 10000));
+  const ConfigNode relinearisation = root["relinearisation"];
+  c.relinearisation_passes = static_cast<int>(relinearisation.get_int_in("max_passes", 0, 5));
+  c.relinearisation_threshold = relinearisation.get_double_in("threshold", 0.0, 1.0);
   c.ipopt = parse_ipopt(root["ipopt"]);
   c.ipopt_nlp = parse_ipopt(root["ipopt_nlp"]);
   return c;

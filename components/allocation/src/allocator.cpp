@@ -1,7 +1,9 @@
 // The per-step allocation (see allocator.hpp).
 #include "vtol/allocation/allocator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace vtol::allocation {
 
@@ -69,22 +71,56 @@ const AllocationResult& Allocator::allocate(const AllocationRequest& request, co
   const ActuatorVector hold = problem_.clamp_to_window(problem_.x_previous);
   ActuatorVector x = hold;
   const SolveBudget budget{&clock_, start_ns, config_.solve_budget_us};
-  const SolverReport report = solver_->solve(problem_, budget, x);
+  SolverReport report = solver_->solve(problem_, budget, x);
   x = problem_.clamp_to_window(x);
   if (report.status == SolverStatus::kFailed || !x.allFinite()) {
     finish(hold, SolveOutcome::kFailed, report.iterations, start_ns);
+    result_.status.linearisations = 1;
     return result_;
   }
+  const int linearisations = 1 + relinearise(request, budget, x, report);
   // Judged alike for every solver: late is a deadline miss, whatever the solver said.
   if (report.status == SolverStatus::kBudgetExceeded || budget.exceeded()) {
     ++result_.status.deadline_misses;
     finish(x, SolveOutcome::kDeadline, report.iterations, start_ns);
+    result_.status.linearisations = linearisations;
     return result_;
   }
   finish(x, SolveOutcome::kOptimal, report.iterations, start_ns);
+  result_.status.linearisations = linearisations;
   const Wrench error = (result_.status.desired_wrench - result_.status.achieved_wrench).cwiseQuotient(problem_.wrench_scale);
   if (error.lpNorm<Eigen::Infinity>() > config_.saturation_tolerance) result_.status.outcome = SolveOutcome::kSaturated;
   return result_;
+}
+
+int Allocator::relinearise(const AllocationRequest& request, const SolveBudget& budget, ActuatorVector& x,
+                           SolverReport& report) {
+  // The exact formulation has no linearisation point; a solve cut by the deadline is not
+  // worth refining.
+  if (solver_->exact_model() || report.status != SolverStatus::kConverged) return 0;
+  AllocationRequest again = request;
+  OperatingPoint& point = again.operating_point;
+  int passes = 0;
+  while (passes < config_.relinearisation_passes && !budget.exceeded()) {
+    // How far the solution is from the linearisation point, as a fraction of range.
+    const ActuatorVector u = problem_.command(x);
+    double distance = 0.0;
+    for (int r = 0; r < kRotorCount; ++r) {
+      const int thrust = vehicle_.thrust_index(r);
+      distance = std::max(distance, std::abs(u[thrust] - point.rotor_thrust_n[r]) / problem_.range[thrust]);
+    }
+    if (distance <= config_.relinearisation_threshold) break;
+    for (int r = 0; r < kRotorCount; ++r) point.rotor_thrust_n[r] = u[vehicle_.thrust_index(r)];
+    builder_.build(again, fault_effect_, relinearised_problem_);
+    ActuatorVector x_next = relinearised_problem_.clamp_to_window(x);
+    const SolverReport next = solver_->solve(relinearised_problem_, budget, x_next);
+    report.iterations += next.iterations;
+    if (next.status != SolverStatus::kConverged || !x_next.allFinite()) break;  // keep the last converged pass
+    std::swap(problem_, relinearised_problem_);
+    x = problem_.clamp_to_window(x_next);
+    ++passes;
+  }
+  return passes;
 }
 
 void Allocator::finish(const ActuatorVector& x, SolveOutcome outcome, int iterations, std::int64_t start_ns) {

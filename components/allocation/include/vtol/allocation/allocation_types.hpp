@@ -80,7 +80,8 @@ struct AllocationStatus {
   SolverKind solver = SolverKind::kIpopt;
   SolveOutcome outcome = SolveOutcome::kFailed;
   double solve_time_us = 0.0;
-  int iterations = 0;
+  int iterations = 0;                       // summed over the step's solves
+  int linearisations = 0;                   // problems solved this step (1 + re-linearisations)
   Wrench desired_wrench = Wrench::Zero();
   Wrench achieved_wrench = Wrench::Zero();  // the solver's model (linearised, or exact for NLP) x command
   double residual_norm = 0.0;               // |desired - achieved|

@@ -10,6 +10,12 @@
 // it with the configured solver within the time budget, and judge the result the same way
 // for every solver: optimal (wrench achieved), saturated (tracked by axis priority),
 // deadline (over budget: the best feasible point found), failed (previous command held).
+// The linearised problem is exact only at its linearisation point (the measured rotor
+// state); when the solution moves far from it (a lost motor's three-rotor trim, a
+// saturated step) the allocator re-linearises about the solution and solves again from it,
+// a sequential-QP step (config `relinearisation`). Without it the three-rotor hover's
+// commands fall into a limit cycle that the exact formulation does not have
+// (docs/SCENARIOS.md).
 // The command is always finite and within the position and rate limits.
 // It reads no clock of its own (the budget's clock is injected). Its own per-step work
 // allocates nothing (fixed-size problem, solvers with fixed-capacity storage); Ipopt, when
@@ -53,6 +59,9 @@ class Allocator {
   SolverKind solver_kind() const { return solver_->kind(); }
 
  private:
+  // Re-linearises about x and solves again while x lands far from the linearisation point;
+  // keeps the last converged pass (problem_ and x). Returns the passes made.
+  int relinearise(const AllocationRequest& request, const SolveBudget& budget, ActuatorVector& x, SolverReport& report);
   void finish(const ActuatorVector& x, SolveOutcome outcome, int iterations, std::int64_t start_ns);
   void reject(std::int64_t start_ns);
 
@@ -65,6 +74,7 @@ class Allocator {
   FaultSet faults_;
   FaultEffect fault_effect_;
   AllocationProblem problem_;
+  AllocationProblem relinearised_problem_;  // the next pass's problem, swapped in when it converges
   AllocationResult result_;
   ActuatorVector last_command_;
 };
