@@ -17,7 +17,7 @@ if(VTOL_BUILD_SIM)
       src/scenario_setup.cpp
       src/closed_loop.cpp
       src/trace_csv.cpp
-    DEPS vtol_scenario vtol_sim vtol_sensing vtol_allocation)
+    DEPS vtol_scenario vtol_sim vtol_sensing vtol_allocation vtol_identification)
   vtol_executable(vtol-scenario-loop
     SOURCES src/loop_main.cpp
     DEPS vtol_scenario_loop vtol_common_util)

@@ -6,13 +6,19 @@
 namespace vtol::scenario {
 
 const char* to_string(FaultKnowledge knowledge) {
-  return knowledge == FaultKnowledge::kKnown ? "known" : "unaware";
+  switch (knowledge) {
+    case FaultKnowledge::kKnown: return "known";
+    case FaultKnowledge::kUnaware: return "unaware";
+    case FaultKnowledge::kIdentified: return "identified";
+  }
+  return "unknown";
 }
 
 FaultKnowledge parse_knowledge(const std::string& text) {
   if (text == "known") return FaultKnowledge::kKnown;
   if (text == "unaware") return FaultKnowledge::kUnaware;
-  throw UsageError("--knowledge must be known or unaware, got '" + text + "'");
+  if (text == "identified") return FaultKnowledge::kIdentified;
+  throw UsageError("--knowledge must be known, unaware or identified, got '" + text + "'");
 }
 
 control::SensorEstimate estimate_from(const sensing::SensorSample& s) {
@@ -76,6 +82,10 @@ ClosedLoop::ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& opti
   // The plant starts holding its initial (trim) command: the allocator continues from it.
   const sim::ActuatorCommand& initial = plant_->command();
   previous_command_ = initial.value.head<allocation::kActuatorCount>();
+  if (options_.knowledge == FaultKnowledge::kIdentified) {
+    identifier_ = std::make_unique<identification::FaultIdentifier>(setup.vehicle, setup.identification, setup.controller.dt_s);
+    identifier_->reset(previous_command_);
+  }
   if (options_.record_trace) trace_.reserve(static_cast<std::size_t>(total_steps_) + 1);
 }
 
@@ -95,6 +105,28 @@ void ClosedLoop::update_fault_knowledge(double time_s) {
   known_faults_ = count;
 }
 
+// The identifier's set as the allocator's (as the allocator node turns a FaultReport into a
+// FaultSet); a set the allocator would reject is not given to it.
+void ClosedLoop::update_identified_faults(const sensing::SensorSample& sample) {
+  identification::IdentifierInput input;
+  input.sample = &sample;
+  input.applied_command = previous_command_;
+  const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
+  input.dynamic_pressure_pa = allocator_.model().dynamic_pressure_pa(airspeed_mps);
+  const identification::IdentifiedFaultSet& found = identifier_->update(input);
+  if (found.revision == identified_revision_) return;
+  identified_revision_ = found.revision;
+  allocation::FaultSet set;
+  for (int i = 0; i < std::min(found.count, allocation::kMaxFaults); ++i) {
+    const identification::IdentifiedFault& f = found.faults[static_cast<std::size_t>(i)];
+    set.add({f.actuator, f.kind == identification::FaultKind::kLoss ? allocation::FaultKind::kLoss : allocation::FaultKind::kLock,
+             f.value});
+  }
+  if (!allocation::validate_fault_set(setup_.vehicle, set).valid) return;
+  fault_set_ = set;
+  known_faults_ = set.count;
+}
+
 bool ClosedLoop::step() {
   if (over_) return false;
   const double t = plant_->time_s();
@@ -106,6 +138,7 @@ bool ClosedLoop::step() {
   const control::ControllerOutput& out = controller_->step(estimate_from(sample));
 
   update_fault_knowledge(t);
+  if (identifier_) update_identified_faults(sample);
   const allocation::AllocationRequest request =
       allocation_request(out.wrench, sample, previous_command_, setup_.vehicle, allocator_.model());
   const allocation::AllocationResult& allocated = allocator_.allocate(request, fault_set_);

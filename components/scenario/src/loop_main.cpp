@@ -1,7 +1,7 @@
 // vtol-scenario-loop: flies one scenario in-process (ClosedLoop, no DDS) and writes what the
 // multi-process run writes for the judge: summary.json, and with --trace a CSV trace.
 //
-//   vtol-scenario-loop SCENARIO [--knowledge known|unaware] [--out DIR] [--trace]
+//   vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--out DIR] [--trace]
 //
 // SCENARIO is a name under config/scenarios/ or a path. Exit code 0 exactly when passed.
 #include <chrono>
@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   return vtol::run_main("vtol-scenario-loop", [&] {
     using namespace vtol::scenario;
     const vtol::CommandLine args(argc, argv, {"knowledge", "out"}, {"trace"});
-    if (args.positional().size() != 1) throw vtol::UsageError("usage: vtol-scenario-loop SCENARIO [--knowledge known|unaware] [--out DIR] [--trace]");
+    if (args.positional().size() != 1) throw vtol::UsageError("usage: vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--out DIR] [--trace]");
     const std::string& name = args.positional().front();
     const std::string file = std::filesystem::exists(name) ? name : scenario_file_for(name);
     const FaultKnowledge knowledge = parse_knowledge(args.get("knowledge", "known"));
@@ -46,6 +46,19 @@ int main(int argc, char** argv) {
                 s.altitude_loss_m, s.max_cross_track_m, s.final_position_error_m, opt(s.recovery_time_s),
                 opt(s.command_settle_time_s), opt(s.attitude_settle_time_s), s.waypoints_reached, s.waypoint_count,
                 result.controller.mission_complete, s.duration_s, wall_s, s.duration_s / std::max(wall_s, 1e-9));
+    if (const vtol::identification::FaultIdentifier* id = loop.identifier()) {
+      const vtol::identification::IdentifiedFaultSet& found = id->faults();
+      for (int i = 0; i < found.count; ++i) {
+        const vtol::identification::IdentifiedFault& f = found.faults[static_cast<std::size_t>(i)];
+        std::printf("  identified %s %s %.4f at %.3fs (confidence %.2f, %s)\n",
+                    setup.vehicle.actuators[static_cast<std::size_t>(f.actuator)].name.c_str(),
+                    f.kind == vtol::identification::FaultKind::kLoss ? "loss" : "lock", f.value, f.detected_time_s, f.confidence,
+                    f.evidence == vtol::identification::Evidence::kFeedback ? "feedback" : "wrench residual");
+      }
+      const vtol::identification::IdentifierDiagnostics& d = id->diagnostics();
+      std::printf("  identifier: %d faults, %d residual triggers, %d dropped, %llu rejected samples\n", found.count, d.triggers,
+                  d.dropped_fits, static_cast<unsigned long long>(d.rejected_samples));
+    }
     for (const CriterionVerdict& v : s.verdicts) {
       if (!v.passed) std::printf("  failed %s: %.3f (bound %.3f)\n", v.criterion, v.value, v.bound);
     }

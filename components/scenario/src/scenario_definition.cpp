@@ -49,11 +49,11 @@ ScenarioCriteria parse_criteria(const ConfigNode& n) {
 }
 
 ScenarioFiles parse_files(const ConfigNode& n) {
-  allow_only(n, {"vehicle", "plant", "sensors", "controller", "allocation"});
+  allow_only(n, {"vehicle", "plant", "sensors", "controller", "allocation", "identification"});
   ScenarioFiles f;
-  std::string* fields[] = {&f.vehicle, &f.plant, &f.sensors, &f.controller, &f.allocation};
-  const char* keys[] = {"vehicle", "plant", "sensors", "controller", "allocation"};
-  for (int i = 0; i < 5; ++i) *fields[i] = n.has(keys[i]) ? existing_file(n, keys[i]) : config_path(*fields[i]);
+  std::string* fields[] = {&f.vehicle, &f.plant, &f.sensors, &f.controller, &f.allocation, &f.identification};
+  const char* keys[] = {"vehicle", "plant", "sensors", "controller", "allocation", "identification"};
+  for (int i = 0; i < 6; ++i) *fields[i] = n.has(keys[i]) ? existing_file(n, keys[i]) : config_path(*fields[i]);
   return f;
 }
 

@@ -16,6 +16,7 @@ ScenarioSetup load_scenario_setup(const ScenarioDefinition& definition) {
   s.sensors = sensing::load_sensor_config(f.sensors);
   s.controller = control::load_controller_config(f.controller, s.vehicle);
   s.allocation = allocation::load_allocation_config(f.allocation);
+  s.identification = identification::load_identification_config(f.identification);
   s.faults = read_fault_schedule(definition.sim_file, s.vehicle);
 
   const double plant_dt_s = 1.0 / s.plant.control_rate_hz;

@@ -13,7 +13,9 @@
 // achieved) of step k reaches the controller before step k+1 (its saturation feedback, as
 // AllocationStatus k-1 would). Known mode gives the allocator the sim file's
 // faults from their onset step on (the FaultReport a scenario process publishes); unaware
-// mode never. The allocator's solve budget runs on a frozen clock, so results do not
+// mode never; identified mode gives it what the FaultIdentifier (components/identification)
+// names from sample k and the command in force since sample k-1, from the step it names it
+// (the FaultReport a vtol-identifier process publishes). The allocator's solve budget runs on a frozen clock, so results do not
 // depend on the machine's speed (a run is deterministic); solve times are not measured.
 // Stops at the run duration or at a crash.
 #pragma once
@@ -25,6 +27,7 @@
 
 #include "vtol/allocation/allocator.hpp"
 #include "vtol/control/flight_controller.hpp"
+#include "vtol/identification/fault_identifier.hpp"
 #include "vtol/scenario/scenario_judge.hpp"
 #include "vtol/scenario/scenario_setup.hpp"
 #include "vtol/sensing/sensor_model.hpp"
@@ -32,9 +35,9 @@
 
 namespace vtol::scenario {
 
-enum class FaultKnowledge { kKnown, kUnaware };
+enum class FaultKnowledge { kKnown, kUnaware, kIdentified };
 const char* to_string(FaultKnowledge knowledge);
-// "known" or "unaware"; anything else is a UsageError.
+// "known", "unaware" or "identified"; anything else is a UsageError.
 FaultKnowledge parse_knowledge(const std::string& text);
 
 struct ClosedLoopOptions {
@@ -82,12 +85,17 @@ class ClosedLoop {
   const ScenarioJudge& judge() const { return judge_; }
   const sim::TiltrotorPlant& plant() const { return *plant_; }
   const control::FlightController& controller() const { return *controller_; }
+  // The identifier of identified mode, nullptr in the other modes.
+  const identification::FaultIdentifier* identifier() const { return identifier_.get(); }
+  // The fault set the allocator is given now.
+  const allocation::FaultSet& fault_set() const { return fault_set_; }
 
  private:
   struct FrozenClock final : allocation::SolveClock {
     std::int64_t now_ns() const override { return 0; }
   };
   void update_fault_knowledge(double time_s);
+  void update_identified_faults(const sensing::SensorSample& sample);
 
   const ScenarioSetup& setup_;
   ClosedLoopOptions options_;
@@ -98,6 +106,8 @@ class ClosedLoop {
   allocation::Allocator allocator_;
   ScenarioJudge judge_;
   allocation::FaultSet fault_set_;
+  std::unique_ptr<identification::FaultIdentifier> identifier_;
+  unsigned identified_revision_ = 0;
   int known_faults_ = 0;
   allocation::ActuatorVector previous_command_;
   Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();  // saturation feedback

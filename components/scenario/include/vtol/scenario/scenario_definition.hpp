@@ -14,6 +14,7 @@
 //     sensors: config/sensing/sensors.yaml
 //     controller: config/control/tiltrotor.yaml
 //     allocation: config/allocation/allocation.yaml
+//     identification: config/identification/tiltrotor.yaml
 //   mission: { ... }                       # required: control's mission schema (mission.hpp)
 //   criteria:                              # see ScenarioCriteria
 //     max_attitude_error_deg: 20.0         # required
@@ -72,6 +73,7 @@ struct ScenarioFiles {
   std::string sensors = "config/sensing/sensors.yaml";
   std::string controller = "config/control/tiltrotor.yaml";
   std::string allocation = "config/allocation/allocation.yaml";
+  std::string identification = "config/identification/tiltrotor.yaml";
 };
 
 // How the plant scenario starts, as far as the mission must agree with it.

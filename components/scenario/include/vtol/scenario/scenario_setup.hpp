@@ -1,6 +1,7 @@
 // Everything a scenario run reads, loaded and cross-checked once: the definition, the
 // vehicle, the plant's physics settings and scenario (sim file), the sensor suite, the
-// controller gains and mission, the allocation settings, and the failure knowledge.
+// controller gains and mission, the allocation and identification settings, and the
+// failure knowledge.
 // Any bad file or field is a ConfigError naming file, line and field.
 //
 // Built with the plant (VTOL_BUILD_SIM): the sim file is read by the plant's own reader.
@@ -10,6 +11,7 @@
 
 #include "vtol/allocation/allocation_config.hpp"
 #include "vtol/control/controller_config.hpp"
+#include "vtol/identification/identification_config.hpp"
 #include "vtol/scenario/fault_schedule.hpp"
 #include "vtol/scenario/scenario_definition.hpp"
 #include "vtol/sensing/sensor_config.hpp"
@@ -27,6 +29,7 @@ struct ScenarioSetup {
   sensing::SensorConfig sensors;
   control::ControllerConfig controller;
   allocation::AllocationConfig allocation;
+  identification::IdentificationConfig identification;
   FaultSchedule faults;                 // the sim file's injected faults (the known failure)
 };
 

@@ -1,0 +1,56 @@
+// Fault evidence from actuator feedback (ESC thrust estimate, servo position), where the
+// sensor sample marks it valid: the feedback against the command through the actuator's
+// own lag (ActuatorLagModel). It names the actuator directly:
+//   - a rotor whose thrust estimate stays below max_thrust_ratio x the expected thrust for
+//     persistence_s (expected above min_expected_thrust_n) has lost efficiency: LOSS at the
+//     ratio of feedback to expected thrust (refreshed while it settles), 0 below
+//     lost_below_ratio (a stopping rotor; LOSS 0 makes the allocator remove it and its tilt);
+//   - a servo whose position stays more than min_disagreement_rad from the expected angle
+//     for persistence_s is stuck: LOCK at its measured position (refreshed while a locked
+//     servo still slews to where it stuck).
+// A verdict is latched: a servo that follows again after a lock, or a rotor whose command
+// happens to match its remaining thrust, does not clear it (no evidence of repair can be
+// told from a command that stopped asking). It sees nothing of surfaces without feedback.
+#pragma once
+
+#include <array>
+
+#include "vtol/identification/identification_config.hpp"
+#include "vtol/identification/identification_types.hpp"
+#include "vtol/vehicle/vehicle_description.hpp"
+
+namespace vtol::identification {
+
+struct FeedbackVerdict {
+  bool faulted = false;
+  FaultKind kind = FaultKind::kNone;
+  double value = 0.0;
+  double confidence = 0.0;
+  double first_evidence_time_s = 0.0;
+};
+
+class FeedbackMonitor {
+ public:
+  FeedbackMonitor(const vehicle::VehicleDescription& vehicle, const IdentificationConfig& config, double dt_s);
+
+  // One sample: `expected` from the lag model (healthy actuators), feedback from the sample.
+  void update(double time_s, const ActuatorVector& expected, const sensing::SensorSample& sample);
+  const FeedbackVerdict& verdict(int actuator) const { return verdicts_[static_cast<std::size_t>(actuator)]; }
+  void reset();
+
+ private:
+  void update_rotor(int i, double time_s, double expected_n, double feedback_n);
+  void update_servo(int i, double time_s, double expected_rad, double feedback_rad);
+
+  RotorLossConfig rotor_;
+  ServoLockConfig servo_;
+  std::array<vehicle::ActuatorKind, kActuatorCount> kinds_{};
+  int rotor_persistence_steps_ = 1;
+  int servo_persistence_steps_ = 1;
+  std::array<int, kActuatorCount> evidence_steps_{};
+  std::array<double, kActuatorCount> evidence_sum_{};   // of the ratio or the position
+  std::array<double, kActuatorCount> evidence_start_s_{};
+  std::array<FeedbackVerdict, kActuatorCount> verdicts_{};
+};
+
+}  // namespace vtol::identification

@@ -1,0 +1,60 @@
+// Thresholds and windows of the fault identifier, read from config/identification/*.yaml.
+// Plain numbers; what they mean is in the file's comments and docs/IDENTIFICATION.md. Every
+// field is required; a missing, unknown or out-of-range field is a ConfigError naming file,
+// line and field.
+#pragma once
+
+#include <string>
+
+#include "vtol/common/config.hpp"
+
+namespace vtol::identification {
+
+struct RotorLossConfig {
+  double min_expected_thrust_n;
+  double max_thrust_ratio;
+  double lost_below_ratio;
+  double persistence_s;
+  double value_update;
+};
+
+struct ServoLockConfig {
+  double min_disagreement_rad;
+  double persistence_s;
+  double value_update_rad;
+};
+
+struct ResidualConfig {
+  double min_airspeed_mps;
+  double aero_fade_start_mps;
+  double aero_fade_full_mps;
+  double window_s;
+  Eigen::Vector3d force_scale_n;    // body x, y, z
+  Eigen::Vector3d moment_scale_nm;
+  double baseline_time_constant_s;
+  double baseline_delay_s;
+  double trigger_threshold;
+  double trigger_persistence_s;
+  double fit_window_s;
+  double max_fit_window_s;
+  double min_explained_fraction;
+  double min_confidence;
+  double lock_range_margin_rad;
+  double loss_efficiency_margin;
+  double rearm_hold_s;
+};
+
+struct IdentificationConfig {
+  std::string source_file;
+  RotorLossConfig rotor_loss;
+  ServoLockConfig servo_lock;
+  ResidualConfig residual;
+};
+
+IdentificationConfig parse_identification_config(const ConfigNode& root);
+IdentificationConfig load_identification_config(const std::string& path);
+
+// The repository's file, relative to the source root.
+constexpr const char* kDefaultIdentificationFile = "config/identification/tiltrotor.yaml";
+
+}  // namespace vtol::identification

@@ -1,0 +1,55 @@
+// The body wrench the vehicle shows minus the wrench the flight code's models explain, once
+// per control step (body FRD about the CG, Fx Fy Fz N, Mx My Mz N m):
+//   measured force   = m mean(f_k)                         f: specific force (accelerometer)
+//   measured moment  = J (w_k - w_k-N) / (N dt) + mean(w x J w)   Euler's equation, the
+//                      angular acceleration as a difference over a window of N steps
+//   explained        = mean(B-model wrench of the expected actuator state + airframe aero)
+//   residual         = measured - explained, all means over the same N samples.
+// Gravity does not appear: the accelerometer measures specific force. The airframe's own
+// aerodynamics is control::AirframeAeroEstimate (no wind: flow from the GNSS velocity);
+// its error is the residual's slowly varying part, which the trigger's baseline removes.
+// Ring buffers are fixed (kMaxWindowSteps); no allocation per step.
+#pragma once
+
+#include <array>
+
+#include "vtol/control/airframe_aero_estimate.hpp"
+#include "vtol/identification/identification_config.hpp"
+#include "vtol/identification/identification_types.hpp"
+#include "vtol/vehicle/effectiveness.hpp"
+
+namespace vtol::identification {
+
+class WrenchResidual {
+ public:
+  static constexpr int kMaxWindowSteps = 128;
+
+  // A window longer than kMaxWindowSteps steps is a ConfigError naming residual.window_s.
+  WrenchResidual(const vehicle::VehicleDescription& vehicle, const vehicle::EffectivenessModel& model,
+                 const IdentificationConfig& config, double dt_s);
+
+  // One sample with the actuators' expected physical state; true once the window is full
+  // (then residual() is this step's).
+  bool update(const sensing::SensorSample& sample, const ActuatorVector& actuator_state, double dynamic_pressure_pa);
+  const Wrench& residual() const { return residual_; }
+  // The explained actuator wrench of the latest sample (tests, diagnostics).
+  const Wrench& actuator_wrench() const { return actuator_wrench_; }
+  void reset();
+
+ private:
+  const vehicle::EffectivenessModel& model_;
+  control::AirframeAeroEstimate aero_;
+  double mass_kg_;
+  Eigen::Matrix3d inertia_kgm2_;
+  double dt_s_;
+  int window_ = 1;
+  int filled_ = 0;
+  int head_ = 0;  // next slot to write
+  std::array<Eigen::Vector3d, kMaxWindowSteps + 1> gyro_{};
+  std::array<Wrench, kMaxWindowSteps + 1> rhs_{};  // measured-side terms minus explained, per sample
+  Wrench sum_ = Wrench::Zero();
+  Wrench residual_ = Wrench::Zero();
+  Wrench actuator_wrench_ = Wrench::Zero();
+};
+
+}  // namespace vtol::identification

@@ -1,0 +1,103 @@
+// Fault evidence from actuator feedback (see feedback_monitor.hpp).
+#include "vtol/identification/feedback_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtol::identification {
+
+namespace {
+int steps_for(double duration_s, double dt_s) { return std::max(1, static_cast<int>(std::lround(duration_s / dt_s))); }
+}  // namespace
+
+FeedbackMonitor::FeedbackMonitor(const vehicle::VehicleDescription& vehicle, const IdentificationConfig& config, double dt_s)
+    : rotor_(config.rotor_loss),
+      servo_(config.servo_lock),
+      rotor_persistence_steps_(steps_for(config.rotor_loss.persistence_s, dt_s)),
+      servo_persistence_steps_(steps_for(config.servo_lock.persistence_s, dt_s)) {
+  for (int i = 0; i < kActuatorCount; ++i) kinds_[static_cast<std::size_t>(i)] = vehicle.actuators.at(static_cast<std::size_t>(i)).kind;
+}
+
+void FeedbackMonitor::reset() {
+  evidence_steps_.fill(0);
+  evidence_sum_.fill(0.0);
+  verdicts_.fill(FeedbackVerdict());
+}
+
+void FeedbackMonitor::update(double time_s, const ActuatorVector& expected, const sensing::SensorSample& sample) {
+  for (int i = 0; i < kActuatorCount; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!sample.actuator_feedback_valid[k] || !std::isfinite(sample.actuator_feedback[i])) {
+      // Without a value there is no evidence either way; a latched verdict stays.
+      evidence_steps_[k] = 0;
+      evidence_sum_[k] = 0.0;
+      continue;
+    }
+    if (kinds_[k] == vehicle::ActuatorKind::kRotorThrust) {
+      update_rotor(i, time_s, expected[i], sample.actuator_feedback[i]);
+    } else {
+      update_servo(i, time_s, expected[i], sample.actuator_feedback[i]);
+    }
+  }
+}
+
+void FeedbackMonitor::update_rotor(int i, double time_s, double expected_n, double feedback_n) {
+  const auto k = static_cast<std::size_t>(i);
+  FeedbackVerdict& v = verdicts_[k];
+  if (expected_n < rotor_.min_expected_thrust_n) {
+    // A rotor asked for (almost) nothing says nothing about its efficiency.
+    evidence_steps_[k] = 0;
+    evidence_sum_[k] = 0.0;
+    return;
+  }
+  const double measured = std::clamp(feedback_n / expected_n, 0.0, 1.0);
+  const double ratio = measured < rotor_.lost_below_ratio ? 0.0 : measured;
+  if (v.faulted) {
+    // Refresh the efficiency while the rotor settles (spin-down).
+    if (std::abs(ratio - v.value) >= rotor_.value_update) v.value = ratio;
+    return;
+  }
+  if (ratio > rotor_.max_thrust_ratio) {
+    evidence_steps_[k] = 0;
+    evidence_sum_[k] = 0.0;
+    return;
+  }
+  if (evidence_steps_[k] == 0) evidence_start_s_[k] = time_s;
+  ++evidence_steps_[k];
+  evidence_sum_[k] += ratio;
+  if (evidence_steps_[k] < rotor_persistence_steps_) return;
+  v.faulted = true;
+  v.kind = FaultKind::kLoss;
+  v.value = ratio;  // the latest: the thrust is still falling during the persistence window
+  // How far below the loss threshold the mean ratio lies, as a fraction of that threshold.
+  v.confidence = std::clamp(1.0 - (evidence_sum_[k] / evidence_steps_[k]) / rotor_.max_thrust_ratio, 0.0, 1.0);
+  // The sum holds the reported ratios (0 below lost_below_ratio): a total loss is certain.
+  v.first_evidence_time_s = evidence_start_s_[k];
+}
+
+void FeedbackMonitor::update_servo(int i, double time_s, double expected_rad, double feedback_rad) {
+  const auto k = static_cast<std::size_t>(i);
+  FeedbackVerdict& v = verdicts_[k];
+  if (v.faulted) {
+    // A stuck servo still slewing to where it stuck: follow it.
+    if (std::abs(feedback_rad - v.value) >= servo_.value_update_rad) v.value = feedback_rad;
+    return;
+  }
+  const double disagreement = std::abs(feedback_rad - expected_rad);
+  if (disagreement < servo_.min_disagreement_rad) {
+    evidence_steps_[k] = 0;
+    evidence_sum_[k] = 0.0;
+    return;
+  }
+  if (evidence_steps_[k] == 0) evidence_start_s_[k] = time_s;
+  ++evidence_steps_[k];
+  evidence_sum_[k] += disagreement;
+  if (evidence_steps_[k] < servo_persistence_steps_) return;
+  v.faulted = true;
+  v.kind = FaultKind::kLock;
+  v.value = feedback_rad;
+  v.confidence = std::clamp(1.0 - servo_.min_disagreement_rad / (evidence_sum_[k] / evidence_steps_[k]), 0.0, 1.0);
+  v.first_evidence_time_s = evidence_start_s_[k];
+}
+
+}  // namespace vtol::identification

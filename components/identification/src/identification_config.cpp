@@ -1,0 +1,78 @@
+// Reads config/identification/*.yaml into IdentificationConfig (see the header).
+#include "vtol/identification/identification_config.hpp"
+
+#include <algorithm>
+#include <initializer_list>
+
+namespace vtol::identification {
+
+namespace {
+
+// A misspelt key would otherwise be ignored without a word.
+void only_keys(const ConfigNode& node, std::initializer_list<const char*> known) {
+  if (!node.is_map()) node.fail("expected a map");
+  for (const std::string& key : node.keys()) {
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) node.fail(key, "unknown key");
+  }
+}
+
+}  // namespace
+
+IdentificationConfig parse_identification_config(const ConfigNode& root) {
+  only_keys(root, {"feedback", "residual"});
+  IdentificationConfig c;
+  c.source_file = root.file();
+  const ConfigNode feedback = root["feedback"];
+  only_keys(feedback, {"rotor_loss", "servo_lock"});
+
+  const ConfigNode rl = feedback["rotor_loss"];
+  only_keys(rl, {"min_expected_thrust_n", "max_thrust_ratio", "lost_below_ratio", "persistence_s", "value_update"});
+  c.rotor_loss.min_expected_thrust_n = rl.get_positive("min_expected_thrust_n");
+  c.rotor_loss.max_thrust_ratio = rl.get_double_in("max_thrust_ratio", 0.01, 0.99);
+  c.rotor_loss.lost_below_ratio = rl.get_double_in("lost_below_ratio", 0.0, 0.99);
+  if (c.rotor_loss.lost_below_ratio > c.rotor_loss.max_thrust_ratio) rl.fail("lost_below_ratio", "must not exceed max_thrust_ratio");
+  c.rotor_loss.persistence_s = rl.get_positive("persistence_s");
+  c.rotor_loss.value_update = rl.get_double_in("value_update", 1e-4, 1.0);
+
+  const ConfigNode sl = feedback["servo_lock"];
+  only_keys(sl, {"min_disagreement_rad", "persistence_s", "value_update_rad"});
+  c.servo_lock.min_disagreement_rad = sl.get_positive("min_disagreement_rad");
+  c.servo_lock.persistence_s = sl.get_positive("persistence_s");
+  c.servo_lock.value_update_rad = sl.get_positive("value_update_rad");
+
+  const ConfigNode r = root["residual"];
+  only_keys(r, {"min_airspeed_mps", "aero_fade_start_mps", "aero_fade_full_mps", "window_s", "force_scale_n",
+                "moment_scale_nm", "baseline_time_constant_s", "baseline_delay_s", "trigger_threshold",
+                "trigger_persistence_s", "fit_window_s", "max_fit_window_s", "min_explained_fraction", "min_confidence",
+                "lock_range_margin_rad", "loss_efficiency_margin", "rearm_hold_s"});
+  ResidualConfig& rc = c.residual;
+  rc.min_airspeed_mps = r.get_positive("min_airspeed_mps");
+  rc.aero_fade_start_mps = r.get_double_in("aero_fade_start_mps", 0.0, 100.0);
+  rc.aero_fade_full_mps = r.get_double_in("aero_fade_full_mps", 0.0, 100.0);
+  if (rc.aero_fade_full_mps <= rc.aero_fade_start_mps) r.fail("aero_fade_full_mps", "must exceed aero_fade_start_mps");
+  // The ring buffers of the residual hold at most 1 s of 250 Hz samples (wrench_residual.hpp).
+  rc.window_s = r.get_double_in("window_s", 0.008, 1.0);
+  rc.force_scale_n = r.get_vector3("force_scale_n");
+  rc.moment_scale_nm = r.get_vector3("moment_scale_nm");
+  if (!(rc.force_scale_n.minCoeff() > 0.0) || !rc.force_scale_n.allFinite()) r.fail("force_scale_n", "every entry must be positive");
+  if (!(rc.moment_scale_nm.minCoeff() > 0.0) || !rc.moment_scale_nm.allFinite()) r.fail("moment_scale_nm", "every entry must be positive");
+  rc.baseline_time_constant_s = r.get_positive("baseline_time_constant_s");
+  rc.baseline_delay_s = r.get_double_in("baseline_delay_s", 0.0, 1.0);
+  rc.trigger_threshold = r.get_positive("trigger_threshold");
+  rc.trigger_persistence_s = r.get_positive("trigger_persistence_s");
+  rc.fit_window_s = r.get_positive("fit_window_s");
+  rc.max_fit_window_s = r.get_positive("max_fit_window_s");
+  if (rc.max_fit_window_s < rc.fit_window_s) r.fail("max_fit_window_s", "must be at least fit_window_s");
+  rc.min_explained_fraction = r.get_double_in("min_explained_fraction", 0.0, 1.0);
+  rc.min_confidence = r.get_double_in("min_confidence", 0.0, 1.0);
+  rc.lock_range_margin_rad = r.get_double_in("lock_range_margin_rad", 0.0, 1.0);
+  rc.loss_efficiency_margin = r.get_double_in("loss_efficiency_margin", 0.0, 1.0);
+  rc.rearm_hold_s = r.get_double_in("rearm_hold_s", 0.0, 60.0);
+  return c;
+}
+
+IdentificationConfig load_identification_config(const std::string& path) {
+  return parse_identification_config(ConfigNode::load_file(path));
+}
+
+}  // namespace vtol::identification

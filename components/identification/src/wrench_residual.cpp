@@ -1,0 +1,63 @@
+// Measured minus explained body wrench (see wrench_residual.hpp).
+#include "vtol/identification/wrench_residual.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace vtol::identification {
+
+WrenchResidual::WrenchResidual(const vehicle::VehicleDescription& vehicle, const vehicle::EffectivenessModel& model,
+                               const IdentificationConfig& config, double dt_s)
+    : model_(model),
+      aero_(vehicle, control::AeroEstimateConfig{config.residual.aero_fade_start_mps, config.residual.aero_fade_full_mps}),
+      mass_kg_(vehicle.mass_kg),
+      inertia_kgm2_(vehicle.inertia_kgm2),
+      dt_s_(dt_s) {
+  window_ = static_cast<int>(std::lround(config.residual.window_s / dt_s));
+  if (window_ < 1 || window_ > kMaxWindowSteps) {
+    throw ConfigError(config.source_file, 0, "residual.window_s",
+                      "gives " + std::to_string(window_) + " control steps; 1.." + std::to_string(kMaxWindowSteps) + " allowed");
+  }
+}
+
+void WrenchResidual::reset() {
+  filled_ = 0;
+  head_ = 0;
+  sum_.setZero();
+}
+
+bool WrenchResidual::update(const sensing::SensorSample& s, const ActuatorVector& actuator_state, double dynamic_pressure_pa) {
+  actuator_wrench_ = model_.wrench(actuator_state, dynamic_pressure_pa);
+  const Eigen::Vector3d velocity_body_mps = s.attitude_body_to_ned.conjugate() * s.velocity_ned_mps;
+  const double airspeed_mps = s.airspeed_valid ? s.airspeed_mps : s.velocity_ned_mps.norm();
+  const control::AeroWrench aero = aero_.estimate(velocity_body_mps, airspeed_mps, s.gyro_body_radps);
+  const Eigen::Vector3d& w = s.gyro_body_radps;
+
+  // Per-sample terms whose window mean enters the residual; the angular acceleration term
+  // is added from the gyro ring below.
+  Wrench term;
+  term.head<3>() = mass_kg_ * s.accel_body_mps2 - actuator_wrench_.head<3>() - aero.force_body_n;
+  term.tail<3>() = w.cross(inertia_kgm2_ * w) - actuator_wrench_.tail<3>() - aero.moment_body_nm;
+
+  const int slots = window_ + 1;
+  // The slot about to be overwritten is the sample N steps back (once the ring is full).
+  const int oldest = head_;
+  if (filled_ == slots) sum_ -= rhs_[static_cast<std::size_t>(oldest)];
+  rhs_[static_cast<std::size_t>(head_)] = term;
+  gyro_[static_cast<std::size_t>(head_)] = w;
+  sum_ += term;
+  head_ = (head_ + 1) % slots;
+  if (filled_ < slots) ++filled_;
+  if (filled_ < slots) return false;
+
+  // Ring full: slot head_ now holds sample k-N (the oldest), and the sum covers k-N..k.
+  // The mean uses the N newest samples: remove the oldest from the sum for the mean.
+  const Wrench& oldest_term = rhs_[static_cast<std::size_t>(head_)];
+  const Wrench mean = (sum_ - oldest_term) / window_;
+  const Eigen::Vector3d angular_acceleration = (w - gyro_[static_cast<std::size_t>(head_)]) / (window_ * dt_s_);
+  residual_ = mean;
+  residual_.tail<3>() += inertia_kgm2_ * angular_acceleration;
+  return true;
+}
+
+}  // namespace vtol::identification

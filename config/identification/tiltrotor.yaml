@@ -1,0 +1,43 @@
+# Fault identification of the tiltrotor (components/identification): which actuator failed,
+# how (loss, lock) and at what value, from what the vehicle measures. Two sources of
+# evidence, each with its own trigger; see docs/IDENTIFICATION.md for the method.
+
+# Actuator feedback, where SensorData marks it valid (ESC thrust estimate, servo position),
+# compared with the command through the actuator's own lag (vehicle file time constants).
+feedback:
+  rotor_loss:
+    min_expected_thrust_n: 1.0        # below this a rotor's ratio is noise: no judgement
+    max_thrust_ratio: 0.7             # feedback / expected below this counts as loss evidence
+    persistence_s: 0.03               # evidence on every sample for this long -> LOSS
+    lost_below_ratio: 0.15            # a ratio below this is reported as efficiency 0 (a lost
+                                      # rotor is spinning down: the allocator removes it)
+    value_update: 0.05                # reported efficiency refreshed when it moves this much
+  servo_lock:
+    min_disagreement_rad: 0.05        # |feedback - expected| above this counts as lock evidence
+    persistence_s: 0.06               # (about 3 deg, 10 x the potentiometer noise)
+    value_update_rad: 0.02            # reported stuck angle refreshed when it moves this much (3 x noise)
+
+# Model-based wrench residual for actuators without valid feedback: the measured body wrench
+# (mass x specific force, inertia x angular acceleration + gyroscopic term) minus the
+# airframe's estimated aerodynamics minus the effectiveness model's wrench of the expected
+# actuator state. A change of it is matched against each candidate actuator's signature.
+residual:
+  min_airspeed_mps: 12.0              # below, surfaces move no air: the path sleeps
+  aero_fade_start_mps: 3.0            # airframe aerodynamics estimate, faded in over
+  aero_fade_full_mps: 8.0             # this airspeed range (as the controller's estimate)
+  window_s: 0.04                      # angular acceleration by differences over this window
+  # Residual weights: about the residual's spread per axis in nominal cruise (body x, y, z).
+  # Heave is the noisiest: the airframe estimate's angle of attack comes from GNSS velocity.
+  force_scale_n: [0.3, 0.3, 3.0]
+  moment_scale_nm: [0.05, 0.15, 0.1]
+  baseline_time_constant_s: 1.0       # slow mean of the residual: the model's own mismatch
+  baseline_delay_s: 0.2               # the baseline used is this old (onset not absorbed)
+  trigger_threshold: 6.0              # weighted norm of (residual - baseline) ...
+  trigger_persistence_s: 0.04         # ... above the threshold on every sample this long
+  fit_window_s: 0.1                   # hypotheses fitted over this much data after onset
+  max_fit_window_s: 1.0               # undecided after this: evidence dropped, trigger re-armed
+  min_explained_fraction: 0.75        # the best hypothesis explains this much of the change
+  min_confidence: 0.3                 # 1 - SSE_best / SSE_runner_up
+  lock_range_margin_rad: 0.05         # a fitted stuck angle this far outside travel is no fit
+  loss_efficiency_margin: 0.1         # a fitted efficiency this far outside [0, 1] is no fit
+  rearm_hold_s: 1.0                   # after a dropped trigger or a report, wait this long
