@@ -14,7 +14,8 @@ feedback:
     value_update: 0.05                # reported efficiency refreshed when it moves this much
   servo_lock:
     min_disagreement_rad: 0.05        # |feedback - expected| above this counts as lock evidence
-    persistence_s: 0.06               # (about 3 deg, 10 x the potentiometer noise)
+                                      # (about 3 deg, 10 x the potentiometer noise)
+    persistence_s: 0.06               # evidence on every sample for this long -> LOCK
     value_update_rad: 0.02            # reported stuck angle refreshed when it moves this much (3 x noise)
 
 # Model-based wrench residual for actuators without valid feedback: the measured body wrench

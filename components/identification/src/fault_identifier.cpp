@@ -2,8 +2,6 @@
 #include "vtol/identification/fault_identifier.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace vtol::identification {
 
@@ -130,18 +128,15 @@ void FaultIdentifier::update_residual_path(const IdentifierInput& input, double 
     diagnostics_.fitting = true;
   }
   diagnostics_.change_norm = trigger_.change_norm();
-  if (std::getenv("VTOL_ID_TRACE")) { const Wrench c = trigger_.change(r); std::fprintf(stderr, "R %.3f %.3f %.4f %.4f %.4f %.4f %.4f %.4f %d\n", time_s, trigger_.change_norm(), c[0],c[1],c[2],c[3],c[4],c[5], (int)trigger_.fired()); }
   if (!diagnostics_.fitting) return;
 
   fit_.add(trigger_.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, trigger_.weights());
   const double elapsed_s = time_s - fit_start_s_;
-  if (std::getenv("VTOL_ID_FIT")) { const FitDecision e = fit_.decide(); std::fprintf(stderr, "F t=%.3f act %d val %.3f conf %.2f expl %.3f runner %d\n", time_s, e.actuator, e.value, e.confidence, e.explained_fraction, e.runner_up); }
   if (elapsed_s + 0.5 * dt_s_ < config_.residual.fit_window_s) return;
   const FitDecision d = fit_.decide();
   const bool out_of_time = elapsed_s + 0.5 * dt_s_ >= config_.residual.max_fit_window_s;
   if (!d.accepted && !out_of_time) return;
   diagnostics_.last_decision = d;
-  if (std::getenv("VTOL_ID_DEBUG")) std::fprintf(stderr, "t=%.3f fit start %.3f: acc %d act %d val %.3f conf %.2f expl %.2f runner %d\n", time_s, fit_start_s_, d.accepted, d.actuator, d.value, d.confidence, d.explained_fraction, d.runner_up);
   diagnostics_.fitting = false;
   if (d.accepted) {
     record(d.actuator, d.kind, d.value, d.confidence, time_s, Evidence::kWrenchResidual);

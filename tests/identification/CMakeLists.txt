@@ -1,0 +1,22 @@
+# Fault identification tests. Label: identification.
+#   vtol_identification_tests         the core on synthetic signals (no plant)
+#   vtol_identification_flight_tests  every Table I scenario and both nominal ones flown
+#                                     in-process in identified mode (with the plant)
+vtol_gtest(vtol_identification_tests
+  SOURCES
+    config_test.cpp
+    feedback_test.cpp
+    signature_fit_test.cpp
+    identifier_test.cpp
+  DEPS vtol_identification
+  LABELS identification
+  TIMEOUT 60)
+
+if(VTOL_BUILD_SIM)
+  # One closed-loop run per test (30-100 simulated seconds through Ipopt): ~5-15 s each.
+  vtol_gtest(vtol_identification_flight_tests
+    SOURCES flight_test.cpp
+    DEPS vtol_scenario_loop
+    LABELS identification
+    TIMEOUT 300)
+endif()

@@ -1,0 +1,63 @@
+// The identification configuration: the repository's file loads with the numbers it
+// states, and every bad field is a ConfigError naming that field.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "support.hpp"
+
+namespace vtol::identification::test {
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_identification_config(ConfigNode::parse(text, "ident.yaml"));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The repository's file with one line replaced.
+std::string repository_text_with(const std::string& from, const std::string& to) {
+  std::ifstream in(kDefaultIdentificationFile);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(IdentificationConfig, RepositoryFileLoads) {
+  const IdentificationConfig& c = repository_config();
+  EXPECT_EQ(c.source_file, kDefaultIdentificationFile);
+  EXPECT_GT(c.rotor_loss.max_thrust_ratio, c.rotor_loss.lost_below_ratio);
+  EXPECT_GE(c.residual.max_fit_window_s, c.residual.fit_window_s);
+  EXPECT_GT(c.residual.force_scale_n.minCoeff(), 0.0);
+}
+
+TEST(IdentificationConfig, BadFieldsNameTheField) {
+  EXPECT_NE(error_of(repository_text_with("max_thrust_ratio: 0.7", "max_thrust_ratio: 1.5")).find("feedback.rotor_loss.max_thrust_ratio"),
+            std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("persistence_s: 0.06", "persistence_s: -1")).find("feedback.servo_lock.persistence_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("max_fit_window_s: 1.0", "max_fit_window_s: 0.01")).find("residual.max_fit_window_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("min_confidence: 0.3", "min_confidnce: 0.3")).find("min_confidnce"), std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("force_scale_n: [0.3, 0.3, 3.0]", "force_scale_n: [0.3, 0.0, 3.0]")).find("residual.force_scale_n"),
+            std::string::npos);
+  EXPECT_NE(error_of("feedback: {}\nresidual: {}\n").find("rotor_loss"), std::string::npos);
+}
+
+TEST(IdentificationConfig, WindowLongerThanTheRingIsRejected) {
+  IdentificationConfig c = repository_config();
+  c.residual.window_s = 1.0;  // 250 steps > WrenchResidual::kMaxWindowSteps
+  EXPECT_THROW(FaultIdentifier(tiltrotor(), c, kDtS), ConfigError);
+}
+
+}  // namespace
+}  // namespace vtol::identification::test

@@ -1,0 +1,105 @@
+// Every Table I scenario flown in-process (ClosedLoop: DART plant, sensor suite,
+// controller, Ipopt allocator) in identified mode: the allocator is told only what the
+// FaultIdentifier names. Each run must name the injected actuator, its kind and value
+// (within the tolerance stated per scenario), within the stated delay after onset, report
+// nothing before the onset and nothing else, and pass the scenario's own criteria. The
+// nominal scenarios (hover legs; take-off, transitions, cruise, landing) never identify
+// anything. Each run prints what was identified and when.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "vtol/scenario/closed_loop.hpp"
+
+namespace vtol::scenario {
+namespace {
+
+struct Expected {
+  const char* scenario;
+  const char* actuator;
+  identification::FaultKind kind;
+  double value_tolerance;  // LOSS: efficiency; LOCK: rad
+  double max_delay_s;      // report time - onset
+};
+
+void PrintTo(const Expected& e, std::ostream* os) { *os << e.scenario; }
+
+struct Flown {
+  ClosedLoopResult result;
+  identification::IdentifiedFaultSet faults;
+  identification::IdentifierDiagnostics diagnostics;
+};
+
+Flown fly_identified(const ScenarioSetup& setup) {
+  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, false, true});
+  Flown f;
+  f.result = loop.run();
+  f.faults = loop.identifier()->faults();
+  f.diagnostics = loop.identifier()->diagnostics();
+  const ScenarioSummary& s = f.result.summary;
+  std::printf("%s identified: passed=%d crashed=%d att=%.2f deg alt_loss=%.2f m xtrack=%.2f m final=%.2f m recovery=%s s\n",
+              setup.definition.name.c_str(), s.passed, s.crashed, s.max_attitude_error_deg, s.altitude_loss_m,
+              s.max_cross_track_m, s.final_position_error_m,
+              s.recovery_time_s ? std::to_string(*s.recovery_time_s).c_str() : "none");
+  for (int i = 0; i < f.faults.count; ++i) {
+    const identification::IdentifiedFault& x = f.faults.faults[static_cast<std::size_t>(i)];
+    std::printf("  identified %s %s %.4f at %.3f s, confidence %.2f\n", setup.vehicle.actuators[static_cast<std::size_t>(x.actuator)].name.c_str(),
+                x.kind == identification::FaultKind::kLoss ? "loss" : "lock", x.value, x.detected_time_s, x.confidence);
+  }
+  for (const CriterionVerdict& v : s.verdicts) {
+    if (!v.passed) std::printf("  failed %s: %.3f (bound %.3f)\n", v.criterion, v.value, v.bound);
+  }
+  return f;
+}
+
+class IdentifiedFailure : public ::testing::TestWithParam<Expected> {};
+
+TEST_P(IdentifiedFailure, NamesTheActuatorKindAndValueAndPasses) {
+  const Expected& e = GetParam();
+  const ScenarioSetup setup = load_scenario_setup(scenario_file_for(e.scenario));
+  ASSERT_EQ(setup.faults.size(), 1u);
+  const ScheduledFault& truth = setup.faults.front();
+  const Flown f = fly_identified(setup);
+
+  ASSERT_EQ(f.faults.count, 1) << "exactly the injected failure, nothing else";
+  const identification::IdentifiedFault& id = f.faults.faults[0];
+  EXPECT_EQ(setup.vehicle.actuators[static_cast<std::size_t>(id.actuator)].name, e.actuator);
+  EXPECT_EQ(truth.actuator, setup.vehicle.actuator_index(e.actuator));
+  EXPECT_EQ(id.kind, e.kind);
+  EXPECT_NEAR(id.value, truth.value, e.value_tolerance);
+  EXPECT_GE(id.detected_time_s, truth.at_time_s) << "reported before the onset";
+  EXPECT_LE(id.detected_time_s - truth.at_time_s, e.max_delay_s);
+  EXPECT_GT(id.confidence, 0.0);
+  EXPECT_FALSE(f.result.summary.crashed);
+  EXPECT_TRUE(f.result.summary.passed) << "the scenario's own criteria";
+}
+
+// Tolerances and delays: the feedback path sees a rotor spin down and a tilt servo's
+// potentiometer (tens of ms); the residual path needs its window, trigger persistence and
+// fit window (~0.2 s) and its stuck angle carries the flight model's error against the
+// plant's aerodynamics (a few degrees).
+INSTANTIATE_TEST_SUITE_P(
+    TableI, IdentifiedFailure,
+    ::testing::Values(Expected{"hover_motor_loss", "rotor_front_right", identification::FaultKind::kLoss, 0.02, 0.06},
+                      Expected{"hover_tilt_lock", "tilt_front_right", identification::FaultKind::kLock, 0.03, 0.12},
+                      Expected{"cruise_motor_loss", "rotor_front_right", identification::FaultKind::kLoss, 0.02, 0.06},
+                      Expected{"cruise_elevator_lock", "elevator", identification::FaultKind::kLock, 0.05, 0.25},
+                      Expected{"cruise_aileron_lock", "aileron_left", identification::FaultKind::kLock, 0.05, 0.25}),
+    [](const ::testing::TestParamInfo<Expected>& i) { return std::string(i.param.scenario); });
+
+class NominalFlight : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NominalFlight, IdentifiesNothing) {
+  const ScenarioSetup setup = load_scenario_setup(scenario_file_for(GetParam()));
+  ASSERT_TRUE(setup.faults.empty());
+  const Flown f = fly_identified(setup);
+  EXPECT_EQ(f.faults.count, 0);
+  EXPECT_EQ(f.diagnostics.rejected_samples, 0u);
+  EXPECT_TRUE(f.result.summary.passed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Nominal, NominalFlight, ::testing::Values("hover_nominal", "mission_nominal"));
+
+}  // namespace
+}  // namespace vtol::scenario

@@ -1,0 +1,137 @@
+// The whole identifier on a synthetic wing-borne flight: a rigid body whose specific force
+// and angular acceleration are exactly the effectiveness model's actuator wrench plus the
+// airframe estimate (so the residual is sensor noise only), with IMU noise of the sensor
+// suite. A surface that sticks is named by the residual path within its trigger and fit
+// windows; commands that move without a failure are never reported; at hover airspeed the
+// residual path sleeps whatever the residual.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "support.hpp"
+
+namespace vtol::identification::test {
+namespace {
+
+class SyntheticCruise {
+ public:
+  SyntheticCruise() : aero_(tiltrotor(), {repository_config().residual.aero_fade_start_mps, repository_config().residual.aero_fade_full_mps}) {
+    for (int r = 0; r < 4; ++r) {
+      trim_[r] = 2.25;
+      trim_[4 + r] = 1.5;
+    }
+  }
+  const ActuatorVector& trim() const { return trim_; }
+
+  // Advances one step with the actuators physically at `actual`; returns the sample.
+  const sensing::SensorSample& step(const ActuatorVector& actual, double airspeed_mps) {
+    const double q_pa = model_.dynamic_pressure_pa(airspeed_mps);
+    const Eigen::Vector3d v_body(airspeed_mps, 0.0, 0.0);
+    const control::AeroWrench a = aero_.estimate(v_body, airspeed_mps, omega_);
+    const Wrench w = model_.wrench(actual, q_pa);
+    const Eigen::Matrix3d& J = tiltrotor().inertia_kgm2;
+    const Eigen::Vector3d moment = w.tail<3>() + a.moment_body_nm - omega_.cross(J * omega_);
+    const Eigen::Vector3d force = w.head<3>() + a.force_body_n;
+    omega_ += kDtS * J.inverse() * moment;
+    time_s_ += kDtS;
+    std::normal_distribution<double> accel(0.0, 0.05), gyro(0.0, 0.003);
+    sample_ = sensing::SensorSample();
+    sample_.time_s = time_s_;
+    sample_.accel_body_mps2 = force / tiltrotor().mass_kg + Eigen::Vector3d(accel(rng_), accel(rng_), accel(rng_));
+    sample_.gyro_body_radps = omega_ + Eigen::Vector3d(gyro(rng_), gyro(rng_), gyro(rng_));
+    sample_.airspeed_valid = true;
+    sample_.airspeed_mps = airspeed_mps;
+    sample_.gnss_valid = true;
+    sample_.velocity_ned_mps = v_body;
+    sample_.actuator_count = tiltrotor().actuator_count();
+    for (int i = 0; i < 8; ++i) {
+      sample_.actuator_feedback_valid[static_cast<std::size_t>(i)] = true;
+      sample_.actuator_feedback[i] = actual[i];
+    }
+    return sample_;
+  }
+  double dynamic_pressure_pa(double airspeed_mps) const { return model_.dynamic_pressure_pa(airspeed_mps); }
+  // A slow rate damper, so the synthetic vehicle does not spin up: the command moves.
+  ActuatorVector command(double time_s) const {
+    ActuatorVector u = trim_;
+    u[8] = 0.02 * std::sin(1.3 * time_s) - 0.05 * omega_.x();
+    u[9] = -u[8];
+    u[10] = 0.03 * std::sin(0.7 * time_s) + 0.05 * omega_.y();
+    u[11] = 0.02 * std::sin(0.9 * time_s) - 0.05 * omega_.z();
+    return u;
+  }
+
+ private:
+  vehicle::EffectivenessModel model_{tiltrotor()};
+  control::AirframeAeroEstimate aero_;
+  ActuatorVector trim_ = ActuatorVector::Zero();
+  Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();
+  double time_s_ = 0.0;
+  std::mt19937 rng_{11};
+  sensing::SensorSample sample_;
+};
+
+struct Outcome {
+  IdentifiedFaultSet faults;
+  IdentifierDiagnostics diagnostics;
+};
+
+// Flies `duration_s`; from `onset_s` on, actuator `stuck` stays at `stuck_rad`.
+Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset_s = 0.0, double stuck_rad = 0.0) {
+  SyntheticCruise plant;
+  FaultIdentifier identifier(tiltrotor(), repository_config(), kDtS);
+  identifier.reset(plant.trim());
+  ActuatorLagModel servos(tiltrotor(), kDtS);
+  servos.reset(plant.trim());
+  ActuatorVector command = plant.trim();
+  const int steps = static_cast<int>(std::lround(duration_s / kDtS));
+  for (int k = 1; k <= steps; ++k) {
+    ActuatorVector actual = servos.step(command);
+    if (stuck >= 0 && k * kDtS >= onset_s) actual[stuck] = stuck_rad;
+    const sensing::SensorSample& s = plant.step(actual, airspeed_mps);
+    identifier.update({&s, command, plant.dynamic_pressure_pa(airspeed_mps)});
+    command = plant.command(s.time_s);
+  }
+  return {identifier.faults(), identifier.diagnostics()};
+}
+
+TEST(FaultIdentifier, StuckAileronIsNamedByTheWrenchResidual) {
+  const double onset_s = 4.0;
+  const Outcome o = fly(6.0, 18.0, 8, onset_s, 0.26);
+  ASSERT_EQ(o.faults.count, 1);
+  const IdentifiedFault& f = o.faults.faults[0];
+  EXPECT_EQ(f.actuator, 8);
+  EXPECT_EQ(f.kind, FaultKind::kLock);
+  EXPECT_EQ(f.evidence, Evidence::kWrenchResidual);
+  EXPECT_NEAR(f.value, 0.26, 0.02);
+  // Window + trigger persistence + fit window, about 0.2 s.
+  const ResidualConfig& c = repository_config().residual;
+  EXPECT_GT(f.detected_time_s, onset_s + c.fit_window_s);
+  EXPECT_LT(f.detected_time_s, onset_s + c.window_s + c.trigger_persistence_s + c.fit_window_s + 0.05);
+}
+
+TEST(FaultIdentifier, StuckElevatorIsNamedWithItsAngle) {
+  const Outcome o = fly(6.0, 18.0, 10, 4.0, 0.105);
+  ASSERT_EQ(o.faults.count, 1);
+  EXPECT_EQ(o.faults.faults[0].actuator, 10);
+  EXPECT_NEAR(o.faults.faults[0].value, 0.105, 0.02);
+}
+
+TEST(FaultIdentifier, MovingCommandsWithoutAFailureAreNeverReported) {
+  const Outcome o = fly(30.0, 18.0);
+  EXPECT_TRUE(o.diagnostics.residual_active);
+  EXPECT_EQ(o.faults.count, 0);
+  EXPECT_EQ(o.diagnostics.triggers, 0);
+}
+
+TEST(FaultIdentifier, ResidualPathSleepsBelowItsAirspeed) {
+  // A stuck rudder at 8 m/s (below min_airspeed_mps): nothing is fitted or reported.
+  const Outcome o = fly(6.0, 8.0, 11, 3.0, 0.4);
+  EXPECT_EQ(o.faults.count, 0);
+  EXPECT_FALSE(o.diagnostics.residual_active);
+  EXPECT_EQ(o.diagnostics.triggers, 0);
+}
+
+}  // namespace
+}  // namespace vtol::identification::test

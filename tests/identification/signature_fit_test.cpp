@@ -1,0 +1,123 @@
+// The signature fit on synthetic residuals made from the effectiveness model itself: each
+// single failure (a stuck surface while the command moves, a lost rotor) is named with its
+// value, the two ailerons (parallel in roll) are not confused, and a change no actuator
+// explains is not accepted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "support.hpp"
+
+namespace vtol::identification::test {
+namespace {
+
+constexpr std::uint32_t kSurfaces = 0xF00u;  // actuators 8..11
+constexpr std::uint32_t kAll = 0xFFFu;
+
+// Cruise at 18 m/s: rotors forward at 2.25 N, small surface trims.
+ActuatorVector cruise_state() {
+  ActuatorVector u = ActuatorVector::Zero();
+  for (int r = 0; r < 4; ++r) {
+    u[r] = 2.25;
+    u[4 + r] = 1.5;
+  }
+  u[8] = 0.01;
+  u[9] = -0.01;
+  u[10] = -0.02;
+  return u;
+}
+
+struct Synthetic {
+  vehicle::EffectivenessModel model{tiltrotor()};
+  double q_pa = model.dynamic_pressure_pa(18.0);
+  Eigen::Matrix<double, 6, 1> weights;
+  std::mt19937 rng{3};
+  Synthetic() {
+    const ResidualConfig& c = repository_config().residual;
+    weights << c.force_scale_n.cwiseProduct(c.force_scale_n).cwiseInverse(), c.moment_scale_nm.cwiseProduct(c.moment_scale_nm).cwiseInverse();
+  }
+  // Residual noise at 0.5 x the configured scale per axis.
+  Wrench noise() {
+    std::normal_distribution<double> n(0.0, 0.5);
+    const ResidualConfig& c = repository_config().residual;
+    Wrench w;
+    for (int i = 0; i < 3; ++i) w[i] = c.force_scale_n[i] * n(rng), w[3 + i] = c.moment_scale_nm[i] * n(rng);
+    return w;
+  }
+};
+
+// 25 samples (0.1 s) of a lock at `stuck_rad` on `actuator` while its command moves.
+FitDecision fit_lock(Synthetic& s, int actuator, double stuck_rad, std::uint32_t mask) {
+  SignatureFit fit(tiltrotor(), repository_config());
+  fit.start(mask);
+  for (int k = 0; k < 25; ++k) {
+    ActuatorVector u = cruise_state();
+    u[actuator] += 0.05 * std::sin(0.3 * k);  // the controller reacting
+    const vehicle::EffectivenessMatrix b = s.model.matrix(u, s.q_pa);
+    const Wrench r = b.col(actuator) * (stuck_rad - u[actuator]) + s.noise();
+    fit.add(r, b, u, s.weights);
+  }
+  return fit.decide();
+}
+
+TEST(SignatureFit, EachStuckSurfaceIsNamedWithItsAngle) {
+  Synthetic s;
+  for (int surface = 8; surface < 12; ++surface) {
+    SCOPED_TRACE(tiltrotor().actuators[static_cast<std::size_t>(surface)].name);
+    const double stuck_rad = surface % 2 == 0 ? 0.26 : -0.2;
+    const FitDecision d = fit_lock(s, surface, stuck_rad, kSurfaces);
+    EXPECT_TRUE(d.accepted);
+    EXPECT_EQ(d.actuator, surface);
+    EXPECT_EQ(d.kind, FaultKind::kLock);
+    EXPECT_NEAR(d.value, stuck_rad, 0.01);
+    EXPECT_GT(d.explained_fraction, 0.9);
+  }
+}
+
+TEST(SignatureFit, LeftAndRightAileronAreToldApart) {
+  // Same roll moment, opposite heave force and pitch moment: the fit uses all six axes.
+  Synthetic s;
+  const FitDecision left = fit_lock(s, 8, 0.26, kSurfaces);
+  const FitDecision right = fit_lock(s, 9, 0.26, kSurfaces);
+  EXPECT_EQ(left.actuator, 8);
+  EXPECT_EQ(left.runner_up, 9);
+  EXPECT_EQ(right.actuator, 9);
+  EXPECT_GE(left.confidence, repository_config().residual.min_confidence);
+  EXPECT_GE(right.confidence, repository_config().residual.min_confidence);
+}
+
+TEST(SignatureFit, LostRotorIsALossNearZeroEfficiency) {
+  Synthetic s;
+  SignatureFit fit(tiltrotor(), repository_config());
+  fit.start(kAll);
+  for (int k = 0; k < 25; ++k) {
+    ActuatorVector u = cruise_state();
+    u[1] = 2.25 + 0.5 * std::sin(0.2 * k);
+    const vehicle::EffectivenessMatrix b = s.model.matrix(u, s.q_pa);
+    fit.add(-b.col(1) * u[1] + s.noise(), b, u, s.weights);  // rotor 1 gives nothing
+  }
+  const FitDecision d = fit.decide();
+  EXPECT_TRUE(d.accepted);
+  EXPECT_EQ(d.actuator, 1);
+  EXPECT_EQ(d.kind, FaultKind::kLoss);
+  EXPECT_NEAR(d.value, 0.0, 0.05);
+}
+
+TEST(SignatureFit, AChangeNoActuatorExplainsIsNotAccepted) {
+  // A pure yaw-and-side-force change of the wrong sign pairing for the rudder, plus a
+  // forward force: no single column fits it.
+  Synthetic s;
+  SignatureFit fit(tiltrotor(), repository_config());
+  fit.start(kSurfaces);
+  for (int k = 0; k < 25; ++k) {
+    const ActuatorVector u = cruise_state();
+    Wrench r;
+    r << 2.0, 1.5, 0.0, 0.0, 0.0, 0.8;
+    fit.add(r + s.noise(), s.model.matrix(u, s.q_pa), u, s.weights);
+  }
+  EXPECT_FALSE(fit.decide().accepted);
+}
+
+}  // namespace
+}  // namespace vtol::identification::test
