@@ -7,9 +7,9 @@
 feedback:
   rotor_loss:
     min_expected_thrust_n: 1.0        # below this a rotor's ratio is noise: no judgement
-    max_thrust_ratio: 0.7             # feedback / expected below this counts as loss evidence
-    persistence_s: 0.03               # evidence on every sample for this long -> LOSS
-    lost_below_ratio: 0.15            # a ratio below this is reported as efficiency 0 (a lost
+    max_thrust_ratio: 0.75            # feedback / expected below this counts as loss evidence
+    persistence_s: 0.02               # evidence on every sample for this long -> LOSS
+    lost_below_ratio: 0.3             # a ratio below this is reported as efficiency 0 (a lost
                                       # rotor is spinning down: the allocator removes it)
     value_update: 0.05                # reported efficiency refreshed when it moves this much
   servo_lock:

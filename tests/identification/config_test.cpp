@@ -41,7 +41,7 @@ TEST(IdentificationConfig, RepositoryFileLoads) {
 }
 
 TEST(IdentificationConfig, BadFieldsNameTheField) {
-  EXPECT_NE(error_of(repository_text_with("max_thrust_ratio: 0.7", "max_thrust_ratio: 1.5")).find("feedback.rotor_loss.max_thrust_ratio"),
+  EXPECT_NE(error_of(repository_text_with("max_thrust_ratio: 0.75", "max_thrust_ratio: 1.5")).find("feedback.rotor_loss.max_thrust_ratio"),
             std::string::npos);
   EXPECT_NE(error_of(repository_text_with("persistence_s: 0.06", "persistence_s: -1")).find("feedback.servo_lock.persistence_s"),
             std::string::npos);

@@ -68,8 +68,8 @@ TEST(FeedbackMonitor, LostRotorIsALossAtZeroWithinThePersistenceTime) {
   EXPECT_EQ(f.faults[0].kind, FaultKind::kLoss);
   EXPECT_DOUBLE_EQ(f.faults[0].value, 0.0);
   EXPECT_EQ(f.faults[0].evidence, Evidence::kFeedback);
-  // Spin-down below 70 % thrust takes ~5 ms, then 30 ms of persistence.
-  EXPECT_GT(reported_s, onset_s + repository_config().rotor_loss.persistence_s - kDtS);
+  // Spin-down below 75 % thrust takes one step, then the persistence time.
+  EXPECT_GE(reported_s, onset_s + repository_config().rotor_loss.persistence_s - kDtS - 1e-9);
   EXPECT_LT(reported_s, onset_s + 0.06);
 }
 

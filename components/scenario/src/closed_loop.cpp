@@ -107,10 +107,10 @@ void ClosedLoop::update_fault_knowledge(double time_s) {
 
 // The identifier's set as the allocator's (as the allocator node turns a FaultReport into a
 // FaultSet); a set the allocator would reject is not given to it.
-void ClosedLoop::update_identified_faults(const sensing::SensorSample& sample) {
+void ClosedLoop::update_identified_faults(const sensing::SensorSample& sample, const allocation::ActuatorVector& command_in_force) {
   identification::IdentifierInput input;
   input.sample = &sample;
-  input.applied_command = previous_command_;
+  input.applied_command = command_in_force;
   const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
   input.dynamic_pressure_pa = allocator_.model().dynamic_pressure_pa(airspeed_mps);
   const identification::IdentifiedFaultSet& found = identifier_->update(input);
@@ -138,12 +138,15 @@ bool ClosedLoop::step() {
   const control::ControllerOutput& out = controller_->step(estimate_from(sample));
 
   update_fault_knowledge(t);
-  if (identifier_) update_identified_faults(sample);
+  const allocation::ActuatorVector command_in_force = previous_command_;
   const allocation::AllocationRequest request =
       allocation_request(out.wrench, sample, previous_command_, setup_.vehicle, allocator_.model());
   const allocation::AllocationResult& allocated = allocator_.allocate(request, fault_set_);
   ++outcomes_[static_cast<int>(allocated.status.outcome)];
   previous_command_ = allocated.command;
+  // After this step's allocation: what sample k shows reaches the allocator at step k+1,
+  // as a vtol-identifier's FaultReport k does in lockstep (written after ActuatorCommand k).
+  if (identifier_) update_identified_faults(sample, command_in_force);
   unallocated_moment_body_nm_ = (allocated.status.desired_wrench - allocated.status.achieved_wrench).tail<3>();
 
   sim::ActuatorCommand command;

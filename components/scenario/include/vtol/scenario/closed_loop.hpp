@@ -14,8 +14,8 @@
 // AllocationStatus k-1 would). Known mode gives the allocator the sim file's
 // faults from their onset step on (the FaultReport a scenario process publishes); unaware
 // mode never; identified mode gives it what the FaultIdentifier (components/identification)
-// names from sample k and the command in force since sample k-1, from the step it names it
-// (the FaultReport a vtol-identifier process publishes). The allocator's solve budget runs on a frozen clock, so results do not
+// names from sample k and the command in force since sample k-1, from step k+1 on (the
+// FaultReport a vtol-identifier process publishes for step k, after ActuatorCommand k). The allocator's solve budget runs on a frozen clock, so results do not
 // depend on the machine's speed (a run is deterministic); solve times are not measured.
 // Stops at the run duration or at a crash.
 #pragma once
@@ -95,7 +95,7 @@ class ClosedLoop {
     std::int64_t now_ns() const override { return 0; }
   };
   void update_fault_knowledge(double time_s);
-  void update_identified_faults(const sensing::SensorSample& sample);
+  void update_identified_faults(const sensing::SensorSample& sample, const allocation::ActuatorVector& command_in_force);
 
   const ScenarioSetup& setup_;
   ClosedLoopOptions options_;
