@@ -2,14 +2,17 @@
 # The main job: flies one scenario end to end with every component as its own process over
 # DDS, records every topic, prints progress and a verdict, draws the figures.
 #
-#   deploy/run.sh SCENARIO [--knowledge known|unaware|both] [--realtime] [--solver NAME] [--out DIR]
+#   deploy/run.sh SCENARIO [--knowledge known|unaware|identified|both|all] [--realtime] [--solver NAME] [--out DIR]
 #
 #   SCENARIO     a name under config/scenarios/ (hover_nominal, mission_nominal,
 #                hover_motor_loss, hover_tilt_lock, cruise_motor_loss, cruise_elevator_lock,
 #                cruise_aileron_lock) or a path to a scenario file
 #   --knowledge  known: the scenario tells the allocator what failed at the injection time
-#                (the paper's assumption); unaware: nobody does; both: one run of each.
-#                Default known. Nominal scenarios ignore it.
+#                (the paper's assumption); unaware: nobody does; identified: the
+#                vtol-identifier process names the failure from what the vehicle measures
+#                (the scenario tells nothing); both: known and unaware; all: known, unaware
+#                and identified. Default known. A nominal scenario flies once, with the
+#                identifier on board when the choice is identified or all.
 #   --realtime   pace on the wall clock instead of lockstep
 #   --solver     allocator solver override (ipopt, pinv, ...)
 #
@@ -30,7 +33,7 @@ solver=""
 out_root=out
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --knowledge) knowledge=${2:?--knowledge needs known, unaware or both}; shift 2 ;;
+    --knowledge) knowledge=${2:?--knowledge needs known, unaware, identified, both or all}; shift 2 ;;
     --realtime) mode=realtime; shift ;;
     --solver) solver=${2:?--solver needs a name}; shift 2 ;;
     --out) out_root=${2:?--out needs a directory}; shift 2 ;;
@@ -38,7 +41,7 @@ while [[ $# -gt 0 ]]; do
     *) echo "run.sh: unknown argument '$1'" >&2; usage ;;
   esac
 done
-case "$knowledge" in known|unaware|both) ;; *) echo "run.sh: --knowledge must be known, unaware or both" >&2; exit 2 ;; esac
+case "$knowledge" in known|unaware|identified|both|all) ;; *) echo "run.sh: --knowledge must be known, unaware, identified, both or all" >&2; exit 2 ;; esac
 
 scenario_file=$scenario
 [[ -f "$scenario_file" ]] || scenario_file="config/scenarios/$scenario.yaml"
@@ -47,7 +50,7 @@ name=$(basename "$scenario_file" .yaml)
 
 build_dir=${BUILD_DIR:-build}
 bin=$build_dir/bin
-needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-topic)
+needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-topic)
 missing=0
 for b in "${needed[@]}"; do [[ -x "$bin/$b" ]] || missing=1; done
 if [[ $missing -eq 1 || "${VTOL_REBUILD:-0}" == 1 ]]; then
@@ -62,10 +65,14 @@ describe=$("$bin/vtol-scenario" --scenario "$scenario_file" --describe) || exit 
 sim_file=$(sed -n 's/^sim_file=//p' <<<"$describe")
 has_failure=$(sed -n 's/^failure=//p' <<<"$describe")
 duration_s=$(sed -n 's/^duration_s=//p' <<<"$describe")
+nominal_identified=no
 if [[ "$has_failure" != yes ]]; then
   runs=(nominal)
+  [[ "$knowledge" == identified || "$knowledge" == all ]] && nominal_identified=yes
 elif [[ "$knowledge" == both ]]; then
   runs=(known unaware)
+elif [[ "$knowledge" == all ]]; then
+  runs=(known unaware identified)
 else
   runs=("$knowledge")
 fi
@@ -87,6 +94,12 @@ fly() {
   local lockstep_set=sensing,controller,allocator,scenario
   local knowledge_flag=unaware
   [[ "$run" == known ]] && knowledge_flag=known
+  local with_identifier=no
+  if [[ "$run" == identified || ( "$run" == nominal && "$nominal_identified" == yes ) ]]; then
+    with_identifier=yes
+    lockstep_set+=,identifier
+    [[ "$run" == identified ]] && knowledge_flag=identified
+  fi
   local solver_flag=()
   [[ -n "$solver" ]] && solver_flag=(--solver "$solver")
   local plant_mode=(--mode "$mode")
@@ -103,6 +116,10 @@ fly() {
   pids+=($!)
   "$bin/vtol-sensing" --expect-setpoints >"$dir/logs/sensing.out" 2>"$dir/logs/sensing.log" &
   pids+=($!)
+  if [[ "$with_identifier" == yes ]]; then
+    "$bin/vtol-identifier" >"$dir/logs/identifier.out" 2>"$dir/logs/identifier.log" &
+    pids+=($!)
+  fi
   "$bin/vtol-scenario" --scenario "$scenario_file" --knowledge "$knowledge_flag" --summary "$dir/summary.json" \
     2>"$dir/logs/scenario.log" | tee "$dir/logs/scenario.out" &
   local scenario_pid=$!

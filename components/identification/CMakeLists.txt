@@ -11,3 +11,10 @@ vtol_library(vtol_identification
     src/signature_fit.cpp
     src/fault_identifier.cpp
   DEPS vtol_vehicle vtol_sensing vtol_control vtol_common_config Eigen3::Eigen)
+
+# DDS node and process.
+add_library(vtol_identification_node STATIC node/identifier_node.cpp)
+target_include_directories(vtol_identification_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node)
+target_link_libraries(vtol_identification_node PUBLIC vtol_identification vtol_common_dds)
+vtol_warnings(vtol_identification_node)
+vtol_executable(vtol-identifier SOURCES node/main.cpp DEPS vtol_identification_node vtol_common_util)

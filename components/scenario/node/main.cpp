@@ -1,7 +1,8 @@
 // vtol-scenario: the experimenter of a run: tells the allocator the injected failure
-// ("known" runs), judges the flight, writes summary.json.
+// ("known" runs; "unaware" and "identified" runs it does not), judges the flight, writes
+// summary.json.
 //
-//   vtol-scenario --scenario config/scenarios/X.yaml --knowledge known|unaware [--summary FILE] [--id scenario]
+//   vtol-scenario --scenario config/scenarios/X.yaml --knowledge known|unaware|identified [--summary FILE] [--id scenario]
 //   vtol-scenario --scenario config/scenarios/X.yaml --describe    (sim_file=, duration_s=, failure=yes|no)
 //
 // Exit code: 0 when the flight passed its criteria, 1 when not, 2 on bad input.
@@ -35,8 +36,10 @@ int main(int argc, char** argv) {
       options.knowledge = vtol::scenario::Knowledge::kKnown;
     } else if (knowledge == "unaware") {
       options.knowledge = vtol::scenario::Knowledge::kUnaware;
+    } else if (knowledge == "identified") {
+      options.knowledge = vtol::scenario::Knowledge::kIdentified;
     } else {
-      throw vtol::UsageError("--knowledge must be known or unaware, got '" + knowledge + "'");
+      throw vtol::UsageError("--knowledge must be known, unaware or identified, got '" + knowledge + "'");
     }
     vtol::bus::Participant participant;
     vtol::scenario::ScenarioNode node(participant, setup, options);

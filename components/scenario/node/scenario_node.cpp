@@ -15,6 +15,7 @@ const char* to_string(Knowledge k) {
     case Knowledge::kKnown: return "known";
     case Knowledge::kUnaware: return "unaware";
     case Knowledge::kNominal: return "nominal";
+    case Knowledge::kIdentified: return "identified";
   }
   return "?";
 }

@@ -3,7 +3,9 @@
 // and acknowledges k (it is on the lockstep path so its FaultReport timing is
 // deterministic). In a "known" run it publishes the injected faults as a FaultReport one
 // step before their onset, so the allocator solves the onset step already knowing, as the
-// paper assumes; an "unaware" run never tells. At the final step it writes summary.json.
+// paper assumes; an "unaware" run never tells, nor does an "identified" run (there the
+// vtol-identifier process is the FaultReport's only source). At the final step it writes
+// summary.json.
 #pragma once
 
 #include <optional>
@@ -17,7 +19,7 @@
 
 namespace vtol::scenario {
 
-enum class Knowledge { kKnown, kUnaware, kNominal };
+enum class Knowledge { kKnown, kUnaware, kNominal, kIdentified };
 const char* to_string(Knowledge k);
 
 struct ScenarioNodeOptions {

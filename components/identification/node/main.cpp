@@ -1,0 +1,30 @@
+// vtol-identifier: SensorData + ActuatorCommand -> FaultReport (which actuator failed, how,
+// at what value), for the allocator.
+//
+//   vtol-identifier [--config config/identification/tiltrotor.yaml] [--vehicle config/vehicle/tiltrotor.yaml]
+//                   [--controller config/control/tiltrotor.yaml] [--id identifier] [--no-lockstep]
+//
+// The control period is the controller's (dt_s of --controller).
+#include "identifier_node.hpp"
+#include "vtol/common/cli.hpp"
+#include "vtol/common/paths.hpp"
+#include "vtol/common/shutdown.hpp"
+#include "vtol/control/controller_config.hpp"
+
+int main(int argc, char** argv) {
+  vtol::ShutdownSignal::install();
+  return vtol::run_main("vtol-identifier", [&] {
+    const vtol::CommandLine args(argc, argv, {"config", "vehicle", "controller", "id"}, {"no-lockstep"});
+    const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
+    const auto config = vtol::identification::load_identification_config(
+        vtol::config_path(args.get("config", vtol::identification::kDefaultIdentificationFile)));
+    const auto controller = vtol::control::load_controller_config(
+        vtol::config_path(args.get("controller", vtol::control::kDefaultControllerFile)), vehicle);
+    vtol::bus::Participant participant;
+    vtol::identification::IdentifierNodeOptions options;
+    options.id = args.get("id", "identifier");
+    options.acknowledge_steps = !args.has("no-lockstep");
+    vtol::identification::IdentifierNode node(participant, vehicle, config, controller.dt_s, options);
+    return node.run();
+  });
+}
