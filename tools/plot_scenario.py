@@ -3,7 +3,7 @@
 attitude (measured against commanded), and the 3D path; the known-failure and unaware runs
 side by side when both were recorded.
 
-    tools/plot_scenario.py out/SCENARIO            # every run under it (known, unaware, nominal)
+    tools/plot_scenario.py out/SCENARIO            # every run under it (known, unaware, identified, nominal)
     tools/plot_scenario.py out/SCENARIO/known      # one run
 
 Reads the CSVs `vtol-topic record` wrote into <run>/recording/ and writes PNGs into the
@@ -23,7 +23,7 @@ except ImportError as e:  # the interpreter on PATH may lack them: say which
     sys.exit(f"plot_scenario: missing Python package ({e.name}); install python3-numpy and "
              f"python3-matplotlib and run with the interpreter that has them (e.g. /usr/bin/python3)")
 
-RUN_NAMES = ("known", "unaware", "nominal")
+RUN_NAMES = ("known", "unaware", "identified", "nominal")
 ACTUATORS = ["rotor FR", "rotor RL", "rotor FL", "rotor RR", "tilt FR", "tilt RL", "tilt FL", "tilt RR",
              "aileron L", "aileron R", "elevator", "rudder"]
 

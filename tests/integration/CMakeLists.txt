@@ -21,3 +21,10 @@ if(VTOL_BUILD_SIM)
     TIMEOUT 900)
   add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-topic)
 endif()
+
+vtol_gtest(test_identifier_node
+  SOURCES test_identifier_node.cpp
+  DEPS vtol_common_dds vtol_vehicle vtol_test_support
+  LABELS identification integration
+  TIMEOUT 120)
+add_dependencies(test_identifier_node vtol-identifier)
