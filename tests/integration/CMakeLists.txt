@@ -19,7 +19,7 @@ if(VTOL_BUILD_SIM)
     DEPS vtol_test_support
     LABELS control integration
     TIMEOUT 900)
-  add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-topic)
+  add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-topic)
 endif()
 
 vtol_gtest(test_identifier_node

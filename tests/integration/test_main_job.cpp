@@ -1,7 +1,8 @@
 // The main job end to end: deploy/run.sh starts every component as its own process over DDS
 // in lockstep, records every topic and judges the flight. A motor lost in hover is survived
-// when the allocator is told (the paper's known-failure case) and not when it is unaware;
-// two lockstep runs of the same scenario record identical streams.
+// when the allocator is told (the paper's known-failure case) and not when it is unaware,
+// and when the identifier process names it from what the vehicle measures (the scenario
+// then tells nothing); two lockstep runs of the same scenario record identical streams.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -70,6 +71,30 @@ TEST_F(MainJob, MotorLostInHoverIsSurvivedOnlyWhenTheAllocatorKnows) {
   // Every topic was recorded, and the figures were drawn.
   EXPECT_TRUE(std::filesystem::exists(out_ + "/hover_motor_loss/known/recording/ActuatorCommand.csv"));
   EXPECT_TRUE(std::filesystem::exists(out_ + "/hover_motor_loss/known/recording/FaultReport.csv"));
+}
+
+TEST_F(MainJob, MotorLostInHoverIsSurvivedWhenTheIdentifierNamesIt) {
+  // Nobody tells the allocator: vtol-identifier names the motor from its ESC telemetry.
+  EXPECT_EQ(run("hover_motor_loss", "identified", out_), 0);
+  const std::string dir = out_ + "/hover_motor_loss/identified";
+  const std::string summary = read_file(dir + "/summary.json");
+  ASSERT_FALSE(summary.empty()) << "no summary for the identified run";
+  EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
+  EXPECT_EQ(json_value(summary, "crashed"), "false") << summary;
+  // The only FaultReport is the identifier's: the front-right motor, lost, soon after 5 s.
+  std::istringstream reports(read_file(dir + "/recording/FaultReport.csv"));
+  std::string line;
+  std::getline(reports, line);  // column names
+  int rows = 0;
+  while (std::getline(reports, line)) {
+    ++rows;
+    EXPECT_NE(line.find(",identifier,"), std::string::npos) << line;
+    EXPECT_NE(line.find(",1,0,FAULT_LOSS,0,"), std::string::npos) << line;  // count 1, actuator 0, LOSS 0
+    const long long step = std::stoll(line.substr(0, line.find(',')));
+    EXPECT_GE(step, 1250);  // onset at 5 s = step 1250
+    EXPECT_LE(step, 1265);
+  }
+  EXPECT_EQ(rows, 1);
 }
 
 TEST_F(MainJob, TwoLockstepRunsRecordIdenticalStreams) {
