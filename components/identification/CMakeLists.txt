@@ -18,3 +18,7 @@ target_include_directories(vtol_identification_node PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(vtol_identification_node PUBLIC vtol_identification vtol_common_dds)
 vtol_warnings(vtol_identification_node)
 vtol_executable(vtol-identifier SOURCES node/main.cpp DEPS vtol_identification_node vtol_common_util)
+
+vtol_benchmark(identification_bench
+  SOURCES bench/identification_bench.cpp
+  DEPS vtol_identification)

@@ -11,7 +11,7 @@ feedback:
     persistence_s: 0.02               # evidence on every sample for this long -> LOSS
     lost_below_ratio: 0.3             # a ratio below this is reported as efficiency 0 (a lost
                                       # rotor is spinning down: the allocator removes it)
-    value_update: 0.05                # reported efficiency refreshed when it moves this much
+    value_update: 0.05                # reported efficiency refreshed when it falls this much
   servo_lock:
     min_disagreement_rad: 0.05        # |feedback - expected| above this counts as lock evidence
                                       # (about 3 deg, 10 x the potentiometer noise)

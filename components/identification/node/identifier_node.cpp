@@ -125,11 +125,17 @@ void IdentifierNode::try_step() {
   const vtol_msg_ActuatorCommand* release = command_of(commands_, step);
   if (ack_ && release == nullptr) return;
   if (!started_) {
-    // The actuators rest where the first command puts them; this sample is not judged.
+    // The actuators start where the first sample's feedback says, the others where the
+    // first command puts them (the plant's initial state is not on any topic); this sample
+    // is not judged.
     const vtol_msg_ActuatorCommand* first = release != nullptr ? release : (commands_[1] ? &*commands_[1] : nullptr);
     if (first == nullptr) return;
+    const sensing::SensorSample sample = to_sample(*pending_sensors_);
     ActuatorVector u;
-    for (int i = 0; i < kActuatorCount; ++i) u[i] = first->command[i];
+    for (int i = 0; i < kActuatorCount; ++i) {
+      const bool fed_back = sample.actuator_feedback_valid[static_cast<std::size_t>(i)] && std::isfinite(sample.actuator_feedback[i]);
+      u[i] = fed_back ? sample.actuator_feedback[i] : first->command[i];
+    }
     identifier_.reset(u);
     started_ = true;
   } else {

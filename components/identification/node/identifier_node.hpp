@@ -4,8 +4,8 @@
 // complete set; report_id increases). In lockstep it also waits for ActuatorCommand k
 // before it writes and acknowledges k: the allocator has then solved step k without this
 // report, and applies it from step k+1 on, every run alike (the in-process ClosedLoop does
-// the same). The first command (step 0) is where the actuators are taken to rest; sample 0
-// is not judged. A repeated step is acknowledged again without feeding the core twice.
+// the same). At step 0 the actuators are taken to rest at sample 0's feedback where valid,
+// else at command 0; sample 0 is not judged. A repeated step is acknowledged again without feeding the core twice.
 // Stops on SimStep.final_step or SIGTERM. It does not use the detectors' alarms.
 #pragma once
 
@@ -56,7 +56,7 @@ class IdentifierNode {
   // The two newest commands by step: k-1 is the input of step k, k its release.
   std::array<std::optional<vtol_msg_ActuatorCommand>, 2> commands_{};
   std::optional<vtol_msg_SensorData> pending_sensors_;
-  bool started_ = false;        // actuators taken to rest at the first command
+  bool started_ = false;        // actuators taken to rest at step 0
   bool have_step_ = false;
   uint64_t last_step_ = 0;
   unsigned published_revision_ = 0;

@@ -53,8 +53,9 @@ void FeedbackMonitor::update_rotor(int i, double time_s, double expected_n, doub
   const double measured = std::clamp(feedback_n / expected_n, 0.0, 1.0);
   const double ratio = measured < rotor_.lost_below_ratio ? 0.0 : measured;
   if (v.faulted) {
-    // Refresh the efficiency while the rotor settles (spin-down).
-    if (std::abs(ratio - v.value) >= rotor_.value_update) v.value = ratio;
+    // Refresh the efficiency while the rotor spins down to what it has left: downwards only,
+    // so noise and the lag model's transients do not make the report churn.
+    if (v.value - ratio >= rotor_.value_update) v.value = ratio;
     return;
   }
   if (ratio > rotor_.max_thrust_ratio) {

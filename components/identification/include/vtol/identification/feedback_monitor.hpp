@@ -3,7 +3,7 @@
 // own lag (ActuatorLagModel). It names the actuator directly:
 //   - a rotor whose thrust estimate stays below max_thrust_ratio x the expected thrust for
 //     persistence_s (expected above min_expected_thrust_n) has lost efficiency: LOSS at the
-//     ratio of feedback to expected thrust (refreshed while it settles), 0 below
+//     ratio of feedback to expected thrust (refreshed downwards while it spins down), 0 below
 //     lost_below_ratio (a stopping rotor; LOSS 0 makes the allocator remove it and its tilt);
 //   - a servo whose position stays more than min_disagreement_rad from the expected angle
 //     for persistence_s is stuck: LOCK at its measured position (refreshed while a locked
