@@ -16,7 +16,8 @@ feedback:
     min_disagreement_rad: 0.05        # |feedback - expected| above this counts as lock evidence
                                       # (about 3 deg, 10 x the potentiometer noise)
     persistence_s: 0.06               # evidence on every sample for this long -> LOCK
-    value_update_rad: 0.02            # reported stuck angle refreshed when it moves this much (3 x noise)
+    value_update_rad: 0.02            # reported stuck angle refreshed when it moves this much,
+    value_time_constant_s: 0.02       # the position low-passed (noise 0.005 rad -> ~0.002)
 
 # Model-based wrench residual for actuators without valid feedback: the measured body wrench
 # (mass x specific force, inertia x angular acceleration + gyroscopic term) minus the
@@ -38,7 +39,7 @@ residual:
   fit_window_s: 0.1                   # hypotheses fitted over this much data after onset
   max_fit_window_s: 1.0               # undecided after this: evidence dropped, trigger re-armed
   min_explained_fraction: 0.75        # the best hypothesis explains this much of the change
-  min_confidence: 0.3                 # 1 - SSE_best / SSE_runner_up
+  min_confidence: 0.2                 # 1 - SSE_best / SSE_runner_up
   lock_range_margin_rad: 0.05         # a fitted stuck angle this far outside travel is no fit
   loss_efficiency_margin: 0.1         # a fitted efficiency this far outside [0, 1] is no fit
   rearm_hold_s: 1.0                   # after a dropped trigger or a report, wait this long

@@ -47,7 +47,7 @@ TEST(IdentificationConfig, BadFieldsNameTheField) {
             std::string::npos);
   EXPECT_NE(error_of(repository_text_with("max_fit_window_s: 1.0", "max_fit_window_s: 0.01")).find("residual.max_fit_window_s"),
             std::string::npos);
-  EXPECT_NE(error_of(repository_text_with("min_confidence: 0.3", "min_confidnce: 0.3")).find("min_confidnce"), std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("min_confidence: 0.2", "min_confidnce: 0.2")).find("min_confidnce"), std::string::npos);
   EXPECT_NE(error_of(repository_text_with("force_scale_n: [0.3, 0.3, 3.0]", "force_scale_n: [0.3, 0.0, 3.0]")).find("residual.force_scale_n"),
             std::string::npos);
   EXPECT_NE(error_of("feedback: {}\nresidual: {}\n").find("rotor_loss"), std::string::npos);

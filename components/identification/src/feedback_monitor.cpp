@@ -14,7 +14,8 @@ FeedbackMonitor::FeedbackMonitor(const vehicle::VehicleDescription& vehicle, con
     : rotor_(config.rotor_loss),
       servo_(config.servo_lock),
       rotor_persistence_steps_(steps_for(config.rotor_loss.persistence_s, dt_s)),
-      servo_persistence_steps_(steps_for(config.servo_lock.persistence_s, dt_s)) {
+      servo_persistence_steps_(steps_for(config.servo_lock.persistence_s, dt_s)),
+      servo_value_alpha_(1.0 - std::exp(-dt_s / config.servo_lock.value_time_constant_s)) {
   for (int i = 0; i < kActuatorCount; ++i) kinds_[static_cast<std::size_t>(i)] = vehicle.actuators.at(static_cast<std::size_t>(i)).kind;
 }
 
@@ -41,6 +42,18 @@ void FeedbackMonitor::update(double time_s, const ActuatorVector& expected, cons
   }
 }
 
+bool FeedbackMonitor::persisted(std::size_t k, double time_s, bool evidence, double amount, int steps) {
+  if (!evidence) {
+    evidence_steps_[k] = 0;
+    evidence_sum_[k] = 0.0;
+    return false;
+  }
+  if (evidence_steps_[k] == 0) evidence_start_s_[k] = time_s;
+  ++evidence_steps_[k];
+  evidence_sum_[k] += amount;
+  return evidence_steps_[k] >= steps;
+}
+
 void FeedbackMonitor::update_rotor(int i, double time_s, double expected_n, double feedback_n) {
   const auto k = static_cast<std::size_t>(i);
   FeedbackVerdict& v = verdicts_[k];
@@ -58,15 +71,7 @@ void FeedbackMonitor::update_rotor(int i, double time_s, double expected_n, doub
     if (v.value - ratio >= rotor_.value_update) v.value = ratio;
     return;
   }
-  if (ratio > rotor_.max_thrust_ratio) {
-    evidence_steps_[k] = 0;
-    evidence_sum_[k] = 0.0;
-    return;
-  }
-  if (evidence_steps_[k] == 0) evidence_start_s_[k] = time_s;
-  ++evidence_steps_[k];
-  evidence_sum_[k] += ratio;
-  if (evidence_steps_[k] < rotor_persistence_steps_) return;
+  if (!persisted(k, time_s, ratio <= rotor_.max_thrust_ratio, ratio, rotor_persistence_steps_)) return;
   v.faulted = true;
   v.kind = FaultKind::kLoss;
   v.value = ratio;  // the latest: the thrust is still falling during the persistence window
@@ -80,23 +85,18 @@ void FeedbackMonitor::update_servo(int i, double time_s, double expected_rad, do
   const auto k = static_cast<std::size_t>(i);
   FeedbackVerdict& v = verdicts_[k];
   if (v.faulted) {
-    // A stuck servo still slewing to where it stuck: follow it.
-    if (std::abs(feedback_rad - v.value) >= servo_.value_update_rad) v.value = feedback_rad;
+    // A stuck servo still slewing to where it stuck: follow its filtered position (the
+    // potentiometer's noise alone must not make the report churn).
+    filtered_[k] += servo_value_alpha_ * (feedback_rad - filtered_[k]);
+    if (std::abs(filtered_[k] - v.value) >= servo_.value_update_rad) v.value = filtered_[k];
     return;
   }
   const double disagreement = std::abs(feedback_rad - expected_rad);
-  if (disagreement < servo_.min_disagreement_rad) {
-    evidence_steps_[k] = 0;
-    evidence_sum_[k] = 0.0;
-    return;
-  }
-  if (evidence_steps_[k] == 0) evidence_start_s_[k] = time_s;
-  ++evidence_steps_[k];
-  evidence_sum_[k] += disagreement;
-  if (evidence_steps_[k] < servo_persistence_steps_) return;
+  if (!persisted(k, time_s, disagreement >= servo_.min_disagreement_rad, disagreement, servo_persistence_steps_)) return;
   v.faulted = true;
   v.kind = FaultKind::kLock;
   v.value = feedback_rad;
+  filtered_[k] = feedback_rad;
   v.confidence = std::clamp(1.0 - servo_.min_disagreement_rad / (evidence_sum_[k] / evidence_steps_[k]), 0.0, 1.0);
   v.first_evidence_time_s = evidence_start_s_[k];
 }

@@ -35,10 +35,11 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   c.rotor_loss.value_update = rl.get_double_in("value_update", 1e-4, 1.0);
 
   const ConfigNode sl = feedback["servo_lock"];
-  only_keys(sl, {"min_disagreement_rad", "persistence_s", "value_update_rad"});
+  only_keys(sl, {"min_disagreement_rad", "persistence_s", "value_update_rad", "value_time_constant_s"});
   c.servo_lock.min_disagreement_rad = sl.get_positive("min_disagreement_rad");
   c.servo_lock.persistence_s = sl.get_positive("persistence_s");
   c.servo_lock.value_update_rad = sl.get_positive("value_update_rad");
+  c.servo_lock.value_time_constant_s = sl.get_positive("value_time_constant_s");
 
   const ConfigNode r = root["residual"];
   only_keys(r, {"min_airspeed_mps", "aero_fade_start_mps", "aero_fade_full_mps", "window_s", "force_scale_n",

@@ -6,8 +6,9 @@
 //     ratio of feedback to expected thrust (refreshed downwards while it spins down), 0 below
 //     lost_below_ratio (a stopping rotor; LOSS 0 makes the allocator remove it and its tilt);
 //   - a servo whose position stays more than min_disagreement_rad from the expected angle
-//     for persistence_s is stuck: LOCK at its measured position (refreshed while a locked
-//     servo still slews to where it stuck).
+//     for persistence_s is stuck: LOCK at its measured position (refreshed, from the position
+//     low-passed with value_time_constant_s, while a locked servo still slews to where it
+//     stuck).
 // A verdict is latched: a servo that follows again after a lock, or a rotor whose command
 // happens to match its remaining thrust, does not clear it (no evidence of repair can be
 // told from a command that stopped asking). It sees nothing of surfaces without feedback.
@@ -41,12 +42,17 @@ class FeedbackMonitor {
  private:
   void update_rotor(int i, double time_s, double expected_n, double feedback_n);
   void update_servo(int i, double time_s, double expected_rad, double feedback_rad);
+  // Counts consecutive samples of evidence for actuator k (and sums `amount` over them);
+  // true once there have been `steps` in a row. A sample without evidence starts over.
+  bool persisted(std::size_t k, double time_s, bool evidence, double amount, int steps);
 
   RotorLossConfig rotor_;
   ServoLockConfig servo_;
   std::array<vehicle::ActuatorKind, kActuatorCount> kinds_{};
   int rotor_persistence_steps_ = 1;
   int servo_persistence_steps_ = 1;
+  double servo_value_alpha_ = 1.0;                      // of the stuck servo's position filter
+  std::array<double, kActuatorCount> filtered_{};
   std::array<int, kActuatorCount> evidence_steps_{};
   std::array<double, kActuatorCount> evidence_sum_{};   // of the ratio or the position
   std::array<double, kActuatorCount> evidence_start_s_{};

@@ -22,6 +22,7 @@ struct ServoLockConfig {
   double min_disagreement_rad;
   double persistence_s;
   double value_update_rad;
+  double value_time_constant_s;
 };
 
 struct ResidualConfig {
