@@ -18,7 +18,7 @@ json=$(cd "$root" && "$bin" --benchmark_format=json 2>/dev/null)
 python3 - "$json" <<'PY'
 import json, sys
 
-runs = {r["name"]: r for r in json.loads(sys.argv[1])["benchmarks"]}
+runs = {r["name"].split("/")[0]: r for r in json.loads(sys.argv[1])["benchmarks"]}
 base = runs["BM_EffectivenessWrenchAndMatrix"]
 for name, label in [("BM_IdentifierStep_Hover", "hover"), ("BM_IdentifierStep_Cruise", "cruise"),
                     ("BM_IdentifierStep_CruiseFitting", "cruise_fitting")]:
