@@ -2,10 +2,12 @@
 // SensorData k and ActuatorCommand k (hover, full rotor and tilt feedback) and waits for the
 // node's StepAck k. While the feedback follows the commands no FaultReport is written; when
 // the front-right rotor's thrust estimate collapses, one FaultReport names it (LOSS, value
-// 0) within the persistence time, acknowledged in the same step; a bad config exits 2.
+// 0) within the persistence time, acknowledged in the same step; rotors spinning up from
+// idle at the start are no loss; a bad config exits 2.
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cmath>
 #include <memory>
 #include <thread>
 
@@ -34,10 +36,12 @@ class IdentifierNode : public ::testing::Test {
     acks_ = std::make_unique<vtol::bus::Reader<vtol_msg_StepAck>>(p, "StepAck");
   }
 
-  // Step k: level hover; rotor 0's thrust estimate is `rotor0_feedback_n`. True when the
-  // node acknowledged k; reports written meanwhile are appended to `reports`.
-  bool step(uint64_t k, double rotor0_feedback_n, std::vector<vtol_msg_FaultReport>& reports) {
+  // Step k: level hover; rotor 0's thrust estimate is `rotor0_feedback_n`, the others'
+  // `others_feedback_n` (default: the hover thrust). True when the node acknowledged k;
+  // reports written meanwhile are appended to `reports`.
+  bool step(uint64_t k, double rotor0_feedback_n, std::vector<vtol_msg_FaultReport>& reports, double others_feedback_n = -1.0) {
     const double hover_n = vehicle_.weight_n() / 4.0;
+    if (others_feedback_n < 0.0) others_feedback_n = hover_n;
     vtol_msg_SensorData s{};
     s.header.step = k;
     s.header.stamp_ns = static_cast<int64_t>(k) * 4000000;
@@ -47,7 +51,7 @@ class IdentifierNode : public ::testing::Test {
     s.actuator_count = vehicle_.actuator_count();
     for (int i = 0; i < 8; ++i) {
       s.actuator_feedback_valid[i] = true;
-      s.actuator_feedback[i] = i < 4 ? hover_n : 0.0;
+      s.actuator_feedback[i] = i < 4 ? others_feedback_n : 0.0;
     }
     s.actuator_feedback[0] = rotor0_feedback_n;
     vtol_msg_ActuatorCommand c{};
@@ -116,6 +120,36 @@ TEST_F(IdentifierNode, LostRotorFeedbackBecomesOneFaultReport) {
   EXPECT_EQ(r.header.step, onset + 4);
   EXPECT_EQ(reported_step, onset + 4);
   EXPECT_EQ(r.faults[0].detected_stamp_ns, static_cast<int64_t>(onset + 4) * 4000000);
+  node.signal(SIGTERM);
+  EXPECT_EQ(node.wait(10s), 0);
+}
+
+TEST_F(IdentifierNode, RotorsSpinningUpFromIdleAtTheStartAreNoLoss) {
+  // Step 0's feedback says idle (a ground start) while the first command asks for hover:
+  // the node takes the rotors at their measured thrust and expects the spin-up, so a
+  // healthy spin-up through the motors' own lag is not a loss.
+  vtol::bus::Participant p;
+  open(p);
+  ChildProcess node({bin_path("vtol-identifier")});
+  ASSERT_TRUE(node.wait_for_line("ready", 20s));
+  const auto until = Clock::now() + 10s;
+  while ((sensors_->matched_readers() == 0 || commands_->matched_readers() == 0 || reports_->status().matched_writers == 0 ||
+          acks_->status().matched_writers == 0) &&
+         Clock::now() < until) {
+    std::this_thread::sleep_for(10ms);
+  }
+  // The motors' first-order speed lag (vehicle file) from idle to the hover thrust.
+  const vtol::vehicle::RotorDescription& rotor = vehicle_.rotors[0];
+  const double k_t = rotor.thrust_coefficient_n_per_radps2, idle_n = 0.3, hover_n = vehicle_.weight_n() / 4.0;
+  const double decay = std::exp(-0.004 / rotor.time_constant_up_s), target = std::sqrt(hover_n / k_t);
+  double speed = std::sqrt(idle_n / k_t);
+  std::vector<vtol_msg_FaultReport> reports;
+  for (uint64_t k = 0; k < 50; ++k) {
+    const double thrust_n = k_t * speed * speed;
+    ASSERT_TRUE(step(k, thrust_n, reports, thrust_n)) << "no StepAck for step " << k;
+    speed = target + (speed - target) * decay;
+  }
+  EXPECT_TRUE(reports.empty()) << "a report for a healthy spin-up";
   node.signal(SIGTERM);
   EXPECT_EQ(node.wait(10s), 0);
 }
