@@ -4,6 +4,12 @@
 #
 #   SCENARIO=hover_motor_loss KNOWLEDGE=known docker-compose -f deploy/docker-compose.yml up
 #
+# Identified runs add the identifier (profile "identified") to the services and to the
+# plant's lockstep set:
+#
+#   SCENARIO=hover_motor_loss KNOWLEDGE=identified LOCKSTEP=sensing,controller,allocator,scenario,identifier \
+#     docker-compose -f deploy/docker-compose.yml --profile identified up
+#
 # The plant's scenario file and duration come from `vtol-scenario --describe`; here they
 # are given by SIM_FILE and DURATION_S (defaults: the hover motor-loss scenario).
 version: "3.8"
@@ -34,6 +40,10 @@ services:
   sensing:
     <<: *component
     command: ["vtol-sensing", "--expect-setpoints"]
+  identifier:
+    <<: *component
+    profiles: [identified]
+    command: ["vtol-identifier"]
   scenario:
     <<: *component
     command: ["vtol-scenario", "--scenario", "config/scenarios/${SCENARIO:-hover_motor_loss}.yaml",
@@ -44,7 +54,7 @@ services:
     depends_on: [recorder, allocator, controller, sensing, scenario]
     command: ["vtol-plant", "--scenario", "${SIM_FILE:-config/sim/motor_lost_hover.yaml}",
               "--duration", "${DURATION_S:-20}",
-              "--mode", "lockstep", "--lockstep", "sensing,controller,allocator,scenario"]
+              "--mode", "lockstep", "--lockstep", "${LOCKSTEP:-sensing,controller,allocator,scenario}"]
 
 networks:
   vtol:
