@@ -4,7 +4,8 @@
 // (within the tolerance stated per scenario), within the stated delay after onset, report
 // nothing before the onset and nothing else, and pass the scenario's own criteria. The
 // nominal scenarios (hover legs; take-off, transitions, cruise, landing) never identify
-// anything. Each run prints what was identified and when.
+// anything; the identified set reaches the allocator one step after the sample that named
+// it. Each run prints what was identified and when.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -87,6 +88,29 @@ INSTANTIATE_TEST_SUITE_P(
                       Expected{"cruise_elevator_lock", "elevator", identification::FaultKind::kLock, 0.05, 0.25},
                       Expected{"cruise_aileron_lock", "aileron_left", identification::FaultKind::kLock, 0.05, 0.25}),
     [](const ::testing::TestParamInfo<Expected>& i) { return std::string(i.param.scenario); });
+
+TEST(IdentifiedKnowledge, ReachesTheAllocatorOneStepAfterItsSample) {
+  // As a vtol-identifier's FaultReport k does in lockstep: what sample k shows is
+  // allocated with from step k+1 on, never earlier.
+  ScenarioDefinition d = load_scenario_definition(scenario_file_for("hover_motor_loss"));
+  d.duration_s = 5.5;
+  const ScenarioSetup setup = load_scenario_setup(d);
+  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, true, true});
+  loop.run();
+  ASSERT_EQ(loop.identifier()->faults().count, 1);
+  const double detected_s = loop.identifier()->faults().faults[0].detected_time_s;
+  int first_known = -1;
+  for (std::size_t k = 0; k < loop.trace().size(); ++k) {
+    if (loop.trace()[k].known_faults > 0) {
+      first_known = static_cast<int>(k);
+      break;
+    }
+  }
+  ASSERT_GT(first_known, 0);
+  EXPECT_NEAR(loop.trace()[static_cast<std::size_t>(first_known)].time_s, detected_s + setup.controller.dt_s, 1e-9);
+  EXPECT_EQ(loop.fault_set().count, 1);
+  EXPECT_EQ(loop.fault_set().faults[0].kind, allocation::FaultKind::kLoss);
+}
 
 class NominalFlight : public ::testing::TestWithParam<std::string> {};
 

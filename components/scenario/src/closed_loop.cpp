@@ -144,6 +144,7 @@ bool ClosedLoop::step() {
   const allocation::AllocationResult& allocated = allocator_.allocate(request, fault_set_);
   ++outcomes_[static_cast<int>(allocated.status.outcome)];
   previous_command_ = allocated.command;
+  const int allocated_faults = known_faults_;  // the set this step was solved with
   // After this step's allocation: what sample k shows reaches the allocator at step k+1,
   // as a vtol-identifier's FaultReport k does in lockstep (written after ActuatorCommand k).
   if (identifier_) update_identified_faults(sample, command_in_force);
@@ -163,7 +164,7 @@ bool ClosedLoop::step() {
     row.command = command.value;
     row.actual = actual.value;
     row.outcome = allocated.status.outcome;
-    row.known_faults = known_faults_;
+    row.known_faults = allocated_faults;
     row.attitude_error_deg = judge_.last_attitude_error_deg();
     trace_.push_back(row);
   }

@@ -56,7 +56,7 @@ struct TraceRow {
   plant::ActuatorValues command = plant::ActuatorValues::Zero();  // allocator output, applied
   plant::ActuatorValues actual = plant::ActuatorValues::Zero();   // actuator truth at t_k
   allocation::SolveOutcome outcome = allocation::SolveOutcome::kOptimal;
-  int known_faults = 0;
+  int known_faults = 0;        // faults in the set this step was allocated with
   double attitude_error_deg = 0.0;
 };
 
