@@ -112,6 +112,36 @@ TEST(IdentifiedKnowledge, ReachesTheAllocatorOneStepAfterItsSample) {
   EXPECT_EQ(loop.fault_set().faults[0].kind, allocation::FaultKind::kLoss);
 }
 
+// The sensor suite without any actuator feedback (config/sensing/no_actuator_feedback.yaml).
+ScenarioSetup without_feedback(const std::string& scenario) {
+  ScenarioDefinition d = load_scenario_definition(scenario_file_for(scenario));
+  d.files.sensors = "config/sensing/no_actuator_feedback.yaml";
+  return load_scenario_setup(d);
+}
+
+TEST(WithoutFeedback, MotorLostInCruiseIsNamedByTheWrenchResidual) {
+  // No ESC telemetry: the rotors are candidates of the residual fit like the surfaces.
+  const ScenarioSetup setup = without_feedback("cruise_motor_loss");
+  const ScheduledFault& truth = setup.faults.front();
+  const Flown f = fly_identified(setup);
+  ASSERT_EQ(f.faults.count, 1);
+  const identification::IdentifiedFault& id = f.faults.faults[0];
+  EXPECT_EQ(id.actuator, truth.actuator);
+  EXPECT_EQ(id.kind, identification::FaultKind::kLoss);
+  EXPECT_DOUBLE_EQ(id.value, 0.0);
+  EXPECT_EQ(id.evidence, identification::Evidence::kWrenchResidual);
+  EXPECT_GE(id.detected_time_s, truth.at_time_s);
+  EXPECT_LE(id.detected_time_s - truth.at_time_s, 0.25);
+  EXPECT_TRUE(f.result.summary.passed);
+}
+
+TEST(WithoutFeedback, NominalMissionIdentifiesNothing) {
+  // Twelve residual candidates through take-off, transitions, cruise and landing.
+  const Flown f = fly_identified(without_feedback("mission_nominal"));
+  EXPECT_EQ(f.faults.count, 0);
+  EXPECT_TRUE(f.result.summary.passed);
+}
+
 class NominalFlight : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(NominalFlight, IdentifiesNothing) {

@@ -139,7 +139,9 @@ void FaultIdentifier::update_residual_path(const IdentifierInput& input, double 
   diagnostics_.last_decision = d;
   diagnostics_.fitting = false;
   if (d.accepted) {
-    record(d.actuator, d.kind, d.value, d.confidence, time_s, Evidence::kWrenchResidual);
+    // As from feedback: a rotor left with almost nothing is lost (the allocator removes it).
+    const bool lost = d.kind == FaultKind::kLoss && d.value < config_.rotor_loss.lost_below_ratio;
+    record(d.actuator, d.kind, lost ? 0.0 : d.value, d.confidence, time_s, Evidence::kWrenchResidual);
   } else {
     ++diagnostics_.dropped_fits;
   }
