@@ -36,6 +36,16 @@ class IdentifierNode : public ::testing::Test {
     acks_ = std::make_unique<vtol::bus::Reader<vtol_msg_StepAck>>(p, "StepAck");
   }
 
+  // Discovery: every endpoint of the test matched with the node's.
+  void wait_matched() {
+    const auto until = Clock::now() + 10s;
+    while ((sensors_->matched_readers() == 0 || commands_->matched_readers() == 0 || reports_->status().matched_writers == 0 ||
+            acks_->status().matched_writers == 0) &&
+           Clock::now() < until) {
+      std::this_thread::sleep_for(10ms);
+    }
+  }
+
   // Step k: level hover; rotor 0's thrust estimate is `rotor0_feedback_n`, the others'
   // `others_feedback_n` (default: the hover thrust). True when the node acknowledged k;
   // reports written meanwhile are appended to `reports`.
@@ -88,12 +98,7 @@ TEST_F(IdentifierNode, LostRotorFeedbackBecomesOneFaultReport) {
   open(p);
   ChildProcess node({bin_path("vtol-identifier")});
   ASSERT_TRUE(node.wait_for_line("ready", 20s));
-  const auto until = Clock::now() + 10s;
-  while ((sensors_->matched_readers() == 0 || commands_->matched_readers() == 0 || reports_->status().matched_writers == 0 ||
-          acks_->status().matched_writers == 0) &&
-         Clock::now() < until) {
-    std::this_thread::sleep_for(10ms);
-  }
+  wait_matched();
   std::vector<vtol_msg_FaultReport> reports;
   const double hover_n = vehicle_.weight_n() / 4.0;
   uint64_t k = 0;
@@ -132,12 +137,7 @@ TEST_F(IdentifierNode, RotorsSpinningUpFromIdleAtTheStartAreNoLoss) {
   open(p);
   ChildProcess node({bin_path("vtol-identifier")});
   ASSERT_TRUE(node.wait_for_line("ready", 20s));
-  const auto until = Clock::now() + 10s;
-  while ((sensors_->matched_readers() == 0 || commands_->matched_readers() == 0 || reports_->status().matched_writers == 0 ||
-          acks_->status().matched_writers == 0) &&
-         Clock::now() < until) {
-    std::this_thread::sleep_for(10ms);
-  }
+  wait_matched();
   // The motors' first-order speed lag (vehicle file) from idle to the hover thrust.
   const vtol::vehicle::RotorDescription& rotor = vehicle_.rotors[0];
   const double k_t = rotor.thrust_coefficient_n_per_radps2, idle_n = 0.3, hover_n = vehicle_.weight_n() / 4.0;
