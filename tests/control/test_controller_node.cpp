@@ -159,6 +159,12 @@ TEST_F(ControllerNode, WithAllocationFeedbackALockstepStepWaitsForTheAllocationB
   std::this_thread::sleep_for(50ms);
   sensors.write(hover_sample(3));
   EXPECT_TRUE(answered(3, 5s));
+  // Step 4 waits for the allocation of step 3, which never comes (paced on the wall clock,
+  // the allocator missed it): the next sample, step 5, goes ahead without waiting.
+  sensors.write(hover_sample(4));
+  EXPECT_FALSE(answered(4, 300ms));
+  sensors.write(hover_sample(5));
+  EXPECT_TRUE(answered(5, 5s)) << "a skipped step must not stall the controller";
 
   node.signal(SIGTERM);
   EXPECT_EQ(node.wait(10s), 0);

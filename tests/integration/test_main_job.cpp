@@ -2,7 +2,8 @@
 // in lockstep, records every topic and judges the flight. A motor lost in hover is survived
 // when the allocator is told (the paper's known-failure case) and not when it is unaware,
 // and when the identifier process names it from what the vehicle measures (the scenario
-// then tells nothing); two lockstep runs of the same scenario record identical streams.
+// then tells nothing); paced on the wall clock the stack keeps flying; two lockstep runs of
+// the same scenario record identical streams.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "vtol/testing/child_process.hpp"
 
@@ -42,11 +44,13 @@ class MainJob : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(out_); }
 
   // Runs the main job; returns its exit code.
-  int run(const std::string& scenario, const std::string& knowledge, const std::string& out) {
+  int run(const std::string& scenario, const std::string& knowledge, const std::string& out,
+          const std::vector<std::string>& extra = {}) {
     const std::string bin_dir = VTOL_BIN_DIR;
     const std::string build_dir = bin_dir.substr(0, bin_dir.rfind('/'));
-    ChildProcess job({"/bin/bash", "deploy/run.sh", scenario, "--knowledge", knowledge, "--out", out},
-                     {"BUILD_DIR=" + build_dir});
+    std::vector<std::string> argv{"/bin/bash", "deploy/run.sh", scenario, "--knowledge", knowledge, "--out", out};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    ChildProcess job(argv, {"BUILD_DIR=" + build_dir});
     while (auto line = job.read_line(600s)) std::printf("%s\n", line->c_str());
     const auto rc = job.wait(30s);
     return rc ? *rc : -1;
@@ -95,6 +99,18 @@ TEST_F(MainJob, MotorLostInHoverIsSurvivedWhenTheIdentifierNamesIt) {
     EXPECT_LE(step, 1265);
   }
   EXPECT_EQ(rows, 1);
+}
+
+TEST_F(MainJob, PacedOnTheWallClockTheStackKeepsFlying) {
+  // Realtime: the plant does not wait, samples may be skipped, and no component may wait for
+  // a step that will not come (the controller's saturation feedback once stalled the stack
+  // here after 13 s; the vehicle fell).
+  EXPECT_EQ(run("hover_nominal", "known", out_, {"--realtime"}), 0);
+  const std::string summary = read_file(out_ + "/hover_nominal/nominal/summary.json");
+  ASSERT_FALSE(summary.empty()) << "no summary for the realtime run";
+  EXPECT_EQ(json_value(summary, "crashed"), "false") << summary;
+  EXPECT_GT(std::stod(json_value(summary, "duration_s")), 29.0) << "the judge stopped hearing the stack: " << summary;
+  EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
 }
 
 TEST_F(MainJob, TwoLockstepRunsRecordIdenticalStreams) {

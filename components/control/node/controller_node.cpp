@@ -94,8 +94,11 @@ void ControllerNode::on_allocation_status(const vtol_msg_AllocationStatus& statu
 }
 
 bool ControllerNode::feedback_ready_for(uint64_t step) const {
-  if (!allocation_status_ || !ack_ || !have_step_ || step <= last_step_) return true;
-  return have_feedback_ && feedback_step_ + 1 >= step;
+  // Only the step right after the last one handled waits: in lockstep every step is that
+  // step. Paced on the wall clock a step can be skipped (keep-last-1 samples), and the
+  // allocator may then never answer the step waited for; the newer sample goes ahead.
+  if (!allocation_status_ || !ack_ || !have_step_ || step != last_step_ + 1) return true;
+  return have_feedback_ && feedback_step_ >= last_step_;
 }
 
 void ControllerNode::publish(uint64_t step, int64_t stamp_ns) {

@@ -8,7 +8,8 @@
 // deliver (AllocationStatus desired minus achieved) reaches the controller before its next
 // step, as in the in-process loop (vtol/scenario/closed_loop.hpp). In lockstep, step k waits
 // for AllocationStatus k-1, so a run does not depend on which of the two samples the network
-// delivers first; without lockstep the newest status is used. A status with a non-finite
+// delivers first; without lockstep, and whenever a step was skipped (realtime pacing), the
+// newest status is used and nothing waits. A status with a non-finite
 // moment is not applied (the controller keeps the previous one) and is counted.
 #pragma once
 
