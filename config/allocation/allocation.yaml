@@ -39,9 +39,9 @@ trim:
 faults:
   lost_rotor_tilt_rad: 0.0     # a lost motor's tilt is driven here, as in the paper
 
-relinearisation:               # sequential QP: linearise again about the solution when it lands far from the point
-  max_passes: 1                # the problem was linearised about (one pass removes the three-rotor limit cycle)
-  threshold: 0.005            # fraction of a rotor's thrust or tilt range (0.01 lets part of the cycle back)
+relinearisation:               # sequential QP: linearise again about the solution's rotor thrusts when they land far
+  max_passes: 1                # from the measured ones the problem was linearised about (one pass removes the
+  threshold: 0.005             # three-rotor limit cycle); fraction of the thrust range (0.01 lets part of it back)
 
 active_bound_tolerance: 1.0e-6 # fraction of an actuator's range within which a limit counts as active
 active_set_max_iterations: 100 # working-set changes of the active-set reference

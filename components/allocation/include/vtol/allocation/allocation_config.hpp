@@ -61,9 +61,9 @@ struct AllocationConfig {
   double lost_rotor_tilt_rad = 0.0;  // the paper drives a lost motor's tilt to zero
   double active_bound_tolerance = 1e-6;  // fraction of an actuator's range
   int active_set_max_iterations = 100;
-  // Sequential QP: where the solution lands farther than `relinearisation_threshold` (a
-  // fraction of the actuator's range, rotor thrusts and tilts) from the point the problem
-  // was linearised about, linearise again about the solution and solve once more, up to
+  // Sequential QP: where the solution's rotor thrusts land farther than
+  // `relinearisation_threshold` (a fraction of the thrust range) from the point the problem
+  // was linearised about, linearise again about them and solve once more, up to
   // `relinearisation_passes` times per step (0: one linearised solve).
   int relinearisation_passes = 1;
   double relinearisation_threshold = 0.02;

@@ -11,9 +11,11 @@
 // for every solver: optimal (wrench achieved), saturated (tracked by axis priority),
 // deadline (over budget: the best feasible point found), failed (previous command held).
 // The linearised problem is exact only at its linearisation point (the measured rotor
-// state); when the solution moves far from it (a lost motor's three-rotor trim, a
-// saturated step) the allocator re-linearises about the solution and solves again from it,
-// a sequential-QP step (config `relinearisation`). Without it the three-rotor hover's
+// state); when the solution's rotor thrusts move far from it (a lost motor's three-rotor
+// trim, a saturated step) the allocator re-linearises about those thrusts and solves again
+// from the solution, a sequential-QP step (config `relinearisation`). Tilts stay at their
+// measured values: the command of a stuck servo the allocator does not know about is not
+// where the rotor points. Without it the three-rotor hover's
 // commands fall into a limit cycle that the exact formulation does not have
 // (docs/SCENARIOS.md).
 // The command is always finite and within the position and rate limits.
