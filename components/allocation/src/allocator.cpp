@@ -74,20 +74,17 @@ const AllocationResult& Allocator::allocate(const AllocationRequest& request, co
   SolverReport report = solver_->solve(problem_, budget, x);
   x = problem_.clamp_to_window(x);
   if (report.status == SolverStatus::kFailed || !x.allFinite()) {
-    finish(hold, SolveOutcome::kFailed, report.iterations, start_ns);
-    result_.status.linearisations = 1;
+    finish(hold, SolveOutcome::kFailed, report.iterations, 1, start_ns);
     return result_;
   }
   const int linearisations = 1 + relinearise(request, budget, x, report);
   // Judged alike for every solver: late is a deadline miss, whatever the solver said.
   if (report.status == SolverStatus::kBudgetExceeded || budget.exceeded()) {
     ++result_.status.deadline_misses;
-    finish(x, SolveOutcome::kDeadline, report.iterations, start_ns);
-    result_.status.linearisations = linearisations;
+    finish(x, SolveOutcome::kDeadline, report.iterations, linearisations, start_ns);
     return result_;
   }
-  finish(x, SolveOutcome::kOptimal, report.iterations, start_ns);
-  result_.status.linearisations = linearisations;
+  finish(x, SolveOutcome::kOptimal, report.iterations, linearisations, start_ns);
   const Wrench error = (result_.status.desired_wrench - result_.status.achieved_wrench).cwiseQuotient(problem_.wrench_scale);
   if (error.lpNorm<Eigen::Infinity>() > config_.saturation_tolerance) result_.status.outcome = SolveOutcome::kSaturated;
   return result_;
@@ -123,7 +120,8 @@ int Allocator::relinearise(const AllocationRequest& request, const SolveBudget& 
   return passes;
 }
 
-void Allocator::finish(const ActuatorVector& x, SolveOutcome outcome, int iterations, std::int64_t start_ns) {
+void Allocator::finish(const ActuatorVector& x, SolveOutcome outcome, int iterations, int linearisations,
+                       std::int64_t start_ns) {
   const AllocationProblem& p = problem_;
   AllocationStatus& s = result_.status;
   result_.command = p.command(x);
@@ -131,6 +129,7 @@ void Allocator::finish(const ActuatorVector& x, SolveOutcome outcome, int iterat
   s.solver = solver_->kind();
   s.outcome = outcome;
   s.iterations = iterations;
+  s.linearisations = linearisations;
   s.desired_wrench = p.desired_wrench;
   s.achieved_wrench = solver_->exact_model() ? p.exact_wrench(result_.command) : p.linear_wrench(result_.command);
   s.residual_norm = (s.desired_wrench - s.achieved_wrench).norm();
@@ -146,6 +145,7 @@ void Allocator::reject(std::int64_t start_ns) {
   s.solver = solver_->kind();
   s.outcome = SolveOutcome::kFailed;
   s.iterations = 0;
+  s.linearisations = 0;
   s.residual_norm = 0.0;
   s.solve_time_us = 1e-3 * static_cast<double>(clock_.now_ns() - start_ns);
 }

@@ -17,6 +17,12 @@ std::atomic<IpoptTaskClock> g_clock{IpoptTaskClock::kMonotonic};
 
 double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); }
 
+rusage process_usage() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage;
+}
+
 double monotonic_s() {
   timespec t{};
   clock_gettime(CLOCK_MONOTONIC, &t);
@@ -42,17 +48,13 @@ namespace Ipopt {
 Number CpuTime() {
   using vtol::allocation::IpoptTaskClock;
   if (vtol::allocation::ipopt_task_clock() == IpoptTaskClock::kMonotonic) return vtol::allocation::monotonic_s();
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return vtol::allocation::seconds(usage.ru_utime);
+  return vtol::allocation::seconds(vtol::allocation::process_usage().ru_utime);
 }
 
 Number SysTime() {
   using vtol::allocation::IpoptTaskClock;
   if (vtol::allocation::ipopt_task_clock() == IpoptTaskClock::kMonotonic) return 0.0;
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return vtol::allocation::seconds(usage.ru_stime);
+  return vtol::allocation::seconds(vtol::allocation::process_usage().ru_stime);
 }
 
 }  // namespace Ipopt

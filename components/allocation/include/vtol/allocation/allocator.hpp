@@ -64,7 +64,7 @@ class Allocator {
   // Re-linearises about x and solves again while x lands far from the linearisation point;
   // keeps the last converged pass (problem_ and x). Returns the passes made.
   int relinearise(const AllocationRequest& request, const SolveBudget& budget, ActuatorVector& x, SolverReport& report);
-  void finish(const ActuatorVector& x, SolveOutcome outcome, int iterations, std::int64_t start_ns);
+  void finish(const ActuatorVector& x, SolveOutcome outcome, int iterations, int linearisations, std::int64_t start_ns);
   void reject(std::int64_t start_ns);
 
   vehicle::VehicleDescription vehicle_;
