@@ -1,5 +1,5 @@
 // vtol-allocator as a real process over DDS: each step's WrenchSetpoint and SensorData
-// yield an ActuatorCommand of that step; a FaultReport is applied on the next step (the
+// yield an ActuatorCommand of that step; a FaultReport stamped k is applied from step k+1 (the
 // lost motor is no longer commanded and its tilt is parked); a report naming an unknown
 // actuator is rejected and changes nothing.
 #include <gtest/gtest.h>
@@ -102,7 +102,7 @@ TEST_F(AllocatorNode, HoverWrenchThenFaultReportAppliedOnTheNextStep) {
 
   // An impossible report (unknown actuator) is rejected: nothing changes.
   vtol_msg_FaultReport bad{};
-  bad.header.step = k;
+  bad.header.step = k - 1;  // sent after step k-1: applies from k
   std::snprintf(bad.header.source, sizeof bad.header.source, "test");
   bad.report_id = 1;
   bad.count = 1;
@@ -113,7 +113,8 @@ TEST_F(AllocatorNode, HoverWrenchThenFaultReportAppliedOnTheNextStep) {
   ASSERT_TRUE(step(k++, cmd, status));
   EXPECT_EQ(status.failed_mask, 0u);
 
-  // Front-right motor lost: from the next step on it is removed and never commanded.
+  // Front-right motor lost, reported at step k: from step k+1 on it is removed and never
+  // commanded. Step k is solved as if no report had come, whenever the report arrives.
   const int lost = vehicle_.actuator_index("rotor_front_right");
   ASSERT_GE(lost, 0);
   vtol_msg_FaultReport report{};
@@ -126,6 +127,8 @@ TEST_F(AllocatorNode, HoverWrenchThenFaultReportAppliedOnTheNextStep) {
   report.faults[0].value = 0.0;
   faults_->write(report);
   std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(step(k++, cmd, status));
+  EXPECT_EQ(status.failed_mask, 0u) << "a report stamped k applied to step k";
   ASSERT_TRUE(step(k++, cmd, status));
   EXPECT_NE(status.failed_mask & (1u << lost), 0u);
   EXPECT_EQ(cmd.command[lost], 0.0);

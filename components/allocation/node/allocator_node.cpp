@@ -54,22 +54,22 @@ std::optional<FaultSet> AllocatorNode::to_fault_set(const vtol_msg_FaultReport& 
   return set;
 }
 
-OperatingPoint AllocatorNode::operating_point(const vtol_msg_SensorData& s, const ActuatorVector& previous_command,
-                                              double air_density_kgpm3) {
-  OperatingPoint op;
-  op.previous_command = previous_command;
-  for (int r = 0; r < kRotorCount; ++r) {
-    const int thrust = r, tilt = kRotorCount + r;
-    // Linearise about what the actuators do (feedback, where fitted), else what we asked.
-    op.rotor_thrust_n[r] = s.actuator_feedback_valid[thrust] && std::isfinite(s.actuator_feedback[thrust])
-                               ? s.actuator_feedback[thrust]
-                               : previous_command[thrust];
-    op.tilt_rad[r] = s.actuator_feedback_valid[tilt] && std::isfinite(s.actuator_feedback[tilt]) ? s.actuator_feedback[tilt]
-                                                                                                : previous_command[tilt];
+ActuatorFeedback AllocatorNode::feedback_of(const vtol_msg_SensorData& s) {
+  ActuatorFeedback f;
+  for (int i = 0; i < kActuatorCount; ++i) {
+    f.valid[static_cast<std::size_t>(i)] = s.actuator_feedback_valid[i];
+    f.value[i] = s.actuator_feedback[i];
   }
-  const double v = s.airspeed_valid && std::isfinite(s.airspeed_mps) ? std::max(0.0, s.airspeed_mps) : 0.0;
-  op.dynamic_pressure_pa = 0.5 * air_density_kgpm3 * v * v;
-  return op;
+  return f;
+}
+
+MeasuredAir AllocatorNode::air_of(const vtol_msg_SensorData& s) {
+  MeasuredAir air;
+  air.airspeed_valid = s.airspeed_valid;
+  air.airspeed_mps = s.airspeed_mps;
+  air.ground_speed_mps = std::sqrt(s.velocity_ned_mps[0] * s.velocity_ned_mps[0] + s.velocity_ned_mps[1] * s.velocity_ned_mps[1] +
+                                   s.velocity_ned_mps[2] * s.velocity_ned_mps[2]);
+  return air;
 }
 
 void AllocatorNode::on_fault_report(const vtol_msg_FaultReport& report) {
@@ -93,6 +93,13 @@ void AllocatorNode::on_fault_report(const vtol_msg_FaultReport& report) {
               std::to_string(f.value);
     }
     log_.info("fault set from " + std::string(report.header.source) + ": " + (text.empty() ? "healthy" : text));
+  }
+}
+
+void AllocatorNode::apply_reports_before(uint64_t step) {
+  while (!waiting_reports_.empty() && waiting_reports_.front().header.step < step) {
+    on_fault_report(waiting_reports_.front());
+    waiting_reports_.pop_front();
   }
 }
 
@@ -152,6 +159,7 @@ void AllocatorNode::try_solve() {
     pending_sensors_.reset();
     return;
   }
+  apply_reports_before(step);
   AllocationRequest request;
   const vtol_msg_WrenchSetpoint& w = *pending_wrench_;
   for (int i = 0; i < 3; ++i) {
@@ -160,7 +168,14 @@ void AllocatorNode::try_solve() {
   }
   request.phase = static_cast<FlightPhase>(w.phase);
   request.tilt_trim_rad = w.tilt_trim_rad;
-  request.operating_point = operating_point(*pending_sensors_, last_.command, vehicle_.air_density_kgpm3);
+  const ActuatorFeedback feedback = feedback_of(*pending_sensors_);
+  // Without history (the run's first step, or a restart) the actuators are where their
+  // feedback says, else at trim: not at zero, which in cruise would command the tilts upright.
+  const ActuatorVector previous =
+      have_step_ ? last_.command
+                 : startup_command(vehicle_, allocator_.config(), request.phase, request.tilt_trim_rad, feedback);
+  request.operating_point =
+      measured_operating_point(vehicle_, allocator_.model(), feedback, air_of(*pending_sensors_), previous);
   last_ = allocator_.allocate(request, faults_);
   have_step_ = true;
   last_step_ = step;
@@ -186,8 +201,7 @@ int AllocatorNode::run() {
   log_.info(std::string("running with solver ") + solver_name(allocator_.solver_kind()));
   while (!ShutdownSignal::requested() && !final_step_done()) {
     ws.wait(0.5);
-    // Faults first: a report received before this step's inputs applies to this step.
-    fault_reader_.take_each([&](const vtol_msg_FaultReport& r) { on_fault_report(r); });
+    fault_reader_.take_each([&](const vtol_msg_FaultReport& r) { waiting_reports_.push_back(r); });
     sensor_reader_.take_each([&](const vtol_msg_SensorData& s) {
       if (!pending_sensors_ || s.header.step >= pending_sensors_->header.step) pending_sensors_ = s;
     });

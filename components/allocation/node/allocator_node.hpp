@@ -1,17 +1,23 @@
 // The allocator bound to its topics. Per step k it needs WrenchSetpoint k and SensorData k
-// (the operating point: actuator feedback where fitted, else the previous command, and the
-// dynamic pressure from airspeed); before solving it applies every FaultReport received so
-// far (each report replaces the fault set; one that names an unknown actuator or an
-// impossible value is rejected with its reason and not applied). It writes ActuatorCommand k
-// and AllocationStatus k, then acknowledges k. A repeated step is answered again without
-// solving twice. Stops on SimStep.final_step or SIGTERM.
+// (the operating point of vtol/allocation/measured_operating_point.hpp: actuator feedback
+// where fitted, else the previous command, and the dynamic pressure from airspeed). Before
+// solving k it applies every FaultReport stamped before k, in order: each report replaces
+// the fault set; one that names an unknown actuator or an impossible value is rejected with
+// its reason and not applied. A report stamped s applies from s+1 because its writer (the
+// identifier after ActuatorCommand s, the scenario one step before an onset) has sent it by
+// then in every run: which step first knows a fault never depends on which sample the
+// network delivers first. It writes ActuatorCommand k and AllocationStatus k, then
+// acknowledges k. A repeated step is answered again without solving twice. Stops on
+// SimStep.final_step or SIGTERM.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "vtol/allocation/allocator.hpp"
+#include "vtol/allocation/measured_operating_point.hpp"
 #include "vtol/common/lockstep.hpp"
 #include "vtol/common/log.hpp"
 
@@ -35,10 +41,11 @@ class AllocatorNode {
 
   // Edge conversions and checks (public for tests).
   static std::optional<FaultSet> to_fault_set(const vtol_msg_FaultReport& report, std::string& reason);
-  static OperatingPoint operating_point(const vtol_msg_SensorData& sensors, const ActuatorVector& previous_command,
-                                        double air_density_kgpm3);
+  static ActuatorFeedback feedback_of(const vtol_msg_SensorData& sensors);
+  static MeasuredAir air_of(const vtol_msg_SensorData& sensors);
 
   void on_fault_report(const vtol_msg_FaultReport& report);
+  void apply_reports_before(uint64_t step);
   void try_solve();
   void publish(uint64_t step, int64_t stamp_ns);
   void publish_component_status(uint64_t step, int64_t stamp_ns, vtol_msg_ComponentState state);
@@ -61,6 +68,7 @@ class AllocatorNode {
 
   std::optional<vtol_msg_WrenchSetpoint> pending_wrench_;
   std::optional<vtol_msg_SensorData> pending_sensors_;
+  std::deque<vtol_msg_FaultReport> waiting_reports_;  // received, in order, not yet due
   FaultSet faults_;
   uint64_t rejected_reports_ = 0;
   bool have_step_ = false;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vtol/allocation/measured_operating_point.hpp"
+
 namespace vtol::allocation {
 
 double AllocationProblem::objective(const ActuatorVector& x) const {
@@ -88,24 +90,13 @@ void AllocationProblemBuilder::build(const AllocationRequest& request, const Fau
   p.wrench_scale = wrench_scale_;
   for (int j = 0; j < 6; ++j) p.sigma[j] = 1.0 / std::sqrt(config_.tracking_penalty * config_.axis_priority[j]);
 
-  // Trim (Eq. 1's u_trim): collective thrust by phase shared by what the rotors still
-  // produce, the scheduled tilt, neutral surfaces.
-  double efficiency_sum = 0.0;
-  for (int r = 0; r < kRotorCount; ++r) efficiency_sum += faults.efficiency.rotor[r];
-  const double fraction = config_.thrust_trim_weight_fraction[static_cast<int>(request.phase)];
-  const double thrust_trim_n = efficiency_sum > 0.0 ? fraction * vehicle_.weight_n() / efficiency_sum : 0.0;
-  ActuatorVector u_trim, u0;
+  const ActuatorVector u_trim = trim_command(vehicle_, config_, request.phase, request.tilt_trim_rad, faults.efficiency);
+  ActuatorVector u0;
   for (int r = 0; r < kRotorCount; ++r) {
-    u_trim[vehicle_.thrust_index(r)] = thrust_trim_n;
-    u_trim[vehicle_.tilt_index(r)] = request.tilt_trim_rad;
     u0[vehicle_.thrust_index(r)] = op.rotor_thrust_n[r];
     u0[vehicle_.tilt_index(r)] = op.tilt_rad[r];
   }
-  for (int s = 0; s < kSurfaceCount; ++s) {
-    u_trim[vehicle_.surface_index(s)] = config_.surface_trim_rad;
-    u0[vehicle_.surface_index(s)] = 0.0;  // surfaces enter linearly: any point will do
-  }
-  u_trim = u_trim.cwiseMax(min_).cwiseMin(max_);
+  for (int s = 0; s < kSurfaceCount; ++s) u0[vehicle_.surface_index(s)] = 0.0;  // surfaces enter linearly: any point will do
   u0 = u0.cwiseMax(min_).cwiseMin(max_);
 
   p.free_count = 0;

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "vtol/allocation/measured_operating_point.hpp"
+
 namespace vtol::scenario {
 
 const char* to_string(FaultKnowledge knowledge) {
@@ -49,6 +51,15 @@ allocation::FaultKind allocation_kind(plant::FaultKind kind) {
 
 }  // namespace
 
+static allocation::ActuatorFeedback actuator_feedback(const sensing::SensorSample& sample) {
+  allocation::ActuatorFeedback f;
+  for (int i = 0; i < allocation::kActuatorCount; ++i) {
+    f.valid[static_cast<std::size_t>(i)] = sample.actuator_feedback_valid[static_cast<std::size_t>(i)];
+    f.value[i] = sample.actuator_feedback[i];
+  }
+  return f;
+}
+
 allocation::AllocationRequest allocation_request(const control::WrenchSetpoint& wrench, const sensing::SensorSample& sample,
                                                  const allocation::ActuatorVector& previous_command,
                                                  const vehicle::VehicleDescription& vehicle,
@@ -57,15 +68,11 @@ allocation::AllocationRequest allocation_request(const control::WrenchSetpoint& 
   request.desired_wrench_body << wrench.force_body_n, wrench.moment_body_nm;
   request.phase = static_cast<allocation::FlightPhase>(wrench.phase);  // same order (controller_io.hpp)
   request.tilt_trim_rad = wrench.tilt_trim_rad;
-  const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
-  allocation::OperatingPoint& op = request.operating_point;
-  op.dynamic_pressure_pa = model.dynamic_pressure_pa(airspeed_mps);
-  op.previous_command = previous_command;
-  for (int r = 0; r < allocation::kRotorCount; ++r) {
-    const int thrust = vehicle.thrust_index(r), tilt = vehicle.tilt_index(r);
-    op.rotor_thrust_n[r] = sample.actuator_feedback_valid[thrust] ? sample.actuator_feedback[thrust] : previous_command[thrust];
-    op.tilt_rad[r] = sample.actuator_feedback_valid[tilt] ? sample.actuator_feedback[tilt] : previous_command[tilt];
-  }
+  allocation::MeasuredAir air;
+  air.airspeed_valid = sample.airspeed_valid;
+  air.airspeed_mps = sample.airspeed_mps;
+  air.ground_speed_mps = sample.velocity_ned_mps.norm();
+  request.operating_point = allocation::measured_operating_point(vehicle, model, actuator_feedback(sample), air, previous_command);
   return request;
 }
 
@@ -79,12 +86,10 @@ ClosedLoop::ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& opti
       judge_(setup.definition.criteria, setup.definition.mission, setup.vehicle, first_fault_time_s(setup.faults),
              setup.sim.duration_s, setup.controller.dt_s) {
   total_steps_ = static_cast<int>(std::lround(setup.sim.duration_s / setup.controller.dt_s));
-  // The plant starts holding its initial (trim) command: the allocator continues from it.
-  const sim::ActuatorCommand& initial = plant_->command();
-  previous_command_ = initial.value.head<allocation::kActuatorCount>();
+  // The plant's initial command is on no topic: like the allocator node, the loop starts
+  // from allocation::startup_command at its first step.
   if (options_.knowledge == FaultKnowledge::kIdentified) {
     identifier_ = std::make_unique<identification::FaultIdentifier>(setup.vehicle, setup.identification, setup.controller.dt_s);
-    identifier_->reset(previous_command_);
   }
   if (options_.record_trace) trace_.reserve(static_cast<std::size_t>(total_steps_) + 1);
 }
@@ -138,6 +143,12 @@ bool ClosedLoop::step() {
   const control::ControllerOutput& out = controller_->step(estimate_from(sample));
 
   update_fault_knowledge(t);
+  const bool first_step = steps_ == 0;
+  if (first_step) {
+    previous_command_ = allocation::startup_command(setup_.vehicle, setup_.allocation,
+                                                    static_cast<allocation::FlightPhase>(out.wrench.phase),
+                                                    out.wrench.tilt_trim_rad, actuator_feedback(sample));
+  }
   const allocation::ActuatorVector command_in_force = previous_command_;
   const allocation::AllocationRequest request =
       allocation_request(out.wrench, sample, previous_command_, setup_.vehicle, allocator_.model());
@@ -147,7 +158,18 @@ bool ClosedLoop::step() {
   const int allocated_faults = known_faults_;  // the set this step was solved with
   // After this step's allocation: what sample k shows reaches the allocator at step k+1,
   // as a vtol-identifier's FaultReport k does in lockstep (written after ActuatorCommand k).
-  if (identifier_) update_identified_faults(sample, command_in_force);
+  // As the identifier node, it starts at the first sample's feedback, else at the first
+  // command, and does not judge that sample.
+  if (identifier_ && first_step) {
+    const allocation::ActuatorFeedback feedback = actuator_feedback(sample);
+    allocation::ActuatorVector start = allocated.command;
+    for (int i = 0; i < allocation::kActuatorCount; ++i) {
+      if (feedback.has(i)) start[i] = feedback.value[i];
+    }
+    identifier_->reset(start);
+  } else if (identifier_) {
+    update_identified_faults(sample, command_in_force);
+  }
   unallocated_moment_body_nm_ = (allocated.status.desired_wrench - allocated.status.achieved_wrench).tail<3>();
 
   sim::ActuatorCommand command;

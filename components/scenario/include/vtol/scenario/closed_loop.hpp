@@ -122,11 +122,11 @@ class ClosedLoop {
 // feedback). What the controller node does with SensorData.
 control::SensorEstimate estimate_from(const sensing::SensorSample& sample);
 
-// The allocator's request for one step, as an allocator node would build it from
-// WrenchSetpoint k and SensorData k: the wrench, phase and tilt trim, the dynamic pressure
-// of the measured airspeed (ground speed without a valid airspeed), and as operating point
-// the measured rotor thrusts and tilts where SensorData has that feedback, else the
-// previous command. The measured state matters: linearised about the previous command,
+// The allocator's request for one step, as the allocator node builds it from
+// WrenchSetpoint k and SensorData k: the wrench, phase and tilt trim, and the operating
+// point of allocation::measured_operating_point (the dynamic pressure of the measured
+// airspeed, ground speed without a valid airspeed; the measured rotor thrusts and tilts
+// where SensorData has that feedback, else the previous command). The measured state matters: linearised about the previous command,
 // a rotor commanded to ~0 N makes its tilt column vanish and the allocation flips between
 // rotor pairs from step to step (in cruise with a locked elevator the vehicle dives); the
 // measured thrust lags the command (motor time constants) and keeps the linearisation

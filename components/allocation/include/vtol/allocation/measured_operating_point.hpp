@@ -1,0 +1,48 @@
+// What the allocator linearises about and where it continues from, built from what the
+// vehicle measures. One rule serves the allocator node and the in-process loop: the two once
+// differed on a missing airspeed and on where a run starts, and a cruise start flown as
+// processes began with every tilt commanded upright.
+#pragma once
+
+#include <array>
+
+#include "vtol/allocation/allocation_config.hpp"
+#include "vtol/allocation/allocation_types.hpp"
+#include "vtol/vehicle/effectiveness.hpp"
+#include "vtol/vehicle/vehicle_description.hpp"
+
+namespace vtol::allocation {
+
+// Per actuator, what its feedback says (ESC thrust estimate N, servo angle rad), where one
+// is fitted and the sample is valid.
+struct ActuatorFeedback {
+  std::array<bool, kActuatorCount> valid{};
+  ActuatorVector value = ActuatorVector::Zero();
+
+  bool has(int actuator) const;  // valid and finite
+};
+
+struct MeasuredAir {
+  bool airspeed_valid = false;
+  double airspeed_mps = 0.0;
+  double ground_speed_mps = 0.0;  // stands in for a missing airspeed (no wind assumed, as the controller does)
+};
+
+// Rotor thrusts and tilts from feedback where fitted, else from the previous command; the
+// dynamic pressure from the airspeed.
+OperatingPoint measured_operating_point(const vehicle::VehicleDescription& vehicle,
+                                        const vehicle::EffectivenessModel& model, const ActuatorFeedback& feedback,
+                                        const MeasuredAir& air, const ActuatorVector& previous_command);
+
+// The trim of Eq. 1 (u_trim): the phase's collective thrust shared by what the rotors still
+// produce, the scheduled tilt, the configured surface trim; within the actuators' limits.
+ActuatorVector trim_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
+                            double tilt_trim_rad, const vehicle::ActuatorEfficiency& efficiency);
+
+// The command an allocator without history continues from at its first step (a run's
+// start, an air start, a restart): where feedback says an actuator is, else its trim. The
+// rate limits and the change penalty of that step are measured from it.
+ActuatorVector startup_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config,
+                               FlightPhase phase, double tilt_trim_rad, const ActuatorFeedback& feedback);
+
+}  // namespace vtol::allocation
