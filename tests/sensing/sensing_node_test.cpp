@@ -220,6 +220,28 @@ TEST_F(SensingNode, NonFiniteTruthIsRejectedCountedAndTheLastGoodSampleHeld) {
   EXPECT_EQ(status->state, vtol_msg_COMPONENT_STOPPING);
 }
 
+TEST_F(SensingNode, SetpointAttitudeOutsideItsRangeIsRejectedCountedAndNeverPaired) {
+  auto sensing = start_sensing();
+  ASSERT_TRUE(plant->step(0));
+  plant->write_setpoint(0, 0.1);
+  std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(plant->step(1));
+  // A roll of 6.31 rad is no attitude of the convention (a wrap bug upstream): the frame
+  // keeps pairing the last good setpoint.
+  plant->write_setpoint(1, 6.31);
+  std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(plant->step(2));
+  const auto frame = plant->signal_frame(2);
+  ASSERT_TRUE(frame);
+  EXPECT_TRUE(frame->pairs[0].valid);
+  EXPECT_DOUBLE_EQ(frame->pairs[0].commanded, 0.1);
+  ASSERT_TRUE(plant->step(3, FakePlant::hover_truth(3), true));
+  EXPECT_EQ(sensing->wait(10s), 0);
+  const auto status = plant->last_status();
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->rejected_samples, 1u);
+}
+
 TEST_F(SensingNode, RepeatedStepIsAnsweredAgainWithoutDrawingNewNoise) {
   // Reference: steps 0, 1 once each.
   std::optional<vtol_msg_SensorData> reference;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "vtol/common/euler_range.hpp"
 #include "vtol/control/rotation.hpp"
 
 namespace vtol::control {
@@ -162,14 +163,15 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
   status_.waypoint_index = target.waypoint_index;
   status_.mission_complete = tracker_.complete();
 
-  // A control law must never publish a non-finite command, whatever slipped past the input
-  // check: withhold it, count it, keep the last good output.
+  // A control law must never publish a non-finite command or an attitude outside its
+  // range, whatever slipped past the input check: withhold it, count it, keep the last good
+  // output.
   const bool finite = next.wrench.force_body_n.allFinite() && next.wrench.moment_body_nm.allFinite() &&
                       std::isfinite(next.wrench.tilt_trim_rad) && next.setpoint.position_ned_m.allFinite() &&
                       next.setpoint.velocity_ned_mps.allFinite() && next.setpoint.euler_rpy_rad.allFinite() &&
                       next.setpoint.body_rate_radps.allFinite() && std::isfinite(next.setpoint.airspeed_mps) &&
                       std::isfinite(next.setpoint.altitude_m);
-  if (!finite) {
+  if (!finite || !euler_rpy_in_range(next.setpoint.euler_rpy_rad)) {
     ++status_.outputs_withheld;
     return output_;
   }

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "message_arrays.hpp"
+#include "vtol/common/euler_range.hpp"
 #include "vtol/sensing/signal_pairing.hpp"
 
 namespace vtol::sensing {
@@ -61,7 +62,7 @@ std::optional<CommandedSetpoint> from_message(const vtol_msg_ControlSetpoint& m)
   sp.altitude_m = m.altitude_m;
   const bool finite = sp.velocity_ned_mps.allFinite() && sp.euler_rpy_rad.allFinite() && sp.body_rate_radps.allFinite() &&
                       std::isfinite(sp.airspeed_mps);
-  if (!finite) return std::nullopt;
+  if (!finite || !euler_rpy_in_range(sp.euler_rpy_rad)) return std::nullopt;
   return sp;
 }
 

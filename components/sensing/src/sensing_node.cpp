@@ -108,7 +108,7 @@ void SensingNode::Impl::drain() {
       commanded = sp;
     } else {
       ++rejected_setpoints;
-      log.warn("ControlSetpoint of step " + std::to_string(s.header.step) + " rejected: non-finite value or unknown phase");
+      log.warn("ControlSetpoint of step " + std::to_string(s.header.step) + " rejected: non-finite value, attitude outside its range or unknown phase");
     }
   });
   sim_step.take_each([&](const vtol_msg_SimStep& s) {
