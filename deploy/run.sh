@@ -23,8 +23,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-usage() { sed -n '2,20p' "$0" >&2; exit 2; }
-[[ $# -ge 1 ]] || usage
+usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; }
+[[ $# -ge 1 ]] || { usage >&2; exit 2; }
+case "$1" in -h|--help) usage; exit 0 ;; esac
 scenario=$1
 shift
 knowledge=known
@@ -37,8 +38,8 @@ while [[ $# -gt 0 ]]; do
     --realtime) mode=realtime; shift ;;
     --solver) solver=${2:?--solver needs a name}; shift 2 ;;
     --out) out_root=${2:?--out needs a directory}; shift 2 ;;
-    -h|--help) usage ;;
-    *) echo "run.sh: unknown argument '$1'" >&2; usage ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "run.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
 done
 case "$knowledge" in known|unaware|identified|both|all) ;; *) echo "run.sh: --knowledge must be known, unaware, identified, both or all" >&2; exit 2 ;; esac
