@@ -20,6 +20,15 @@ if(VTOL_BUILD_SIM)
     LABELS control integration
     TIMEOUT 900)
   add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-topic)
+
+  # Every scenario of config/scenarios/ through run.sh, compared step by step with the
+  # in-process loop: one test per scenario and knowledge, ~10-60 s each.
+  vtol_gtest(test_scenarios_as_processes
+    SOURCES test_scenarios_as_processes.cpp
+    DEPS vtol_test_support vtol_scenario_loop
+    LABELS scenario integration
+    TIMEOUT 900)
+  add_dependencies(test_scenarios_as_processes vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-topic)
 endif()
 
 vtol_gtest(test_identifier_node

@@ -6,33 +6,17 @@
 // the same scenario record identical streams.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <regex>
 #include <sstream>
 #include <vector>
 
-#include "vtol/testing/child_process.hpp"
+#include "main_job_support.hpp"
 
 using namespace std::chrono_literals;
-using vtol::testing::ChildProcess;
+using vtol::testing::json_value;
+using vtol::testing::read_file;
 
 namespace {
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A top-level JSON value of summary.json as text (the files are flat and ours).
-std::string json_value(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": ([^,\\n}]+)");
-  std::smatch m;
-  return std::regex_search(json, m, re) ? m[1].str() : "";
-}
 
 class MainJob : public ::testing::Test {
  protected:
@@ -46,14 +30,7 @@ class MainJob : public ::testing::Test {
   // Runs the main job; returns its exit code.
   int run(const std::string& scenario, const std::string& knowledge, const std::string& out,
           const std::vector<std::string>& extra = {}) {
-    const std::string bin_dir = VTOL_BIN_DIR;
-    const std::string build_dir = bin_dir.substr(0, bin_dir.rfind('/'));
-    std::vector<std::string> argv{"/bin/bash", "deploy/run.sh", scenario, "--knowledge", knowledge, "--out", out};
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    ChildProcess job(argv, {"BUILD_DIR=" + build_dir});
-    while (auto line = job.read_line(600s)) std::printf("%s\n", line->c_str());
-    const auto rc = job.wait(30s);
-    return rc ? *rc : -1;
+    return vtol::testing::run_main_job(scenario, knowledge, out, extra);
   }
   std::string out_;
 };
