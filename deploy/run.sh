@@ -2,7 +2,8 @@
 # The main job: flies one scenario end to end with every component as its own process over
 # DDS, records every topic, prints progress and a verdict, draws the figures.
 #
-#   deploy/run.sh SCENARIO [--knowledge known|unaware|identified|both|all] [--realtime] [--solver NAME] [--out DIR]
+#   deploy/run.sh SCENARIO [--knowledge known|unaware|identified|both|all] [--realtime] [--solver NAME]
+#                 [--sensors FILE] [--out DIR]
 #
 #   SCENARIO     a name under config/scenarios/ (hover_nominal, mission_nominal,
 #                hover_motor_loss, hover_tilt_lock, cruise_motor_loss, cruise_elevator_lock,
@@ -15,15 +16,21 @@
 #                identifier on board when the choice is identified or all.
 #   --realtime   pace on the wall clock instead of lockstep
 #   --solver     allocator solver override (ipopt, pinv, ...)
+#   --sensors    sensor suite file in place of the scenario's (for example
+#                config/sensing/no_actuator_feedback.yaml)
 #
-# Writes out/SCENARIO/KNOWLEDGE/ (nominal: out/SCENARIO/nominal/): recording/*.csv,
-# summary.json, logs/*.log; PNG figures in out/SCENARIO/. Exit code 0 exactly when every
-# run passed. Builds first if needed. Lockstep runs are deterministic.
+# Every process reads the files the scenario names (vehicle, plant, sensors, controller,
+# allocation, identification), as the in-process loop does. Writes out/SCENARIO/KNOWLEDGE/
+# (nominal: out/SCENARIO/nominal/): recording/*.csv, summary.json, logs/*.log; PNG figures
+# in out/SCENARIO/. Ends with one line comparing the runs. Exit code 0 exactly when every
+# run meant to recover (known, identified, nominal) passed: an unaware run is the
+# comparison, not a failure of the job. Builds first if needed. Lockstep runs are
+# deterministic.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; }
 [[ $# -ge 1 ]] || { usage >&2; exit 2; }
 case "$1" in -h|--help) usage; exit 0 ;; esac
 scenario=$1
@@ -32,12 +39,14 @@ knowledge=known
 mode=lockstep
 solver=""
 out_root=out
+sensors_override=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --knowledge) knowledge=${2:?--knowledge needs known, unaware, identified, both or all}; shift 2 ;;
     --realtime) mode=realtime; shift ;;
     --solver) solver=${2:?--solver needs a name}; shift 2 ;;
     --out) out_root=${2:?--out needs a directory}; shift 2 ;;
+    --sensors) sensors_override=${2:?--sensors needs a file}; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -66,6 +75,17 @@ describe=$("$bin/vtol-scenario" --scenario "$scenario_file" --describe) || exit 
 sim_file=$(sed -n 's/^sim_file=//p' <<<"$describe")
 has_failure=$(sed -n 's/^failure=//p' <<<"$describe")
 duration_s=$(sed -n 's/^duration_s=//p' <<<"$describe")
+file_of() { sed -n "s/^$1_file=//p" <<<"$describe"; }
+vehicle_file=$(file_of vehicle)
+plant_file=$(file_of plant)
+sensors_file=$(file_of sensors)
+controller_file=$(file_of controller)
+allocation_file=$(file_of allocation)
+identification_file=$(file_of identification)
+if [[ -n "$sensors_override" ]]; then
+  [[ -f "$sensors_override" ]] || { echo "run.sh: --sensors: no file '$sensors_override'" >&2; exit 2; }
+  sensors_file=$sensors_override
+fi
 nominal_identified=no
 if [[ "$has_failure" != yes ]]; then
   runs=(nominal)
@@ -111,14 +131,14 @@ fly() {
   pids=()
   "$bin/vtol-topic" record --all --until-final-step --out "$dir/recording" >"$dir/logs/recorder.out" 2>"$dir/logs/recorder.log" &
   pids+=($!)
-  "$bin/vtol-allocator" "${solver_flag[@]}" >"$dir/logs/allocator.out" 2>"$dir/logs/allocator.log" &
+  "$bin/vtol-allocator" --config "$allocation_file" --vehicle "$vehicle_file" "${solver_flag[@]}" >"$dir/logs/allocator.out" 2>"$dir/logs/allocator.log" &
   pids+=($!)
-  "$bin/vtol-controller" --mission "$scenario_file" --allocation-feedback >"$dir/logs/controller.out" 2>"$dir/logs/controller.log" &
+  "$bin/vtol-controller" --mission "$scenario_file" --config "$controller_file" --vehicle "$vehicle_file" --allocation-feedback >"$dir/logs/controller.out" 2>"$dir/logs/controller.log" &
   pids+=($!)
-  "$bin/vtol-sensing" --expect-setpoints >"$dir/logs/sensing.out" 2>"$dir/logs/sensing.log" &
+  "$bin/vtol-sensing" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints >"$dir/logs/sensing.out" 2>"$dir/logs/sensing.log" &
   pids+=($!)
   if [[ "$with_identifier" == yes ]]; then
-    "$bin/vtol-identifier" >"$dir/logs/identifier.out" 2>"$dir/logs/identifier.log" &
+    "$bin/vtol-identifier" --config "$identification_file" --vehicle "$vehicle_file" --controller "$controller_file" >"$dir/logs/identifier.out" 2>"$dir/logs/identifier.log" &
     pids+=($!)
   fi
   "$bin/vtol-scenario" --scenario "$scenario_file" --knowledge "$knowledge_flag" --summary "$dir/summary.json" \
@@ -127,7 +147,7 @@ fly() {
   pids+=($scenario_pid)
   sleep 0.5   # the recorder and the components open their endpoints before step 0
   local plant_rc=0
-  "$bin/vtol-plant" --scenario "$sim_file" --duration "$duration_s" --wait-readers 3 "${plant_mode[@]}" >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
+  "$bin/vtol-plant" --scenario "$sim_file" --vehicle "$vehicle_file" --plant "$plant_file" --duration "$duration_s" --wait-readers 3 "${plant_mode[@]}" >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
   # Every component stops on the plant's final step; give them time, then insist.
   local deadline=$((SECONDS + 20))
   for p in "${pids[@]}"; do
@@ -154,9 +174,19 @@ PY
 }
 
 status=0
+results=()
 for run in "${runs[@]}"; do
-  fly "$run" || status=1
+  if fly "$run"; then
+    results+=("$run passed")
+  else
+    results+=("$run FAILED")
+    # Unaware is the comparison: the vehicle is expected not to cope.
+    [[ "$run" == unaware ]] || status=1
+  fi
 done
+summary_line="run.sh: $name: ${results[0]}"
+for r in "${results[@]:1}"; do summary_line+=", $r"; done
+[[ ${#runs[@]} -gt 1 ]] && summary_line+=" (every run meant to recover $([[ $status -eq 0 ]] && echo passed || echo 'did NOT pass'))"
 
 # Figures: under the interpreter that has matplotlib (a plain Debian python3 does).
 plotter=python3
@@ -164,4 +194,5 @@ for candidate in /usr/bin/python3 python3; do
   if "$candidate" -c "import matplotlib, numpy" 2>/dev/null; then plotter=$candidate; break; fi
 done
 "$plotter" tools/plot_scenario.py "$out_root/$name" || echo "run.sh: plots not drawn (see message above)" >&2
+echo "$summary_line"
 exit $status

@@ -3,7 +3,7 @@
 // when the allocator is told (the paper's known-failure case) and not when it is unaware,
 // and when the identifier process names it from what the vehicle measures (the scenario
 // then tells nothing); paced on the wall clock the stack keeps flying; two lockstep runs of
-// the same scenario record identical streams.
+// the same scenario record identical streams; --sensors reaches every process.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -38,7 +38,8 @@ class MainJob : public ::testing::Test {
 }  // namespace
 
 TEST_F(MainJob, MotorLostInHoverIsSurvivedOnlyWhenTheAllocatorKnows) {
-  run("hover_motor_loss", "both", out_);
+  // The unaware run is the comparison: its crash is no failure of the job.
+  EXPECT_EQ(run("hover_motor_loss", "both", out_), 0);
   const std::string known = read_file(out_ + "/hover_motor_loss/known/summary.json");
   const std::string unaware = read_file(out_ + "/hover_motor_loss/unaware/summary.json");
   ASSERT_FALSE(known.empty()) << "no summary for the known run";
@@ -98,4 +99,32 @@ TEST_F(MainJob, TwoLockstepRunsRecordIdenticalStreams) {
     ASSERT_GT(a.size(), 1000u) << topic << " was not recorded";
     EXPECT_TRUE(a == b) << topic << ".csv differs between two runs of the same scenario";
   }
+}
+
+TEST_F(MainJob, SensorsFileReachesEveryProcess) {
+  // Without actuator feedback the identifier names the cruise motor loss from the wrench
+  // residual alone (docs/IDENTIFICATION.md); the recorded SensorData carries no feedback.
+  EXPECT_EQ(run("cruise_motor_loss", "identified", out_, {"--sensors", "config/sensing/no_actuator_feedback.yaml"}), 0);
+  const std::string dir = out_ + "/cruise_motor_loss/identified";
+  EXPECT_EQ(json_value(read_file(dir + "/summary.json"), "passed"), "true");
+  std::istringstream data(read_file(dir + "/recording/SensorData.csv"));
+  std::string header, row;
+  ASSERT_TRUE(std::getline(data, header));
+  std::vector<std::size_t> valid_columns;
+  std::istringstream names(header);
+  std::size_t column = 0;
+  for (std::string name; std::getline(names, name, ','); ++column) {
+    if (name.rfind("actuator_feedback_valid[", 0) == 0) valid_columns.push_back(column);
+  }
+  ASSERT_FALSE(valid_columns.empty());
+  int rows = 0;
+  while (std::getline(data, row) && rows < 2000) {
+    std::vector<std::string> cells;
+    std::istringstream r(row);
+    for (std::string cell; std::getline(r, cell, ',');) cells.push_back(cell);
+    for (std::size_t c : valid_columns) ASSERT_EQ(cells.at(c), "0") << "feedback in SensorData: " << row;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2000);
+  EXPECT_EQ(run("cruise_motor_loss", "known", out_, {"--sensors", "/nonexistent.yaml"}), 2);
 }

@@ -3,7 +3,8 @@
 // summary.json.
 //
 //   vtol-scenario --scenario config/scenarios/X.yaml --knowledge known|unaware|identified [--summary FILE] [--id scenario]
-//   vtol-scenario --scenario config/scenarios/X.yaml --describe    (sim_file=, duration_s=, failure=yes|no)
+//   vtol-scenario --scenario config/scenarios/X.yaml --describe    (sim_file=, duration_s=, failure=yes|no,
+//                                                                   and the scenario's files: vehicle_file=, ...)
 //
 // Exit code: 0 when the flight passed its criteria, 1 when not, 2 on bad input.
 #include <cmath>
@@ -21,8 +22,13 @@ int main(int argc, char** argv) {
     const auto setup = vtol::scenario::load_scenario_run(vtol::config_path(args.require("scenario")));
     const bool has_failure = !setup.faults.empty();
     if (args.has("describe")) {
+      const vtol::scenario::ScenarioFiles& f = setup.definition.files;
       std::printf("name=%s\nsim_file=%s\nduration_s=%.6f\nfailure=%s\n", setup.definition.name.c_str(),
                   setup.definition.sim_file.c_str(), setup.definition.run_duration_s(), has_failure ? "yes" : "no");
+      std::printf("vehicle_file=%s\nplant_file=%s\nsensors_file=%s\ncontroller_file=%s\nallocation_file=%s\n"
+                  "identification_file=%s\n",
+                  f.vehicle.c_str(), f.plant.c_str(), f.sensors.c_str(), f.controller.c_str(), f.allocation.c_str(),
+                  f.identification.c_str());
       return 0;
     }
     vtol::scenario::ScenarioNodeOptions options;
