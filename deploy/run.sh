@@ -60,7 +60,7 @@ name=$(basename "$scenario_file" .yaml)
 
 build_dir=${BUILD_DIR:-build}
 bin=$build_dir/bin
-needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-topic)
+needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic)
 missing=0
 for b in "${needed[@]}"; do [[ -x "$bin/$b" ]] || missing=1; done
 if [[ $missing -eq 1 || "${VTOL_REBUILD:-0}" == 1 ]]; then
@@ -82,6 +82,10 @@ sensors_file=$(file_of sensors)
 controller_file=$(file_of controller)
 allocation_file=$(file_of allocation)
 identification_file=$(file_of identification)
+# The per-pair detectors, one process per entry of the detection config's `processes:`.
+detection_file=${VTOL_DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
+mapfile -t detector_processes < <("$bin/vtol-detector" --config "$detection_file" --list-processes) || exit 2
+[[ ${#detector_processes[@]} -gt 0 ]] || { echo "run.sh: $detection_file hosts no detector process" >&2; exit 2; }
 if [[ -n "$sensors_override" ]]; then
   [[ -f "$sensors_override" ]] || { echo "run.sh: --sensors: no file '$sensors_override'" >&2; exit 2; }
   sensors_file=$sensors_override
@@ -113,6 +117,9 @@ fly() {
   rm -rf "$dir"
   mkdir -p "$dir/logs" "$dir/recording"
   local lockstep_set=sensing,controller,allocator,scenario
+  # The detectors are observers: waited for at every step while they live, dropped if one dies.
+  local observers="" entry
+  for entry in "${detector_processes[@]}"; do observers+="${observers:+,}${entry%% *}"; done
   local knowledge_flag=unaware
   [[ "$run" == known ]] && knowledge_flag=known
   local with_identifier=no
@@ -125,7 +132,7 @@ fly() {
   [[ -n "$solver" ]] && solver_flag=(--solver "$solver")
   local plant_mode=(--mode "$mode")
   # Lockstep runs are deterministic: no wall-clock solve deadline in the allocator either.
-  [[ "$mode" == lockstep ]] && plant_mode+=(--lockstep "$lockstep_set") && solver_flag+=(--no-deadline)
+  [[ "$mode" == lockstep ]] && plant_mode+=(--lockstep "$lockstep_set" --lockstep-observers "$observers") && solver_flag+=(--no-deadline)
   echo "run.sh: $name ($run, $mode), domain $VTOL_DOMAIN_ID -> $dir"
 
   pids=()
@@ -137,6 +144,10 @@ fly() {
   pids+=($!)
   "$bin/vtol-sensing" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints >"$dir/logs/sensing.out" 2>"$dir/logs/sensing.log" &
   pids+=($!)
+  for entry in "${detector_processes[@]}"; do
+    "$bin/vtol-detector" --config "$detection_file" --process "${entry%% *}" >"$dir/logs/${entry%% *}.out" 2>"$dir/logs/${entry%% *}.log" &
+    pids+=($!)
+  done
   if [[ "$with_identifier" == yes ]]; then
     "$bin/vtol-identifier" --config "$identification_file" --vehicle "$vehicle_file" --controller "$controller_file" >"$dir/logs/identifier.out" 2>"$dir/logs/identifier.log" &
     pids+=($!)

@@ -13,7 +13,7 @@ vtol_library(vtol_detection
   DEPS Eigen3::Eigen)
 
 vtol_library(vtol_detection_config
-  SOURCES src/detection_config.cpp
+  SOURCES src/detection_config.cpp src/detector_processes.cpp
   DEPS vtol_detection vtol_common_config)
 
 vtol_library(vtol_detection_node

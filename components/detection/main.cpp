@@ -3,10 +3,16 @@
 //
 //   vtol-detector --config config/detection/X.yaml [--pairs a,b] [--id NAME] [--lockstep-id NAME]
 //                 [--status-period S] [--final-grace S]
+//   vtol-detector --config config/detection/X.yaml --process ID [--status-period S] [--final-grace S]
+//   vtol-detector --config config/detection/X.yaml --list-processes
 //
 // config `detector:` -> DetectorBankConfig (the named pairs, else all) -> DetectorNode ->
 // "ready" on stdout -> run until SIGTERM/SIGINT or the final SimStep -> the node's counters
 // as one line on stdout. --id defaults to the lockstep id, else "detector".
+// --process ID: one entry of the config's `processes:` block (its pairs; id and lockstep id
+// ID). --list-processes: one line "ID pair,pair" per entry, for deploy/run.sh.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "vtol/common/cli.hpp"
@@ -15,12 +21,14 @@
 #include "vtol/common/shutdown.hpp"
 #include "vtol/detection/detection_config.hpp"
 #include "vtol/detection/detector_node.hpp"
+#include "vtol/detection/detector_processes.hpp"
 #include "vtol/detection/name_list.hpp"
 
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-detector", [&] {
-    const vtol::CommandLine args(argc, argv, {"config", "pairs", "id", "lockstep-id", "status-period", "final-grace"});
+    const vtol::CommandLine args(argc, argv, {"config", "pairs", "id", "lockstep-id", "status-period", "final-grace", "process"},
+                                 {"list-processes"});
     if (!args.positional().empty()) throw vtol::UsageError("unexpected argument '" + args.positional()[0] + "'");
     const vtol::ConfigNode root = vtol::ConfigNode::load_file(vtol::config_path(args.require("config")));
     const vtol::ConfigNode detector = root["detector"];
@@ -31,6 +39,25 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       detector.fail(e.what());
     }
+    const std::vector<vtol::detection::DetectorProcess> processes = vtol::detection::load_detector_processes(root, setup.bank);
+    if (args.has("list-processes")) {
+      for (const auto& p : processes) {
+        std::string pairs;
+        for (const auto& n : p.pairs) pairs += (pairs.empty() ? "" : ",") + n;
+        std::printf("%s %s\n", p.id.c_str(), pairs.c_str());
+      }
+      return vtol::kExitOk;
+    }
+    std::string process_id;
+    if (args.has("process")) {
+      if (args.has("pairs") || args.has("id") || args.has("lockstep-id")) {
+        throw vtol::UsageError("--process sets the pairs and ids: no --pairs, --id or --lockstep-id with it");
+      }
+      process_id = args.get("process");
+      const auto it = std::find_if(processes.begin(), processes.end(), [&](const auto& p) { return p.id == process_id; });
+      if (it == processes.end()) throw vtol::UsageError("--process: no process '" + process_id + "' in the config's processes");
+      setup.bank = vtol::detection::select_pairs(setup.bank, it->pairs);
+    }
     if (args.has("pairs")) {
       try {
         setup.bank = vtol::detection::select_pairs(setup.bank, vtol::detection::split_names(args.get("pairs")));
@@ -39,10 +66,11 @@ int main(int argc, char** argv) {
       }
     }
     vtol::detection::DetectorNodeOptions options;
-    options.lockstep_id = args.get("lockstep-id");
+    options.lockstep_id = process_id.empty() ? args.get("lockstep-id") : process_id;
     options.id = args.get("id", options.lockstep_id.empty() ? "detector" : options.lockstep_id);
     options.status_period_s = args.get_double("status-period", options.status_period_s);
     options.final_grace_s = args.get_double("final-grace", options.final_grace_s);
+    options.frame_period_ns = static_cast<std::int64_t>(std::llround(1e9 / setup.frame_rate_hz));
     if (!(options.status_period_s > 0.0)) throw vtol::UsageError("--status-period must be > 0 s");
     if (!(options.final_grace_s >= 0.0)) throw vtol::UsageError("--final-grace must be >= 0 s");
 

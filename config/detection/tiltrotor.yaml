@@ -11,7 +11,7 @@
 # against a robust running spread (clipped at 3 sigma, 60 s memory), threshold 5 held for
 # 0.2 s, after 5 s of model fitting and 5 s of statistics.
 detector:
-  frame_rate_hz: 50
+  frame_rate_hz: 50                 # the models run at 50 Hz; the detector takes every 5th of the 250 Hz SignalFrames
   angles: {yaw: rad}
   defaults:
     na: 2
@@ -19,8 +19,8 @@ detector:
     forgetting: 0.998
     initial_covariance: 100
     max_covariance_trace: 1.0e5
-    settle_s: 5
-    stabilisation_s: 5
+    settle_s: 1.5
+    stabilisation_s: 1.5
     threshold: 5.0
     persistence_s: 0.2
     window_s: 0.5
@@ -39,3 +39,19 @@ detector:
     - {name: velocity_y, output: velocity_y.measured, inputs: [{signal: velocity_y.commanded, nb: 3}]}
     - {name: velocity_z, output: velocity_z.measured, inputs: [{signal: velocity_z.commanded, nb: 3}]}
     - {name: airspeed,   output: airspeed.measured,   inputs: [{signal: airspeed.commanded,   nb: 3}]}
+
+# How the main job hosts the pairs (deploy/run.sh, deploy/docker-compose.yml): one
+# vtol-detector process per entry, each a lockstep participant acknowledging under its id.
+# One process per pair, the shape of the detection paper (pairs are independent); group
+# pairs into one entry to save processes on a small flight computer.
+processes:
+  - {id: detector_roll,       pairs: [roll]}
+  - {id: detector_pitch,      pairs: [pitch]}
+  - {id: detector_yaw,        pairs: [yaw]}
+  - {id: detector_roll_rate,  pairs: [roll_rate]}
+  - {id: detector_pitch_rate, pairs: [pitch_rate]}
+  - {id: detector_yaw_rate,   pairs: [yaw_rate]}
+  - {id: detector_velocity_x, pairs: [velocity_x]}
+  - {id: detector_velocity_y, pairs: [velocity_y]}
+  - {id: detector_velocity_z, pairs: [velocity_z]}
+  - {id: detector_airspeed,   pairs: [airspeed]}

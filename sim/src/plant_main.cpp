@@ -3,8 +3,10 @@
 //   vtol-plant --scenario config/sim/X.yaml [--vehicle F] [--plant config/sim/plant.yaml]
 //              [--mode lockstep|realtime] [--lockstep sensing,controller,allocator | none]
 //              [--control-rate-hz 250] [--duration S] [--lockstep-timeout S] [--wait-readers N]
-//              [--id plant]
+//              [--lockstep-observers detector_roll,... | none] [--id plant]
 //
+// --lockstep-observers: waited for at every step like --lockstep, but one whose StepAck
+// writer is gone (its process died) is dropped and the run goes on (bus::LockstepBarrier).
 // vehicle + plant config + scenario -> TiltrotorPlant -> PlantNode (topics). Prints `ready`
 // once its endpoints exist; exits 0 at the end of the scenario or on SIGTERM, 1 when
 // lockstep components stay silent, 2 on a bad flag or file (naming the field).
@@ -22,17 +24,17 @@ namespace {
 
 constexpr const char* kDefaultLockstep = "sensing,controller,allocator";
 
-std::vector<std::string> component_list(const std::string& text) {
+std::vector<std::string> component_list(const std::string& text, const std::string& flag = "lockstep") {
   std::vector<std::string> names;
   if (text == "none") return names;
   std::set<std::string> seen;
   std::stringstream in(text);
   for (std::string name; std::getline(in, name, ',');) {
-    if (name.empty()) throw vtol::UsageError("--lockstep: empty component name in '" + text + "'");
-    if (!seen.insert(name).second) throw vtol::UsageError("--lockstep: '" + name + "' listed twice");
+    if (name.empty()) throw vtol::UsageError("--" + flag + ": empty component name in '" + text + "'");
+    if (!seen.insert(name).second) throw vtol::UsageError("--" + flag + ": '" + name + "' listed twice");
     names.push_back(name);
   }
-  if (names.empty()) throw vtol::UsageError("--lockstep: give component names or 'none'");
+  if (names.empty()) throw vtol::UsageError("--" + flag + ": give component names or 'none'");
   return names;
 }
 
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
     using namespace vtol;
     const CommandLine args(argc, argv,
                            {"scenario", "vehicle", "plant", "mode", "lockstep", "control-rate-hz", "duration", "lockstep-timeout", "wait-readers",
-                            "id"});
+                            "lockstep-observers", "id"});
     if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
     const auto vehicle = vehicle::load_vehicle(config_path(args.get("vehicle", vehicle::kDefaultVehicleFile)));
     const ConfigNode plant_root = ConfigNode::load_file(config_path(args.get("plant", sim::kDefaultPlantFile)));
@@ -72,6 +74,12 @@ int main(int argc, char** argv) {
     if (mode != "lockstep" && mode != "realtime") throw UsageError("--mode must be lockstep or realtime, got '" + mode + "'");
     options.mode = mode == "realtime" ? sim::ClockMode::kRealtime : sim::ClockMode::kLockstep;
     options.lockstep_components = component_list(args.get("lockstep", kDefaultLockstep));
+    options.lockstep_observers = component_list(args.get("lockstep-observers", "none"), "lockstep-observers");
+    for (const auto& o : options.lockstep_observers) {
+      for (const auto& c : options.lockstep_components) {
+        if (o == c) throw UsageError("--lockstep-observers: '" + o + "' is in --lockstep too");
+      }
+    }
     options.duration_s = scenario.duration_s;
     options.wait_readers = static_cast<int>(args.get_int("wait-readers", 0));
     if (options.wait_readers < 0) throw UsageError("--wait-readers must be >= 0");

@@ -61,8 +61,8 @@ struct PlantNode::Impl {
         command(p, "ActuatorCommand"), injection(p, "FaultInjection"), vehicle_state(p, "VehicleState"),
         actuator_state(p, "ActuatorState"), sim_step(p, "SimStep"), status(p, "ComponentStatus"), command_waitset(p) {
     command_waitset.attach(command);
-    if (options.mode == ClockMode::kLockstep && !options.lockstep_components.empty()) {
-      barrier.emplace(p, options.lockstep_components);
+    if (options.mode == ClockMode::kLockstep && !(options.lockstep_components.empty() && options.lockstep_observers.empty())) {
+      barrier.emplace(p, options.lockstep_components, options.lockstep_observers);
     }
   }
 
@@ -174,7 +174,7 @@ void PlantNode::Impl::take_injections() {
 
 bool PlantNode::Impl::wait_discovery() {
   const auto start = Clock::now();
-  if (barrier) log.info("waiting for lockstep components: " + join(options.lockstep_components) + " and an ActuatorCommand writer");
+  if (barrier) log.info("waiting for lockstep components: " + join(barrier->expected()) + " and an ActuatorCommand writer");
   const auto readers = static_cast<std::uint32_t>(options.wait_readers);
   while (!ShutdownSignal::requested()) {
     const bool acks = !barrier || barrier->wait_discovered(kWaitSlice_s);
@@ -191,7 +191,7 @@ bool PlantNode::Impl::wait_discovery() {
     }
     if (seconds_since(start) >= options.config.give_up_after_s) {
       std::string what;
-      if (!acks) what += "StepAck writers of " + join(options.lockstep_components) + " (not all found); ";
+      if (!acks) what += "StepAck writers of " + join(barrier->expected()) + " (not all found); ";
       if (!commander) what += "an ActuatorCommand writer; ";
       if (!observed) what += std::to_string(readers) + " readers of VehicleState and SimStep; ";
       log.error("not discovered after " + seconds_text(seconds_since(start)) + ": " + what.substr(0, what.size() - 2));
@@ -226,6 +226,9 @@ PlantNode::Impl::StepOutcome PlantNode::Impl::await_step(bool final_step) {
     const auto attempt = Clock::now();
     do {
       missing = barrier->wait_all(step, kWaitSlice_s);
+      for (const auto& lost : barrier->take_dropped()) {
+        log.warn("step " + std::to_string(step) + ": lockstep observer " + lost + " is gone (its StepAck writer left); going on without it");
+      }
     } while (!missing.empty() && !ShutdownSignal::requested() && seconds_since(attempt) < options.config.resend_after_s);
     if (ShutdownSignal::requested()) return StepOutcome::kShutdown;
     if (missing.empty()) {

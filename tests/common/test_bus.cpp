@@ -167,3 +167,24 @@ TEST_F(Bus, LockstepBarrierWaitsForEveryComponentOfTheStep) {
   sensing.ack(1);
   EXPECT_TRUE(barrier.wait_all(1, 2.0).empty());  // the early ack of step 1 was kept
 }
+
+TEST_F(Bus, LockstepBarrierDropsAnObserverWhoseWriterIsGoneAndOnlyThen) {
+  vtol::bus::Participant p;
+  vtol::bus::LockstepBarrier barrier(p, {"sensing"}, {"detector_roll"});
+  vtol::bus::StepAcknowledger sensing(p, "sensing");
+  auto detector = std::make_unique<vtol::bus::StepAcknowledger>(p, "detector_roll");
+  ASSERT_TRUE(barrier.wait_discovered(5.0));
+  EXPECT_EQ(barrier.expected(), (std::vector<std::string>{"sensing", "detector_roll"}));
+  sensing.ack(0);
+  // A live observer is waited for like any component.
+  EXPECT_EQ(barrier.wait_all(0, 0.2), std::vector<std::string>{"detector_roll"});
+  detector->ack(0);
+  EXPECT_TRUE(barrier.wait_all(0, 2.0).empty());
+  sensing.ack(1);
+  detector.reset();  // its process ended: the StepAck writer is gone
+  EXPECT_TRUE(barrier.wait_all(1, 2.0).empty()) << "a lost observer stalled the step";
+  EXPECT_EQ(barrier.take_dropped(), std::vector<std::string>{"detector_roll"});
+  EXPECT_EQ(barrier.expected(), std::vector<std::string>{"sensing"});
+  // A component of the control path is never dropped.
+  EXPECT_EQ(barrier.wait_all(2, 0.2), std::vector<std::string>{"sensing"});
+}

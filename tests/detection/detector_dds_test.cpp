@@ -159,17 +159,18 @@ TEST_F(DetectorProcess, BadFramesAreRejectedCountedAndReported) {
     send_in_lockstep(frames, barrier, m);
   };
   const auto none = [](vtol_msg_SignalFrame&) {};
-  send(0, 1'000'000, none);                                                        // accepted
-  send(1, 2'000'000, [](vtol_msg_SignalFrame& x) { x.pairs[0].measured = NAN; });   // non-finite
-  send(2, 1'000'000, none);                                                        // stamp not increasing
-  send(3, 3'000'000, [](vtol_msg_SignalFrame& x) { x.count = 17; });               // malformed
-  send(4, 4'000'000, [](vtol_msg_SignalFrame& x) {                                 // accepted: NaN only in
-    x.pairs[1].valid = false;                                                      // an invalid pair
+  // Stamps 50 ms apart: alfa.yaml's 20 Hz, so no frame is skipped for coming too soon.
+  send(0, 50'000'000, none);                                                        // accepted
+  send(1, 100'000'000, [](vtol_msg_SignalFrame& x) { x.pairs[0].measured = NAN; });  // non-finite
+  send(2, 50'000'000, none);                                                        // stamp not increasing
+  send(3, 150'000'000, [](vtol_msg_SignalFrame& x) { x.count = 17; });              // malformed
+  send(4, 200'000'000, [](vtol_msg_SignalFrame& x) {                                // accepted: NaN only in
+    x.pairs[1].valid = false;                                                       // an invalid pair
     x.pairs[1].measured = NAN;
   });
-  send_in_lockstep(frames, barrier, m);                                            // re-send of step 4
+  send_in_lockstep(frames, barrier, m);                                             // re-send of step 4
   vtol_msg_SimStep last{};
-  vtol::bus::stamp(last, 4, 4'000'000, "test");
+  vtol::bus::stamp(last, 4, 200'000'000, "test");
   last.final_step = true;
   steps.write(last);
 
@@ -234,3 +235,34 @@ TEST_F(DetectorProcess, StopsOnSigtermAndRefusesBadFlags) {
 }
 
 }  // namespace
+
+TEST_F(DetectorProcess, FramesFasterThanTheConfiguredRateAreAcknowledgedButNotUsed) {
+  // The models are fitted per sample at the config's rate (alfa.yaml: 20 Hz); frames at
+  // 100 Hz (10 ms apart) are all acknowledged, and one in five is stepped.
+  vtol::bus::Participant participant;
+  vtol::bus::Writer<vtol_msg_SignalFrame> frames(participant, "SignalFrame");
+  vtol::bus::Writer<vtol_msg_SimStep> steps(participant, "SimStep");
+  vtol::bus::LockstepBarrier barrier(participant, {"det"});
+  ChildProcess det({bin_path("vtol-detector"), "--config", kConfig, "--pairs", "sideforce", "--lockstep-id", "det"});
+  ASSERT_TRUE(det.wait_for_line("ready", 10s));
+  ASSERT_TRUE(barrier.wait_discovered(10.0));
+  vtol::detection::SignalFrame f;
+  f.signals = {{"accel_y", 0, 0.1, true}, {"gyro_z", 0, 0.01, true}, {"gyro_x", 0, -0.02, true}};
+  vtol_msg_SignalFrame m;
+  constexpr std::uint64_t kFrames = 20;
+  for (std::uint64_t k = 0; k < kFrames; ++k) {
+    f.stamp_ns = static_cast<std::int64_t>(k) * 10'000'000;
+    vtol::detection::to_message(f, k, "test", m);
+    send_in_lockstep(frames, barrier, m);
+  }
+  vtol_msg_SimStep last{};
+  vtol::bus::stamp(last, kFrames - 1, static_cast<std::int64_t>(kFrames - 1) * 10'000'000, "test");
+  last.final_step = true;
+  steps.write(last);
+  const auto summary = det.wait_for_line("frames", 10s);
+  ASSERT_TRUE(summary) << "detector did not stop on the final SimStep";
+  EXPECT_EQ(det.wait(5s), 0);
+  EXPECT_EQ(field_of(*summary, "accepted"), 4) << *summary;  // stamps 0, 50, 100, 150 ms
+  EXPECT_EQ(field_of(*summary, "decimated"), 16) << *summary;
+  EXPECT_EQ(field_of(*summary, "rejected"), 0) << *summary;
+}

@@ -93,7 +93,7 @@ TEST_F(MainJob, PacedOnTheWallClockTheStackKeepsFlying) {
 
 TEST_F(MainJob, TwoLockstepRunsRecordIdenticalStreams) {
   ASSERT_EQ(run("hover_nominal", "known", out_ + "/a"), run("hover_nominal", "known", out_ + "/b"));
-  for (const char* topic : {"VehicleState", "SensorData", "WrenchSetpoint", "ActuatorCommand"}) {
+  for (const char* topic : {"VehicleState", "SensorData", "WrenchSetpoint", "ActuatorCommand", "PairResidual"}) {
     const std::string a = read_file(out_ + "/a/hover_nominal/nominal/recording/" + topic + ".csv");
     const std::string b = read_file(out_ + "/b/hover_nominal/nominal/recording/" + topic + ".csv");
     ASSERT_GT(a.size(), 1000u) << topic << " was not recorded";

@@ -1,5 +1,7 @@
 #include "vtol/common/lockstep.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <thread>
 
@@ -16,13 +18,44 @@ void StepAcknowledger::ack(uint64_t step) {
   writer_.write(sample_);
 }
 
-LockstepBarrier::LockstepBarrier(Participant& p, std::vector<std::string> expected_components)
-    : expected_(std::move(expected_components)), reader_(p, "StepAck"), waitset_(p) {
+LockstepBarrier::LockstepBarrier(Participant& p, std::vector<std::string> expected_components,
+                                 std::vector<std::string> observers)
+    : expected_(std::move(expected_components)), observers_(observers.begin(), observers.end()), reader_(p, "StepAck"),
+      waitset_(p) {
+  for (const auto& o : observers) {
+    if (std::find(expected_.begin(), expected_.end(), o) == expected_.end()) expected_.push_back(o);
+  }
   waitset_.attach(reader_);
 }
 
 void LockstepBarrier::drain() {
-  reader_.take_each([&](const vtol_msg_StepAck& a) { acks_[a.header.step].insert(a.component); });
+  reader_.take_each([&](const vtol_msg_StepAck& a, const dds_sample_info_t& info) {
+    acks_[a.header.step].insert(a.component);
+    if (observers_.count(a.component)) writer_of_[a.component] = info.publication_handle;
+  });
+}
+
+void LockstepBarrier::drop_lost_observers() {
+  if (writer_of_.empty()) return;
+  std::array<dds_instance_handle_t, 64> matched{};
+  const dds_return_t n = dds_get_matched_publications(reader_.handle(), matched.data(), matched.size());
+  if (n < 0 || static_cast<std::size_t>(n) > matched.size()) return;  // cannot tell: drop nobody
+  for (auto it = writer_of_.begin(); it != writer_of_.end();) {
+    if (std::find(matched.begin(), matched.begin() + n, it->second) != matched.begin() + n) {
+      ++it;
+      continue;
+    }
+    expected_.erase(std::remove(expected_.begin(), expected_.end(), it->first), expected_.end());
+    observers_.erase(it->first);
+    dropped_.push_back(it->first);
+    it = writer_of_.erase(it);
+  }
+}
+
+std::vector<std::string> LockstepBarrier::take_dropped() {
+  std::vector<std::string> d;
+  d.swap(dropped_);
+  return d;
 }
 
 std::vector<std::string> LockstepBarrier::wait_all(uint64_t step, double timeout_s) {
@@ -32,6 +65,7 @@ std::vector<std::string> LockstepBarrier::wait_all(uint64_t step, double timeout
   for (;;) {
     drain();
     missing.clear();
+    drop_lost_observers();
     const auto& got = acks_[step];
     for (const auto& c : expected_) {
       if (!got.count(c)) missing.push_back(c);

@@ -47,9 +47,9 @@ std::string DetectorNode::summary() const {
   char text[200];
   std::snprintf(text, sizeof text,
                 "frames %ld accepted %ld rejected %ld (malformed %ld, non-finite %ld, stamp %ld) repeated %ld missed %ld "
-                "alarms %ld",
+                "alarms %ld decimated %ld",
                 c.frames, c.accepted, c.rejected(), c.rejected_malformed, c.rejected_non_finite, c.rejected_stamp,
-                c.repeated, c.missed_steps, c.alarms_raised);
+                c.repeated, c.missed_steps, c.alarms_raised, c.decimated);
   return text;
 }
 
@@ -118,6 +118,18 @@ void DetectorNode::resend_outputs() {
   for (std::size_t i = 0; i < alarm_count_; ++i) alarm_writer_.write(alarms_[i]);
 }
 
+bool DetectorNode::skip_for_rate(std::int64_t stamp_ns) {
+  if (options_.frame_period_ns <= 0 || !used_any_ || stamp_ns <= last_input_stamp_ns_) return false;
+  // The input's frame spacing, averaged: only a source clearly faster than the configured
+  // rate is thinned (jittered frames at about that rate, as in a flight log, are all used).
+  const double spacing_ns = static_cast<double>(stamp_ns - last_input_stamp_ns_);
+  input_spacing_ns_ = input_spacing_ns_ > 0.0 ? 0.9 * input_spacing_ns_ + 0.1 * spacing_ns : spacing_ns;
+  last_input_stamp_ns_ = stamp_ns;
+  const double period_ns = static_cast<double>(options_.frame_period_ns);
+  if (input_spacing_ns_ > 0.6 * period_ns) return false;
+  return static_cast<double>(stamp_ns - last_used_stamp_ns_) < period_ns - 0.5 * input_spacing_ns_;
+}
+
 void DetectorNode::handle_frame(const vtol_msg_SignalFrame& message) {
   ++counters_.frames;
   const std::uint64_t step = message.header.step;
@@ -132,7 +144,6 @@ void DetectorNode::handle_frame(const vtol_msg_SignalFrame& message) {
   last_step_ = step;
   last_stamp_ns_ = message.header.stamp_ns;
   alarm_count_ = 0;
-
   const FrameCheck check = from_message(message, frame_);
   if (check != FrameCheck::ok) {
     if (check == FrameCheck::non_finite) {
@@ -144,6 +155,13 @@ void DetectorNode::handle_frame(const vtol_msg_SignalFrame& message) {
     acknowledge(step);
     return;
   }
+  if (skip_for_rate(message.header.stamp_ns)) {
+    // Faster than the configured rate: the models are fitted per sample at that rate (ARX
+    // orders, forgetting factor), so good frames between its ticks are acknowledged, not used.
+    ++counters_.decimated;
+    acknowledge(step);
+    return;
+  }
   const FrameResult& result = bank_.step(frame_);
   if (!result.accepted) {
     ++counters_.rejected_stamp;
@@ -152,6 +170,9 @@ void DetectorNode::handle_frame(const vtol_msg_SignalFrame& message) {
     return;
   }
   ++counters_.accepted;
+  used_any_ = true;
+  last_used_stamp_ns_ = message.header.stamp_ns;
+  last_input_stamp_ns_ = message.header.stamp_ns;
   publish_outputs(result, step);
   acknowledge(step);
 }

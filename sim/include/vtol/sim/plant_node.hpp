@@ -53,6 +53,7 @@ struct PlantNodeOptions {
   std::string id = "plant";                     // header.source, ComponentStatus.component
   ClockMode mode = ClockMode::kLockstep;
   std::vector<std::string> lockstep_components;  // StepAck.component names to wait for
+  std::vector<std::string> lockstep_observers;   // waited for while alive (bus::LockstepBarrier)
   // Before step 0 (either mode): VehicleState and SimStep each have this many matched
   // readers, so observers such as a recorder miss nothing of the run.
   int wait_readers = 0;

@@ -70,20 +70,33 @@ class StepAcknowledger {
   vtol_msg_StepAck sample_{};
 };
 
+// Observers (the per-pair detectors) are waited for like every other component while their
+// StepAck writer lives; one whose writer is gone (its process ended, or died and its lease
+// expired) is dropped for the rest of the run, so a lost observer cannot stall the loop
+// (one that dies before its first acknowledgement is not known by its writer, and waited for).
+// The control path has no such escape: without its allocator the run stops.
 class LockstepBarrier {
  public:
-  LockstepBarrier(Participant& p, std::vector<std::string> expected_components);
+  LockstepBarrier(Participant& p, std::vector<std::string> expected_components,
+                  std::vector<std::string> observers = {});
 
   // Blocks until every expected component has acknowledged `step`, or the timeout passes.
   // Returns the components still missing (empty on success). Acks for other steps are kept.
   std::vector<std::string> wait_all(uint64_t step, double timeout_s);
   // Blocks until a StepAck writer of every expected component is matched (discovery done).
   bool wait_discovered(double timeout_s);
+  // Everyone waited for now: the components, and the observers not dropped.
   const std::vector<std::string>& expected() const { return expected_; }
+  // Observers dropped since the last call, for the caller's log.
+  std::vector<std::string> take_dropped();
 
  private:
   void drain();
+  void drop_lost_observers();
   std::vector<std::string> expected_;
+  std::set<std::string> observers_;
+  std::map<std::string, dds_instance_handle_t> writer_of_;  // from each component's acks
+  std::vector<std::string> dropped_;
   Reader<vtol_msg_StepAck> reader_;
   WaitSet waitset_;
   std::map<uint64_t, std::set<std::string>> acks_;

@@ -33,6 +33,10 @@ struct DetectorNodeOptions {
   std::string lockstep_id;           // StepAck component name; empty: no acknowledgements
   double status_period_s = 1.0;      // ComponentStatus at most this often while counters change
   double final_grace_s = 2.0;        // after a final SimStep, wait this long for its frame
+  // The configuration's frame period (frame_rate_hz). From a source clearly faster (sensing
+  // publishes at the control rate) good frames between its ticks are acknowledged and
+  // skipped. 0: use every frame.
+  std::int64_t frame_period_ns = 0;
 };
 
 struct DetectorNodeCounters {
@@ -43,6 +47,7 @@ struct DetectorNodeCounters {
   long rejected_stamp = 0;       // stamp not increasing
   long repeated = 0;             // re-sent frames answered without recomputing
   long missed_steps = 0;         // header.step gaps
+  long decimated = 0;            // frames between the configured rate's ticks, acknowledged only
   long alarms_raised = 0;
   long rejected() const { return rejected_malformed + rejected_non_finite + rejected_stamp; }
 };
@@ -60,11 +65,13 @@ class DetectorNode {
 
   const DetectorNodeCounters& counters() const { return counters_; }
   const DetectorBank& bank() const { return bank_; }
-  // One line: "frames N accepted N rejected R (malformed a, non-finite b, stamp c) repeated r missed m alarms k".
+  // One line: "frames N accepted N rejected R (malformed a, non-finite b, stamp c) repeated r missed m alarms k
+  // decimated d".
   std::string summary() const;
 
  private:
   void handle_frame(const vtol_msg_SignalFrame& message);
+  bool skip_for_rate(std::int64_t stamp_ns);  // a good frame between the configured rate's ticks
   void publish_outputs(const FrameResult& result, std::uint64_t step);
   void resend_outputs();
   void reject(const char* reason, std::uint64_t step);
@@ -87,6 +94,10 @@ class DetectorNode {
   std::vector<vtol_msg_Alarm> alarms_;
   std::size_t alarm_count_ = 0;
   bool handled_any_ = false;
+  bool used_any_ = false;
+  std::int64_t last_used_stamp_ns_ = 0;   // frame last stepped through the bank
+  std::int64_t last_input_stamp_ns_ = 0;  // frame last seen, stepped or skipped
+  double input_spacing_ns_ = 0.0;         // average spacing of the input's frames
   std::uint64_t last_step_ = 0;
   std::int64_t last_stamp_ns_ = 0;
 
