@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "vtol/detection/detection_config.hpp"
+#include "vtol/detection/detector_processes.hpp"
 #include "vtol/detection/name_list.hpp"
 #include "vtol/detection/signal_frame_message.hpp"
 
@@ -100,6 +101,35 @@ TEST(PairSubset, KeepsConfigOrderAndNamesUnknownPairs) {
     EXPECT_NE(std::string(e.what()).find("unknown pair 'yaw' (configured: roll, pitch)"), std::string::npos) << e.what();
   }
   EXPECT_THROW(select_pairs(all, {"roll", "roll"}), std::invalid_argument);
+}
+
+// The processes: block: which pairs each vtol-detector process of a deployment hosts.
+TEST(DetectorProcesses, EveryPairInExactlyOneProcessElseTheFieldIsNamed) {
+  const DetectorBankConfig bank = load_detector_setup(ConfigNode::parse(kTwoPairs)).bank;
+  const auto one = load_detector_processes(ConfigNode::parse("{}"), bank);
+  ASSERT_EQ(one.size(), 1u);  // no block: the whole bank in one process
+  EXPECT_EQ(one[0].id, "detector");
+  EXPECT_EQ(one[0].pairs, (std::vector<std::string>{"roll", "pitch"}));
+  const auto two = load_detector_processes(
+      ConfigNode::parse("processes: [{id: det_roll, pairs: [roll]}, {id: det_pitch, pairs: [pitch]}]"), bank);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1].id, "det_pitch");
+  EXPECT_EQ(two[1].pairs, std::vector<std::string>{"pitch"});
+  const auto rejects = [&](const char* text, const char* words) {
+    try {
+      load_detector_processes(ConfigNode::parse(text, "d.yaml"), bank);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("d.yaml"), std::string::npos) << e.what();
+    }
+  };
+  rejects("processes: [{id: a, pairs: [roll]}]", "pair 'pitch' is hosted by no process");
+  rejects("processes: [{id: a, pairs: [roll, pitch]}, {id: b, pairs: [roll]}]", "hosted twice");
+  rejects("processes: [{id: a, pairs: [roll]}, {id: a, pairs: [pitch]}]", "names two processes");
+  rejects("processes: [{id: a, pairs: [yaw, roll, pitch]}]", "no pair 'yaw'");
+  rejects("processes: [{id: Bad-Id, pairs: [roll, pitch]}]", "a-z, 0-9 and _");
+  rejects("processes: [{id: a, pairs: [roll, pitch], host: x}]", "unknown key");
 }
 
 // Hosting pairs in separate processes is only sound because pairs share nothing: a bank of
