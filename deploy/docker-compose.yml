@@ -1,17 +1,18 @@
 # One service per component, all from the same image, on one bridge network (multicast
-# discovery works across containers there). Lockstep: the plant waits for sensing,
-# controller, allocator and scenario at every step, exactly as deploy/run.sh runs them.
+# discovery works across containers there). Every service starts its component through
+# deploy/component.sh, as deploy/run.sh does: the scenario decides the plant's file and
+# duration, each component's configuration files and the lockstep set, so the two ways of
+# running the stack fly the same flight.
 #
 #   SCENARIO=hover_motor_loss KNOWLEDGE=known docker-compose -f deploy/docker-compose.yml up
 #
-# Identified runs add the identifier (profile "identified") to the services and to the
-# plant's lockstep set:
+# Identified runs add the identifier (profile "identified"); the plant then waits for it:
 #
-#   SCENARIO=hover_motor_loss KNOWLEDGE=identified LOCKSTEP=sensing,controller,allocator,scenario,identifier \
-#     docker-compose -f deploy/docker-compose.yml --profile identified up
+#   SCENARIO=hover_motor_loss KNOWLEDGE=identified docker-compose -f deploy/docker-compose.yml --profile identified up
 #
-# The plant's scenario file and duration come from `vtol-scenario --describe`; here they
-# are given by SIM_FILE and DURATION_S (defaults: the hover motor-loss scenario).
+# Further settings (deploy/component.sh): MODE=realtime, SENSORS=config/sensing/X.yaml,
+# SOLVER=NAME. The detectors service runs one vtol-detector process per entry of
+# config/detection/tiltrotor.yaml's processes: block.
 version: "3.8"
 
 x-component: &component
@@ -22,6 +23,11 @@ x-component: &component
   environment:
     VTOL_DOMAIN_ID: "${VTOL_DOMAIN_ID:-0}"
     CYCLONEDDS_URI: "file:///opt/vtol-ftc/config/dds/cyclonedds-container.xml"
+    SCENARIO: "${SCENARIO:-hover_motor_loss}"
+    KNOWLEDGE: "${KNOWLEDGE:-known}"
+    MODE: "${MODE:-lockstep}"
+    SENSORS: "${SENSORS:-}"
+    SOLVER: "${SOLVER:-}"
   networks: [vtol]
   volumes:
     - ../out:/opt/vtol-ftc/out
@@ -29,32 +35,30 @@ x-component: &component
 services:
   recorder:
     <<: *component
-    command: ["vtol-topic", "record", "--all", "--until-final-step",
-              "--out", "out/${SCENARIO:-hover_motor_loss}/${KNOWLEDGE:-known}/recording"]
+    command: ["deploy/component.sh", "recorder"]
   allocator:
     <<: *component
-    command: ["vtol-allocator"]
+    command: ["deploy/component.sh", "allocator"]
   controller:
     <<: *component
-    command: ["vtol-controller", "--mission", "config/scenarios/${SCENARIO:-hover_motor_loss}.yaml", "--allocation-feedback"]
+    command: ["deploy/component.sh", "controller"]
   sensing:
     <<: *component
-    command: ["vtol-sensing", "--expect-setpoints"]
+    command: ["deploy/component.sh", "sensing"]
+  detectors:
+    <<: *component
+    command: ["deploy/component.sh", "detectors"]
   identifier:
     <<: *component
     profiles: [identified]
-    command: ["vtol-identifier"]
+    command: ["deploy/component.sh", "identifier"]
   scenario:
     <<: *component
-    command: ["vtol-scenario", "--scenario", "config/scenarios/${SCENARIO:-hover_motor_loss}.yaml",
-              "--knowledge", "${KNOWLEDGE:-known}",
-              "--summary", "out/${SCENARIO:-hover_motor_loss}/${KNOWLEDGE:-known}/summary.json"]
+    command: ["deploy/component.sh", "scenario"]
   plant:
     <<: *component
-    depends_on: [recorder, allocator, controller, sensing, scenario]
-    command: ["vtol-plant", "--scenario", "${SIM_FILE:-config/sim/motor_lost_hover.yaml}",
-              "--duration", "${DURATION_S:-20}",
-              "--mode", "lockstep", "--lockstep", "${LOCKSTEP:-sensing,controller,allocator,scenario}"]
+    depends_on: [recorder, allocator, controller, sensing, detectors, scenario]
+    command: ["deploy/component.sh", "plant"]
 
 networks:
   vtol:

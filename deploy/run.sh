@@ -70,26 +70,16 @@ if [[ $missing -eq 1 || "${VTOL_REBUILD:-0}" == 1 ]]; then
   cmake --build "$build_dir" -j "$(nproc)" --target "${needed[@]}" >/dev/null
 fi
 
-# What the scenario is: its plant file and whether it injects a failure.
-describe=$("$bin/vtol-scenario" --scenario "$scenario_file" --describe) || exit 2
-sim_file=$(sed -n 's/^sim_file=//p' <<<"$describe")
+# What the scenario is: whether it injects a failure. Each component's flags come from
+# deploy/component.sh, as in the compose file.
+export SCENARIO=$scenario_file VTOL_BIN=$bin
+[[ -n "$solver" ]] && export SOLVER=$solver
+[[ -n "$sensors_override" ]] && export SENSORS=$sensors_override
+[[ "$mode" == realtime ]] && export MODE=realtime
+describe=$(deploy/component.sh describe) || exit 2
 has_failure=$(sed -n 's/^failure=//p' <<<"$describe")
-duration_s=$(sed -n 's/^duration_s=//p' <<<"$describe")
-file_of() { sed -n "s/^$1_file=//p" <<<"$describe"; }
-vehicle_file=$(file_of vehicle)
-plant_file=$(file_of plant)
-sensors_file=$(file_of sensors)
-controller_file=$(file_of controller)
-allocation_file=$(file_of allocation)
-identification_file=$(file_of identification)
-# The per-pair detectors, one process per entry of the detection config's `processes:`.
-detection_file=${VTOL_DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
-mapfile -t detector_processes < <("$bin/vtol-detector" --config "$detection_file" --list-processes) || exit 2
-[[ ${#detector_processes[@]} -gt 0 ]] || { echo "run.sh: $detection_file hosts no detector process" >&2; exit 2; }
-if [[ -n "$sensors_override" ]]; then
-  [[ -f "$sensors_override" ]] || { echo "run.sh: --sensors: no file '$sensors_override'" >&2; exit 2; }
-  sensors_file=$sensors_override
-fi
+mapfile -t detector_ids < <(deploy/component.sh detector-ids) || exit 2
+[[ ${#detector_ids[@]} -gt 0 ]] || { echo "run.sh: the detection config hosts no detector process" >&2; exit 2; }
 nominal_identified=no
 if [[ "$has_failure" != yes ]]; then
   runs=(nominal)
@@ -116,49 +106,30 @@ fly() {
   local dir=$out_root/$name/$run
   rm -rf "$dir"
   mkdir -p "$dir/logs" "$dir/recording"
-  local lockstep_set=sensing,controller,allocator,scenario
-  # The detectors are observers: waited for at every step while they live, dropped if one dies.
-  local observers="" entry
-  for entry in "${detector_processes[@]}"; do observers+="${observers:+,}${entry%% *}"; done
-  local knowledge_flag=unaware
-  [[ "$run" == known ]] && knowledge_flag=known
-  local with_identifier=no
-  if [[ "$run" == identified || ( "$run" == nominal && "$nominal_identified" == yes ) ]]; then
-    with_identifier=yes
-    lockstep_set+=,identifier
-    [[ "$run" == identified ]] && knowledge_flag=identified
-  fi
-  local solver_flag=()
-  [[ -n "$solver" ]] && solver_flag=(--solver "$solver")
-  local plant_mode=(--mode "$mode")
-  # Lockstep runs are deterministic: no wall-clock solve deadline in the allocator either.
-  [[ "$mode" == lockstep ]] && plant_mode+=(--lockstep "$lockstep_set" --lockstep-observers "$observers") && solver_flag+=(--no-deadline)
+  local told=unaware with_identifier=no
+  [[ "$run" == known ]] && told=known
+  [[ "$run" == identified ]] && told=identified
+  [[ "$run" == identified || ( "$run" == nominal && "$nominal_identified" == yes ) ]] && with_identifier=yes
+  export KNOWLEDGE=$told IDENTIFIER=$with_identifier RUN_DIR=$dir
   echo "run.sh: $name ($run, $mode), domain $VTOL_DOMAIN_ID -> $dir"
 
   pids=()
-  "$bin/vtol-topic" record --all --until-final-step --out "$dir/recording" >"$dir/logs/recorder.out" 2>"$dir/logs/recorder.log" &
-  pids+=($!)
-  "$bin/vtol-allocator" --config "$allocation_file" --vehicle "$vehicle_file" "${solver_flag[@]}" >"$dir/logs/allocator.out" 2>"$dir/logs/allocator.log" &
-  pids+=($!)
-  "$bin/vtol-controller" --mission "$scenario_file" --config "$controller_file" --vehicle "$vehicle_file" --allocation-feedback >"$dir/logs/controller.out" 2>"$dir/logs/controller.log" &
-  pids+=($!)
-  "$bin/vtol-sensing" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints >"$dir/logs/sensing.out" 2>"$dir/logs/sensing.log" &
-  pids+=($!)
-  for entry in "${detector_processes[@]}"; do
-    "$bin/vtol-detector" --config "$detection_file" --process "${entry%% *}" >"$dir/logs/${entry%% *}.out" 2>"$dir/logs/${entry%% *}.log" &
+  local c
+  local components=(recorder allocator controller sensing)
+  [[ "$with_identifier" == yes ]] && components+=(identifier)
+  for c in "${components[@]}"; do
+    deploy/component.sh "$c" >"$dir/logs/$c.out" 2>"$dir/logs/$c.log" &
     pids+=($!)
   done
-  if [[ "$with_identifier" == yes ]]; then
-    "$bin/vtol-identifier" --config "$identification_file" --vehicle "$vehicle_file" --controller "$controller_file" >"$dir/logs/identifier.out" 2>"$dir/logs/identifier.log" &
+  for c in "${detector_ids[@]}"; do
+    deploy/component.sh detector "$c" >"$dir/logs/$c.out" 2>"$dir/logs/$c.log" &
     pids+=($!)
-  fi
-  "$bin/vtol-scenario" --scenario "$scenario_file" --knowledge "$knowledge_flag" --summary "$dir/summary.json" \
-    2>"$dir/logs/scenario.log" | tee "$dir/logs/scenario.out" &
-  local scenario_pid=$!
-  pids+=($scenario_pid)
+  done
+  deploy/component.sh scenario 2>"$dir/logs/scenario.log" | tee "$dir/logs/scenario.out" &
+  pids+=($!)
   sleep 0.5   # the recorder and the components open their endpoints before step 0
   local plant_rc=0
-  "$bin/vtol-plant" --scenario "$sim_file" --vehicle "$vehicle_file" --plant "$plant_file" --duration "$duration_s" --wait-readers 3 "${plant_mode[@]}" >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
+  deploy/component.sh plant >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
   # Every component stops on the plant's final step; give them time, then insist.
   local deadline=$((SECONDS + 20))
   for p in "${pids[@]}"; do

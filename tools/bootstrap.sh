@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib # plots and reports
   iproute2                                 # network namespaces for HIL partition tests
+  docker-compose                           # the compose file is checked by a test (no engine needed)
 )
 
 missing=()

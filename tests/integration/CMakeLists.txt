@@ -19,7 +19,7 @@ if(VTOL_BUILD_SIM)
     DEPS vtol_test_support
     LABELS control integration
     TIMEOUT 900)
-  add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-topic)
+  add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic)
 
   # Every scenario of config/scenarios/ through run.sh, compared step by step with the
   # in-process loop: one test per scenario and knowledge, ~10-60 s each.
@@ -28,7 +28,14 @@ if(VTOL_BUILD_SIM)
     DEPS vtol_test_support vtol_scenario_loop
     LABELS scenario integration
     TIMEOUT 900)
-  add_dependencies(test_scenarios_as_processes vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-topic)
+  add_dependencies(test_scenarios_as_processes vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic)
+
+  vtol_gtest(test_deploy_files
+    SOURCES test_deploy_files.cpp
+    DEPS vtol_test_support vtol_scenario
+    LABELS scenario integration
+    TIMEOUT 120)
+  add_dependencies(test_deploy_files vtol-scenario vtol-detector)
 endif()
 
 vtol_gtest(test_identifier_node

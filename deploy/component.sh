@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# Starts one component of a run with the flags its scenario implies: the one place that says
+# how each process of the stack is started. deploy/run.sh starts every component through it,
+# and each service of deploy/docker-compose.yml does too, so the two cannot disagree.
+#
+#   deploy/component.sh COMPONENT
+#
+#   COMPONENT  recorder | allocator | controller | sensing | identifier | scenario | plant
+#              | detector ID (one entry of the detection config's processes:)
+#              | detectors (every entry, each its own process; ends when all have)
+#              | detector-ids (prints them, one a line) | describe (prints what the run is)
+#
+# Environment:
+#   SCENARIO          a name under config/scenarios/ or a scenario file (default hover_motor_loss)
+#   KNOWLEDGE         what the scenario process tells the allocator: known, unaware or
+#                     identified (default known; a scenario without failure flies nominal)
+#   IDENTIFIER        yes: vtol-identifier flies and the plant waits for it (default: yes
+#                     exactly when KNOWLEDGE is identified)
+#   MODE              lockstep or realtime (default lockstep)
+#   SENSORS           a sensor suite file in place of the scenario's
+#   SOLVER            allocator solver override (ipopt, active_set, pinv, ...)
+#   RUN_DIR           recording/ and summary.json go here (default out/NAME/KNOWLEDGE)
+#   DETECTION_CONFIG  detector bank and its processes (default config/detection/tiltrotor.yaml)
+#   VTOL_BIN          directory of the executables (default: found on PATH)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+die() { echo "component.sh: $*" >&2; exit 2; }
+component=${1:?usage: deploy/component.sh COMPONENT (see the header of this file)}
+exe() { if [[ -n "${VTOL_BIN:-}" ]]; then echo "$VTOL_BIN/$1"; else echo "$1"; fi; }
+
+scenario=${SCENARIO:-hover_motor_loss}
+scenario_file=$scenario
+[[ -f "$scenario_file" ]] || scenario_file="config/scenarios/$scenario.yaml"
+[[ -f "$scenario_file" ]] || die "no scenario '$scenario' (looked for $scenario_file)"
+knowledge=${KNOWLEDGE:-known}
+case "$knowledge" in known|unaware|identified) ;; *) die "KNOWLEDGE must be known, unaware or identified" ;; esac
+mode=${MODE:-lockstep}
+case "$mode" in lockstep|realtime) ;; *) die "MODE must be lockstep or realtime" ;; esac
+identifier=${IDENTIFIER:-$([[ "$knowledge" == identified ]] && echo yes || echo no)}
+detection_file=${DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
+
+describe=$("$(exe vtol-scenario)" --scenario "$scenario_file" --describe) || exit 2
+field() { sed -n "s/^$1=//p" <<<"$describe"; }
+name=$(field name)
+sensors_file=${SENSORS:-$(field sensors_file)}
+[[ -f "$sensors_file" ]] || die "SENSORS: no file '$sensors_file'"
+vehicle_file=$(field vehicle_file)
+run_label=$knowledge
+[[ "$(field failure)" == yes ]] || run_label=nominal
+run_dir=${RUN_DIR:-out/$name/$run_label}
+
+detector_ids() { "$(exe vtol-detector)" --config "$detection_file" --list-processes | cut -d' ' -f1; }
+join_ids() { local out="" id; for id in "$@"; do out+="${out:+,}$id"; done; echo "$out"; }
+
+case "$component" in
+  describe)
+    echo "$describe"
+    echo "run_dir=$run_dir"
+    ;;
+  recorder)
+    mkdir -p "$run_dir/recording"
+    exec "$(exe vtol-topic)" record --all --until-final-step --out "$run_dir/recording"
+    ;;
+  allocator)
+    flags=()
+    [[ -n "${SOLVER:-}" ]] && flags+=(--solver "$SOLVER")
+    # Lockstep runs are deterministic: no wall-clock solve deadline either.
+    [[ "$mode" == lockstep ]] && flags+=(--no-deadline)
+    exec "$(exe vtol-allocator)" --config "$(field allocation_file)" --vehicle "$vehicle_file" "${flags[@]}"
+    ;;
+  controller)
+    exec "$(exe vtol-controller)" --mission "$scenario_file" --config "$(field controller_file)" --vehicle "$vehicle_file" \
+      --allocation-feedback
+    ;;
+  sensing)
+    exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints
+    ;;
+  identifier)
+    exec "$(exe vtol-identifier)" --config "$(field identification_file)" --vehicle "$vehicle_file" \
+      --controller "$(field controller_file)"
+    ;;
+  detector)
+    id=${2:?usage: deploy/component.sh detector ID}
+    exec "$(exe vtol-detector)" --config "$detection_file" --process "$id"
+    ;;
+  detector-ids)
+    detector_ids
+    ;;
+  detectors)
+    mapfile -t ids < <(detector_ids)
+    pids=()
+    trap 'kill "${pids[@]}" 2>/dev/null || true' INT TERM
+    for id in "${ids[@]}"; do
+      "$(exe vtol-detector)" --config "$detection_file" --process "$id" &
+      pids+=($!)
+    done
+    status=0
+    for p in "${pids[@]}"; do wait "$p" || status=1; done
+    exit $status
+    ;;
+  scenario)
+    mkdir -p "$run_dir"
+    told=$knowledge
+    [[ "$run_label" == nominal ]] && told=unaware
+    exec "$(exe vtol-scenario)" --scenario "$scenario_file" --knowledge "$told" --summary "$run_dir/summary.json"
+    ;;
+  plant)
+    flags=(--mode "$mode")
+    if [[ "$mode" == lockstep ]]; then
+      lockstep=sensing,controller,allocator,scenario
+      [[ "$identifier" == yes ]] && lockstep+=,identifier
+      mapfile -t ids < <(detector_ids)
+      # The detectors are observers: waited for at every step while they live, dropped if one dies.
+      observers=$(join_ids "${ids[@]}")
+      flags+=(--lockstep "$lockstep" --lockstep-observers "${observers:-none}")
+    fi
+    # The recorder's and the judge's readers are matched before step 0 (sensing, scenario, recorder).
+    exec "$(exe vtol-plant)" --scenario "$(field sim_file)" --vehicle "$vehicle_file" --plant "$(field plant_file)" \
+      --duration "$(field duration_s)" --wait-readers 3 "${flags[@]}"
+    ;;
+  *) die "unknown component '$component'" ;;
+esac
