@@ -6,6 +6,7 @@
 // the same scenario record identical streams; --sensors reaches every process.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -63,6 +64,13 @@ TEST_F(MainJob, MotorLostInHoverIsSurvivedWhenTheIdentifierNamesIt) {
   ASSERT_FALSE(summary.empty()) << "no summary for the identified run";
   EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
   EXPECT_EQ(json_value(summary, "crashed"), "false") << summary;
+  // What the pipeline did is in the summary: named right, nothing else named, and a
+  // detector pair alarmed soon after the 5 s onset, none before it.
+  EXPECT_EQ(json_value(summary, "identified_correctly"), "true") << summary;
+  EXPECT_EQ(json_value(summary, "false_reports"), "0") << summary;
+  EXPECT_EQ(json_value(summary, "false_alarms"), "0") << summary;
+  ASSERT_NE(json_value(summary, "first_alarm_s"), "null") << summary;
+  EXPECT_LT(std::stod(json_value(summary, "first_alarm_s")), 7.0) << summary;
   // The only FaultReport is the identifier's: the front-right motor, lost, soon after 5 s.
   std::istringstream reports(read_file(dir + "/recording/FaultReport.csv"));
   std::string line;
@@ -93,12 +101,24 @@ TEST_F(MainJob, PacedOnTheWallClockTheStackKeepsFlying) {
 
 TEST_F(MainJob, TwoLockstepRunsRecordIdenticalStreams) {
   ASSERT_EQ(run("hover_nominal", "known", out_ + "/a"), run("hover_nominal", "known", out_ + "/b"));
-  for (const char* topic : {"VehicleState", "SensorData", "WrenchSetpoint", "ActuatorCommand", "PairResidual"}) {
+  for (const char* topic : {"VehicleState", "SensorData", "WrenchSetpoint", "ActuatorCommand"}) {
     const std::string a = read_file(out_ + "/a/hover_nominal/nominal/recording/" + topic + ".csv");
     const std::string b = read_file(out_ + "/b/hover_nominal/nominal/recording/" + topic + ".csv");
     ASSERT_GT(a.size(), 1000u) << topic << " was not recorded";
     EXPECT_TRUE(a == b) << topic << ".csv differs between two runs of the same scenario";
   }
+  // Ten detector processes write PairResidual: the recorder interleaves them in arrival
+  // order, so the two runs must hold the same rows, in whatever order.
+  const auto rows = [&](const std::string& run) {
+    std::istringstream in(read_file(out_ + "/" + run + "/hover_nominal/nominal/recording/PairResidual.csv"));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    std::sort(lines.begin(), lines.end());
+    return lines;
+  };
+  const std::vector<std::string> a = rows("a");
+  ASSERT_GT(a.size(), 1000u) << "PairResidual was not recorded";
+  EXPECT_TRUE(a == rows("b")) << "the detectors' residuals differ between two runs of the same scenario";
 }
 
 TEST_F(MainJob, SensorsFileReachesEveryProcess) {

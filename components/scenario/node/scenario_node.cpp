@@ -1,5 +1,6 @@
 #include "scenario_node.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -61,7 +62,10 @@ ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& set
       setpoint_reader_(participant, "ControlSetpoint"),
       command_reader_(participant, "ActuatorCommand"),
       step_reader_(participant, "SimStep"),
-      fault_writer_(participant, "FaultReport") {
+      fault_writer_(participant, "FaultReport"),
+      alarm_reader_(participant, "Alarm"),
+      report_reader_(participant, "FaultReport"),
+      pipeline_(setup.faults, setup.vehicle) {
   if (options_.acknowledge_steps) ack_.emplace(participant, options_.id);
 }
 
@@ -117,11 +121,35 @@ void ScenarioNode::try_judge() {
   truth_.reset();
 }
 
+void ScenarioNode::record_pipeline() {
+  alarm_reader_.take_each([&](const vtol_msg_Alarm& a) {
+    pipeline_.on_alarm(a.pair, a.raised, static_cast<double>(a.header.stamp_ns) * 1e-9);
+  });
+  report_reader_.take_each([&](const vtol_msg_FaultReport& r) {
+    ReportEntry entry;
+    entry.time_s = static_cast<double>(r.header.stamp_ns) * 1e-9;
+    entry.source = r.header.source;
+    for (int i = 0; i < std::clamp(r.count, 0, vtol_msg_MAX_FAULTS); ++i) {
+      const vtol_msg_ActuatorFault& f = r.faults[i];
+      if (f.kind == vtol_msg_FAULT_NONE) continue;
+      entry.faults.push_back({f.actuator, f.kind == vtol_msg_FAULT_LOCK ? plant::FaultKind::kLock : plant::FaultKind::kLoss, f.value});
+    }
+    pipeline_.on_report(entry, entry.source == options_.id);
+  });
+}
+
 bool ScenarioNode::write_summary() {
   const ScenarioSummary s = judge_.summary();
   if (!options_.summary_file.empty()) {
+    std::vector<std::pair<std::string, std::string>> fields = pipeline_.json_fields();
+    // Told the failure or told nothing with no identifier flying: there was no identification to judge.
+    if (options_.knowledge == Knowledge::kKnown || options_.knowledge == Knowledge::kUnaware) {
+      for (auto& f : fields) {
+        if (f.first == "identified_correctly") f.second = "null";
+      }
+    }
     std::ofstream out(options_.summary_file);
-    out << to_json(s, setup_.definition.name, to_string(options_.knowledge)) << '\n';
+    out << to_json(s, setup_.definition.name, to_string(options_.knowledge), fields) << '\n';
     if (!out) throw std::runtime_error("cannot write " + options_.summary_file);
   }
   log_.info(std::string("judged ") + std::to_string(judge_.samples()) + " steps: " + (s.passed ? "passed" : "failed"));
@@ -149,7 +177,9 @@ int ScenarioNode::run() {
     });
     try_judge();
     step_reader_.take_each([&](const vtol_msg_SimStep& s) { note_final_step(s); });
+    record_pipeline();
   }
+  record_pipeline();
   return write_summary() ? 0 : 1;
 }
 

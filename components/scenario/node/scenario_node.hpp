@@ -14,6 +14,7 @@
 #include "vtol/common/lockstep.hpp"
 #include "vtol/common/log.hpp"
 #include "vtol/scenario/fault_schedule.hpp"
+#include "vtol/scenario/pipeline_record.hpp"
 #include "vtol/scenario/scenario_judge.hpp"
 #include "vtol/scenario/scenario_definition.hpp"
 
@@ -53,6 +54,7 @@ class ScenarioNode {
   void try_judge();
   void publish_faults(uint64_t step, int64_t stamp_ns, int count);
   bool write_summary();
+  void record_pipeline();  // the Alarms and FaultReports that arrived
 
   bus::Participant& participant_;
   const ScenarioRun& setup_;
@@ -65,6 +67,9 @@ class ScenarioNode {
   bus::Reader<vtol_msg_ActuatorCommand> command_reader_;
   bus::Reader<vtol_msg_SimStep> step_reader_;
   bus::Writer<vtol_msg_FaultReport> fault_writer_;
+  bus::Reader<vtol_msg_Alarm> alarm_reader_;
+  bus::Reader<vtol_msg_FaultReport> report_reader_;
+  PipelineRecord pipeline_;
   std::optional<bus::StepAcknowledger> ack_;
 
   std::optional<vtol_msg_VehicleState> truth_;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "json_text.hpp"
+
 namespace vtol::scenario {
 
 namespace {
@@ -180,31 +182,12 @@ ScenarioSummary ScenarioJudge::summary() const {
   return s;
 }
 
-namespace {
+using json::boolean;
+using json::number;
+using json::quoted;
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
-
-std::string number(const std::optional<double>& v) { return v ? number(*v) : "null"; }
-
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char ch : text) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
-
-const char* boolean(bool b) { return b ? "true" : "false"; }
-
-}  // namespace
-
-std::string to_json(const ScenarioSummary& s, const std::string& scenario_name, const std::string& knowledge) {
+std::string to_json(const ScenarioSummary& s, const std::string& scenario_name, const std::string& knowledge,
+                    const std::vector<std::pair<std::string, std::string>>& extra_fields) {
   std::string j = "{\n";
   const auto field = [&](const char* key, const std::string& value) { j += "  \"" + std::string(key) + "\": " + value + ",\n"; };
   field("scenario", quoted(scenario_name));
@@ -225,6 +208,7 @@ std::string to_json(const ScenarioSummary& s, const std::string& scenario_name, 
   field("mission_complete", boolean(s.mission_complete));
   field("waypoints_reached", std::to_string(s.waypoints_reached));
   field("waypoint_count", std::to_string(s.waypoint_count));
+  for (const auto& [key, value] : extra_fields) field(key.c_str(), value);
   j += "  \"criteria\": [\n";
   for (std::size_t i = 0; i < s.verdicts.size(); ++i) {
     const CriterionVerdict& v = s.verdicts[i];

@@ -40,6 +40,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vtol/control/controller_io.hpp"
@@ -133,6 +134,8 @@ double attitude_error_deg(const Eigen::Vector3d& commanded_euler_rpy_rad, const 
 
 // summary.json: every ScenarioSummary field (NaN and absent optionals as null), the
 // scenario name and the knowledge mode ("known", "unaware" or "nominal").
-std::string to_json(const ScenarioSummary& summary, const std::string& scenario_name, const std::string& knowledge);
+// `extra_fields` (key, JSON value) are written after the judge's own, before the criteria.
+std::string to_json(const ScenarioSummary& summary, const std::string& scenario_name, const std::string& knowledge,
+                    const std::vector<std::pair<std::string, std::string>>& extra_fields = {});
 
 }  // namespace vtol::scenario
