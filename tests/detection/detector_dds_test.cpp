@@ -137,21 +137,33 @@ void send_in_lockstep(vtol::bus::Writer<vtol_msg_SignalFrame>& w, vtol::bus::Loc
   FAIL() << "no StepAck for step " << m.header.step;
 }
 
-TEST_F(DetectorProcess, BadFramesAreRejectedCountedAndReported) {
+// A vtol-detector process hosting alfa.yaml's sideforce pair and acknowledging as "det",
+// with what feeds it in lockstep: the participant, the frame and step writers, the barrier.
+struct SideforceDetector {
   vtol::bus::Participant participant;
-  vtol::bus::Reader<vtol_msg_ComponentStatus> status(participant, "ComponentStatus");
-  vtol::bus::Reader<vtol_msg_PairResidual> residuals(participant, "PairResidual");
-  vtol::bus::Writer<vtol_msg_SignalFrame> frames(participant, "SignalFrame");
-  vtol::bus::Writer<vtol_msg_SimStep> steps(participant, "SimStep");
-  vtol::bus::LockstepBarrier barrier(participant, {"det"});
+  vtol::bus::Reader<vtol_msg_ComponentStatus> status{participant, "ComponentStatus"};
+  vtol::bus::Reader<vtol_msg_PairResidual> residuals{participant, "PairResidual"};
+  vtol::bus::Writer<vtol_msg_SignalFrame> frames{participant, "SignalFrame"};
+  vtol::bus::Writer<vtol_msg_SimStep> steps{participant, "SimStep"};
+  vtol::bus::LockstepBarrier barrier{participant, {"det"}};
+  ChildProcess process{{bin_path("vtol-detector"), "--config", kConfig, "--pairs", "sideforce", "--lockstep-id", "det"}};
+  vtol::detection::SignalFrame frame;
+  vtol_msg_SignalFrame message{};
 
-  ChildProcess det({bin_path("vtol-detector"), "--config", kConfig, "--pairs", "sideforce", "--lockstep-id", "det"});
-  ASSERT_TRUE(det.wait_for_line("ready", 10s));
-  ASSERT_TRUE(barrier.wait_discovered(10.0));
+  SideforceDetector() { frame.signals = {{"accel_y", 0, 0.1, true}, {"gyro_z", 0, 0.01, true}, {"gyro_x", 0, -0.02, true}}; }
+  bool started() { return process.wait_for_line("ready", 10s).has_value() && barrier.wait_discovered(10.0); }
+  void end_at(std::uint64_t step, std::int64_t stamp_ns) {
+    vtol_msg_SimStep last{};
+    vtol::bus::stamp(last, step, stamp_ns, "test");
+    last.final_step = true;
+    steps.write(last);
+  }
+};
 
-  vtol::detection::SignalFrame f;
-  f.signals = {{"accel_y", 0, 0.1, true}, {"gyro_z", 0, 0.01, true}, {"gyro_x", 0, -0.02, true}};
-  vtol_msg_SignalFrame m;
+TEST_F(DetectorProcess, BadFramesAreRejectedCountedAndReported) {
+  SideforceDetector d;
+  ASSERT_TRUE(d.started());
+  auto& [participant, status, residuals, frames, steps, barrier, det, f, m] = d;
   const auto send = [&](std::uint64_t step, std::int64_t stamp_ns, auto&& edit) {
     f.stamp_ns = stamp_ns;
     vtol::detection::to_message(f, step, "test", m);
@@ -169,10 +181,7 @@ TEST_F(DetectorProcess, BadFramesAreRejectedCountedAndReported) {
     x.pairs[1].measured = NAN;
   });
   send_in_lockstep(frames, barrier, m);                                             // re-send of step 4
-  vtol_msg_SimStep last{};
-  vtol::bus::stamp(last, 4, 200'000'000, "test");
-  last.final_step = true;
-  steps.write(last);
+  d.end_at(4, 200'000'000);
 
   const auto summary = det.wait_for_line("frames", 10s);
   ASSERT_TRUE(summary) << "detector did not stop on the final SimStep";
@@ -239,26 +248,16 @@ TEST_F(DetectorProcess, StopsOnSigtermAndRefusesBadFlags) {
 TEST_F(DetectorProcess, FramesFasterThanTheConfiguredRateAreAcknowledgedButNotUsed) {
   // The models are fitted per sample at the config's rate (alfa.yaml: 20 Hz); frames at
   // 100 Hz (10 ms apart) are all acknowledged, and one in five is stepped.
-  vtol::bus::Participant participant;
-  vtol::bus::Writer<vtol_msg_SignalFrame> frames(participant, "SignalFrame");
-  vtol::bus::Writer<vtol_msg_SimStep> steps(participant, "SimStep");
-  vtol::bus::LockstepBarrier barrier(participant, {"det"});
-  ChildProcess det({bin_path("vtol-detector"), "--config", kConfig, "--pairs", "sideforce", "--lockstep-id", "det"});
-  ASSERT_TRUE(det.wait_for_line("ready", 10s));
-  ASSERT_TRUE(barrier.wait_discovered(10.0));
-  vtol::detection::SignalFrame f;
-  f.signals = {{"accel_y", 0, 0.1, true}, {"gyro_z", 0, 0.01, true}, {"gyro_x", 0, -0.02, true}};
-  vtol_msg_SignalFrame m;
+  SideforceDetector d;
+  ASSERT_TRUE(d.started());
+  auto& [participant, status, residuals, frames, steps, barrier, det, f, m] = d;
   constexpr std::uint64_t kFrames = 20;
   for (std::uint64_t k = 0; k < kFrames; ++k) {
     f.stamp_ns = static_cast<std::int64_t>(k) * 10'000'000;
     vtol::detection::to_message(f, k, "test", m);
     send_in_lockstep(frames, barrier, m);
   }
-  vtol_msg_SimStep last{};
-  vtol::bus::stamp(last, kFrames - 1, static_cast<std::int64_t>(kFrames - 1) * 10'000'000, "test");
-  last.final_step = true;
-  steps.write(last);
+  d.end_at(kFrames - 1, static_cast<std::int64_t>(kFrames - 1) * 10'000'000);
   const auto summary = det.wait_for_line("frames", 10s);
   ASSERT_TRUE(summary) << "detector did not stop on the final SimStep";
   EXPECT_EQ(det.wait(5s), 0);

@@ -20,6 +20,15 @@ if(VTOL_BUILD_SIM)
     LABELS control integration
     TIMEOUT 900)
   add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic)
+  # The realtime run paces on the wall clock: alone on the machine, not beside a lockstep
+  # run that takes every core it can (set after discovery, as the labels are).
+  set(serial_script ${CMAKE_CURRENT_BINARY_DIR}/test_main_job_serial.cmake)
+  file(WRITE ${serial_script}
+    "list(FIND test_main_job_TESTS MainJob.PacedOnTheWallClockTheStackKeepsFlying realtime_index)\n"
+    "if(realtime_index GREATER -1)\n"
+    "  set_tests_properties(MainJob.PacedOnTheWallClockTheStackKeepsFlying PROPERTIES RUN_SERIAL TRUE)\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${serial_script})
 
   # Every scenario of config/scenarios/ through run.sh, compared step by step with the
   # in-process loop: one test per scenario and knowledge, ~10-60 s each.
