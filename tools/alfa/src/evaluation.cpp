@@ -1,6 +1,7 @@
 // Offline ALFA evaluation through the streaming detector API, with optional traces.
 #include "vtol/alfa/evaluation.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -12,10 +13,11 @@
 
 namespace vtol::alfa {
 
-EvalConfig load_eval_config(const std::string& path) {
-  const ConfigNode root = ConfigNode::load_file(path);
+EvalConfig load_eval_config(const std::string& path) { return load_eval_config(ConfigNode::load_file(path)); }
+
+EvalConfig load_eval_config(const ConfigNode& root) {
   EvalConfig c;
-  c.file = path;
+  c.file = root.file();
   c.frames = load_frame_spec(root["frames"]);
   const ConfigNode detector = root["detector"];
   try {
@@ -155,20 +157,53 @@ SequenceResult evaluate_sequence(const std::string& data_dir, const ManifestEntr
   return result;
 }
 
-EvaluationReport evaluate(const std::string& data_dir, const std::vector<ManifestEntry>& manifest,
-                          const EvalConfig& config, double timeout_s, const std::string& trace_dir) {
+EvaluationReport summarize_report(std::vector<SequenceResult> sequences, double timeout_s) {
   EvaluationReport report;
   report.timeout_s = timeout_s;
+  report.sequences = std::move(sequences);
   std::vector<Verdict> all;
-  std::map<std::string, std::vector<Verdict>> grouped;
-  for (const ManifestEntry& entry : manifest) {
-    report.sequences.push_back(evaluate_sequence(data_dir, entry, config, timeout_s, trace_dir));
-    all.push_back(report.sequences.back().verdict);
-    grouped[entry.failed].push_back(report.sequences.back().verdict);
+  std::map<std::string, std::vector<Verdict>> by_failure;
+  std::vector<std::pair<std::string, std::vector<Verdict>>> by_folder;
+  for (const SequenceResult& r : report.sequences) {
+    all.push_back(r.verdict);
+    by_failure[r.entry.failed].push_back(r.verdict);
+    const auto same = [&](const auto& f) { return f.first == r.folder; };
+    auto it = std::find_if(by_folder.begin(), by_folder.end(), same);
+    if (it == by_folder.end()) it = by_folder.insert(by_folder.end(), std::make_pair(r.folder, std::vector<Verdict>{}));
+    it->second.push_back(r.verdict);
   }
   report.total = summarize(all);
-  for (const auto& [type, verdicts] : grouped) report.by_failure[type] = summarize(verdicts);
+  for (const auto& [type, verdicts] : by_failure) report.by_failure[type] = summarize(verdicts);
+  for (const auto& [folder, verdicts] : by_folder) report.per_folder.push_back({folder, summarize(verdicts)});
   return report;
+}
+
+EvaluationReport evaluate(const std::vector<DataSet>& data, const EvalConfig& config, double timeout_s,
+                          const std::string& trace_dir) {
+  std::vector<SequenceResult> results;
+  for (const DataSet& set : data) {
+    for (const ManifestEntry& entry : set.manifest) {
+      results.push_back(evaluate_sequence(set.dir, entry, config, timeout_s, trace_dir));
+      results.back().folder = set.dir;
+    }
+  }
+  return summarize_report(std::move(results), timeout_s);
+}
+
+EvaluationReport evaluate(const std::string& data_dir, const std::vector<ManifestEntry>& manifest,
+                          const EvalConfig& config, double timeout_s, const std::string& trace_dir) {
+  return evaluate(std::vector<DataSet>{{data_dir, manifest}}, config, timeout_s, trace_dir);
+}
+
+std::vector<std::int64_t> detection_stamps(const SequenceFrames& frames, const detection::DetectorBankConfig& config) {
+  detection::DetectorBank bank(config);
+  std::vector<std::int64_t> stamps;
+  for (const detection::SignalFrame& frame : frames.frames) {
+    for (const detection::AlarmEvent& e : bank.step(frame).events) {
+      if (e.raised) stamps.push_back(e.stamp_ns);
+    }
+  }
+  return stamps;
 }
 
 }  // namespace vtol::alfa

@@ -23,8 +23,16 @@ struct EvalConfig {
 };
 
 // Reads `frames:` and `detector:` of an alfa*.yaml; ConfigError on any bad field, including
-// a pair that reads a signal the frames do not carry.
+// a pair that reads a signal the frames do not carry. The second form reads an already
+// loaded (or edited) document; `root.file()` names it in errors.
 EvalConfig load_eval_config(const std::string& path);
+EvalConfig load_eval_config(const ConfigNode& root);
+
+// One data folder and the manifest entries to run from it.
+struct DataSet {
+  std::string dir;
+  std::vector<ManifestEntry> manifest;
+};
 
 struct AlarmRecord {
   std::string pair;
@@ -33,6 +41,7 @@ struct AlarmRecord {
 };
 
 struct SequenceResult {
+  std::string folder;                  // DataSet::dir it came from
   ManifestEntry entry;
   Verdict verdict;
   std::int64_t first_stamp_ns = 0;     // first frame of the sequence
@@ -43,18 +52,33 @@ struct SequenceResult {
   std::vector<TopicReport> topics;
 };
 
+struct FolderMetrics {
+  std::string folder;
+  Metrics metrics;
+};
+
 struct EvaluationReport {
   double timeout_s = 0.0;
   std::vector<SequenceResult> sequences;
-  Metrics total;
+  Metrics total;                               // pooled over every folder
   std::map<std::string, Metrics> by_failure;   // key: manifest `failed`
+  std::vector<FolderMetrics> per_folder;       // in the order the folders were given
 };
+
+// Fills total, by_failure and per_folder from `sequences` (whose verdicts are set).
+EvaluationReport summarize_report(std::vector<SequenceResult> sequences, double timeout_s);
 
 // Runs one sequence; writes <trace_dir>/<sequence>.csv and .json when trace_dir is not empty.
 SequenceResult evaluate_sequence(const std::string& data_dir, const ManifestEntry& entry, const EvalConfig& config,
                                  double timeout_s, const std::string& trace_dir);
 
+// Every sequence of every folder, pooled and per folder.
+EvaluationReport evaluate(const std::vector<DataSet>& data, const EvalConfig& config, double timeout_s,
+                          const std::string& trace_dir);
 EvaluationReport evaluate(const std::string& data_dir, const std::vector<ManifestEntry>& manifest,
                           const EvalConfig& config, double timeout_s, const std::string& trace_dir);
+
+// Stamps at which `bank` raises an alarm over `frames` (any pair): what the protocol judges.
+std::vector<std::int64_t> detection_stamps(const SequenceFrames& frames, const detection::DetectorBankConfig& bank);
 
 }  // namespace vtol::alfa
