@@ -1,6 +1,7 @@
 # Detection suite: the streaming core (RLS, ARX, Z-score, angles, bank, config), the node's
 # edge (topic conversion, pair subsets), the ALFA tooling (CSV, protocol, evaluation on the
-# real flights when ../shared/alfa exists), and the processes over DDS (integration).
+# real flights when ../shared/alfa exists; several folders and the cross-validation on
+# synthetic flights always), and the processes over DDS (integration).
 vtol_gtest(detection_core_test
   SOURCES rls_test.cpp arx_test.cpp zscore_test.cpp bank_test.cpp effectiveness_test.cpp
   DEPS vtol_detection vtol_detection_config
@@ -12,7 +13,7 @@ vtol_gtest(detection_node_edge_test
   LABELS detection)
 
 vtol_gtest(detection_alfa_test
-  SOURCES alfa_csv_test.cpp protocol_test.cpp alfa_eval_test.cpp
+  SOURCES alfa_csv_test.cpp protocol_test.cpp alfa_eval_test.cpp alfa_cv_test.cpp
   DEPS vtol_alfa
   LABELS detection
   TIMEOUT 180)

@@ -15,8 +15,10 @@ namespace {
 
 const std::string kSource = VTOL_SOURCE_DIR;
 const std::string kData = kSource + "/../shared/alfa";
+const std::string kMore = kSource + "/../shared/alfa_more";
 
 bool have_data() { return std::filesystem::exists(kData + "/manifest.csv"); }
+bool have_more() { return have_data() && std::filesystem::exists(kMore + "/manifest.csv"); }
 
 EvaluationReport run(const std::string& config, double timeout_s) {
   return evaluate(kData, read_manifest(kData + "/manifest.csv"), load_eval_config(kSource + "/" + config), timeout_s, "");
@@ -35,6 +37,23 @@ TEST(AlfaEvaluation, OurDetectorKeepsItsAccuracyOnTheRealFlights) {
   EXPECT_EQ(r.by_failure.at("rudder").tp, 3);
   EXPECT_EQ(r.by_failure.at("engines").tp, 7) << "thrust channel (with its regime condition)";
   EXPECT_GE(r.by_failure.at("aileron").tp, 1) << "roll effectiveness channel";
+}
+
+TEST(AlfaEvaluation, BothFoldersPooledAndPerFolder) {
+  if (!have_more()) GTEST_SKIP() << "ALFA data not found at " << kData << " and " << kMore;
+  const EvalConfig config = load_eval_config(kSource + "/config/detection/alfa.yaml");
+  const EvaluationReport pooled = evaluate({{kData, read_manifest(kData + "/manifest.csv")}, {kMore, read_manifest(kMore + "/manifest.csv")}},
+                                           config, 5.0, "");
+  const EvaluationReport alone = run("config/detection/alfa.yaml", 5.0);
+  ASSERT_EQ(pooled.per_folder.size(), 2u);
+  EXPECT_EQ(pooled.total.sequences, 30);
+  EXPECT_EQ(pooled.per_folder[0].metrics.sequences, 22);
+  EXPECT_EQ(pooled.per_folder[1].metrics.sequences, 8);
+  // A folder's figures do not depend on the folders evaluated with it.
+  EXPECT_EQ(pooled.per_folder[0].metrics.tp, alone.total.tp);
+  EXPECT_EQ(pooled.per_folder[0].metrics.fp, alone.total.fp);
+  EXPECT_DOUBLE_EQ(*pooled.per_folder[0].metrics.mean_detection_s, *alone.total.mean_detection_s);
+  EXPECT_EQ(pooled.total.tp, pooled.per_folder[0].metrics.tp + pooled.per_folder[1].metrics.tp);
 }
 
 TEST(AlfaEvaluation, FaithfulBaselineRunsAndIsBeaten) {
