@@ -143,3 +143,81 @@ TEST(DetectionConfig, RepositoryConfigurationsLoadAndBuildABank) {
 
 }  // namespace
 }  // namespace vtol::detection
+
+namespace vtol::detection {
+namespace {
+
+TEST(InputShape, HingesAndMagnitude) {
+  EXPECT_DOUBLE_EQ((InputTransform{InputShape::linear, 5.0}).apply(-2.0), -2.0);
+  EXPECT_DOUBLE_EQ((InputTransform{InputShape::above, 5.0}).apply(7.0), 2.0);
+  EXPECT_DOUBLE_EQ((InputTransform{InputShape::above, 5.0}).apply(3.0), 0.0);
+  EXPECT_DOUBLE_EQ((InputTransform{InputShape::below, -5.0}).apply(-8.0), -3.0);
+  EXPECT_DOUBLE_EQ((InputTransform{InputShape::below, -5.0}).apply(0.0), 0.0);
+  EXPECT_DOUBLE_EQ((InputTransform{InputShape::magnitude, 1.0}).apply(-1.0), 2.0);
+}
+
+// A response that saturates beyond a command of 4 (an autopilot at full throttle): the model
+// with a hinge input at the knee fits it, the linear one cannot.
+double rms_error(const char* inputs) {
+  const std::string text = std::string(R"(
+frame_rate_hz: 10
+defaults: {forgetting: 0.999, threshold: 1000, na: 0, bias: true}
+pairs:
+  - {name: p, output: s.measured, inputs: )") + inputs + "}\n";
+  DetectorBank bank(load_detector_setup(ConfigNode::parse(text)).bank);
+  SignalFrame frame;
+  frame.signals = {{"s", 0.0, 0.0, true}};
+  double sum = 0.0;
+  int n = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const double u = 6.0 * std::sin(0.013 * t) + 2.0 * std::sin(0.07 * t);
+    frame.stamp_ns = t * 100'000'000LL;
+    frame.signals[0].commanded = u;
+    frame.signals[0].measured = 0.5 * std::min(u, 4.0);
+    const PairResidual& r = bank.step(frame).residuals[0];
+    if (t > 1000 && r.valid) {
+      sum += r.error * r.error;
+      ++n;
+    }
+  }
+  return std::sqrt(sum / n);
+}
+
+TEST(InputShape, AHingeLetsALinearModelBendAtTheKnee) {
+  const double linear = rms_error("[{signal: s.commanded, nb: 1}]");
+  const double hinged = rms_error("[{signal: s.commanded, nb: 1}, {signal: s.commanded, nb: 1, above: 4}]");
+  EXPECT_GT(linear, 0.1);
+  EXPECT_LT(hinged, 0.01 * linear);
+}
+
+TEST(InputShape, ConfigurationErrorsNameTheField) {
+  const auto fails = [](const std::string& input, const std::string& expect) {
+    const std::string text = "frame_rate_hz: 10\npairs:\n  - {name: p, output: s.measured, na: 0, bias: true, forgetting: 0.99, "
+                             "threshold: 3, inputs: [" + input + "]}\n";
+    try {
+      load_detector_setup(ConfigNode::parse(text, "shape.yaml"));
+      ADD_FAILURE() << "expected a ConfigError for " << input;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
+  };
+  fails("{signal: s.commanded, nb: 1, above: 1, below: 0}", "at most one of above, below, magnitude");
+  fails("{signal: s.commanded, nb: 1, above: fast}", "above");
+  const DetectorSetup ok = load_detector_setup(ConfigNode::parse(
+      "frame_rate_hz: 10\npairs:\n  - {name: p, output: s.measured, na: 0, forgetting: 0.99, threshold: 3, direction: below,"
+      " contradiction_hold_s: 2, inputs: [{signal: s.commanded, nb: 1}, {signal: s.commanded, nb: 1, below: -2}]}\n"));
+  ASSERT_EQ(ok.bank.pairs[0].shapes.size(), 2u);
+  EXPECT_EQ(ok.bank.pairs[0].shapes[1].shape, InputShape::below);
+  EXPECT_DOUBLE_EQ(ok.bank.pairs[0].shapes[1].knee, -2.0);
+  EXPECT_EQ(ok.bank.pairs[0].monitor.contradiction_hold_samples, 20);
+  try {
+    load_detector_setup(ConfigNode::parse("frame_rate_hz: 10\npairs:\n  - {name: p, output: s.measured, na: 1, forgetting: 0.99,"
+                                          " threshold: 3, contradiction_hold_s: 2, inputs: []}\n"));
+    ADD_FAILURE() << "a two-sided monitor cannot hold on a contradiction";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("contradiction_hold_s"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace vtol::detection

@@ -145,3 +145,41 @@ TEST(ZScoreMonitor, RejectsNonFiniteErrors) {
 
 }  // namespace
 }  // namespace vtol::detection
+
+namespace vtol::detection {
+namespace {
+
+// A one-sided monitor held after an error of the sign its fault cannot produce: the fault's
+// sign just after is not alarmed (the model was shown wrong), the same error later is.
+TEST(ZScoreMonitor, ContradictionHoldsAOneSidedAlarm) {
+  for (const int hold : {0, 50}) {
+    SCOPED_TRACE(hold);
+    ZScoreConfig c = base();
+    c.direction = AlarmDirection::below;
+    c.contradiction_hold_samples = hold;
+    ZScoreMonitor m(c);
+    std::mt19937 rng(11);
+    std::int64_t stamp = 0;
+    feed_noise(m, 300, rng, stamp);
+    for (int i = 0; i < 5; ++i) EXPECT_FALSE(m.step(stamp++, 30.0).alarm);   // contradiction
+    bool early = false;
+    for (int i = 0; i < 10; ++i) early = m.step(stamp++, -30.0).alarm || early;
+    EXPECT_EQ(early, hold == 0);
+    feed_noise(m, 60, rng, stamp);   // past the hold
+    bool late = false;
+    for (int i = 0; i < 10; ++i) late = m.step(stamp++, -30.0).alarm || late;
+    EXPECT_TRUE(late);
+  }
+  ZScoreConfig both = base();
+  both.contradiction_hold_samples = 10;   // accepted, but a two-sided monitor has no impossible sign
+  ZScoreMonitor m(both);
+  std::mt19937 rng(12);
+  std::int64_t stamp = 0;
+  feed_noise(m, 300, rng, stamp);
+  bool raised = false;
+  for (int i = 0; i < 5; ++i) raised = m.step(stamp++, 30.0).raised || raised;
+  EXPECT_TRUE(raised);
+}
+
+}  // namespace
+}  // namespace vtol::detection

@@ -60,6 +60,21 @@ ChannelModel parse_model(const ConfigNode& n) {
   n.fail("expected arx or effectiveness, got '" + s + "'");
 }
 
+// `above: k`, `below: k` or `magnitude: k` on an input entry (at most one); none: linear.
+InputTransform parse_shape(const ConfigNode& in) {
+  InputTransform t;
+  int given = 0;
+  for (const auto& [key, shape] : {std::pair{"above", InputShape::above}, std::pair{"below", InputShape::below},
+                                   std::pair{"magnitude", InputShape::magnitude}}) {
+    if (!in.has(key)) continue;
+    ++given;
+    t.shape = shape;
+    t.knee = in.get_double_in(key, -1e12, 1e12);
+  }
+  if (given > 1) in.fail("an input takes at most one of above, below, magnitude");
+  return t;
+}
+
 // The ARX part: orders, horizon and RLS memory.
 void load_arx(const ConfigNode& pair, const PairFields& f, PairDetectorConfig& c) {
   c.arx.na = static_cast<int>(f.integer_in("na", 0, kMaxRegressors));
@@ -109,7 +124,11 @@ PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigN
     spec.delay = static_cast<int>(in.get_int_or("delay", 0));
     if (spec.delay < 0 || spec.delay > 1000) in.fail("delay", "must be in 0..1000 samples");
     c.arx.inputs.push_back(spec);
+    c.shapes.push_back(parse_shape(in));
   }
+  const auto linear = [](const InputTransform& t) { return t.shape == InputShape::linear; };
+  if (std::all_of(c.shapes.begin(), c.shapes.end(), linear)) c.shapes.clear();
+  if (c.model == ChannelModel::effectiveness && !c.shapes.empty()) pair["inputs"].fail("an effectiveness channel's input is linear");
   if (c.model == ChannelModel::arx) {
     load_arx(pair, f, c);
   } else {
@@ -127,6 +146,10 @@ PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigN
   m.min_sigma = f.number_in_or("min_sigma", 1e-12, 1e12, m.min_sigma);
   m.direction = f.has("direction") ? parse_direction(f.node("direction")) : AlarmDirection::both;
   m.freeze_when_alarmed = f.flag_or("freeze_when_alarmed", false);
+  m.contradiction_hold_samples = f.samples("contradiction_hold_s", 0, 0.0);
+  if (m.contradiction_hold_samples > 0 && m.direction == AlarmDirection::both) {
+    f.owner("contradiction_hold_s").fail("contradiction_hold_s", "needs a one-sided direction (above or below)");
+  }
   if (pair.has("regime")) {
     const ConfigNode regime = pair["regime"];
     if (!regime.is_sequence()) regime.fail("expected a list of {signal, max_abs, hold_s}");

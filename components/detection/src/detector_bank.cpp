@@ -22,10 +22,14 @@ DetectorBank::DetectorBank(const DetectorBankConfig& config) {
     Binding b;
     b.output = slot_for(p.output.signal);
     b.output_field = p.output.field;
+    if (!p.shapes.empty() && p.shapes.size() != p.inputs.size()) {
+      throw std::invalid_argument("pair '" + p.name + "': input shapes and inputs differ in count");
+    }
     for (const SignalRef& in : p.inputs) {
       b.inputs.push_back(slot_for(in.signal));
       b.input_fields.push_back(in.field);
     }
+    b.shapes = p.shapes;
     b.values.assign(p.inputs.size(), 0.0);
     for (const RegimeCondition& r : p.regime) b.regime.push_back(slot_for(r.signal.signal));
     bindings_.push_back(std::move(b));
@@ -107,6 +111,7 @@ const FrameResult& DetectorBank::step(const SignalFrame& frame) {
       const SignalSlot& s = slots_[b.inputs[k]];
       present = present && s.present;
       b.values[k] = field_of(s, b.input_fields[k]);
+      if (!b.shapes.empty()) b.values[k] = b.shapes[k].apply(b.values[k]);
     }
     if (!present) {
       ++missing_[p];

@@ -13,7 +13,7 @@ ZScoreMonitor::ZScoreMonitor(const ZScoreConfig& config)
       latch_(config.persistence_samples) {
   if (config.threshold <= 0.0 || config.persistence_samples < 1 || config.window_samples < 1 ||
       config.scale_samples < 0 || config.clip_sigma < 0.0 || !(config.min_sigma > 0.0) ||
-      config.stabilisation_samples < 0) {
+      config.stabilisation_samples < 0 || config.contradiction_hold_samples < 0) {
     throw std::invalid_argument("Z-score monitor: invalid configuration");
   }
 }
@@ -27,6 +27,15 @@ bool ZScoreMonitor::beyond(double statistic) const {
     case AlarmDirection::both: break;
   }
   return std::abs(statistic) > config_.threshold;
+}
+
+bool ZScoreMonitor::contradicts(double statistic) const {
+  switch (config_.direction) {
+    case AlarmDirection::above: return statistic < -config_.threshold;
+    case AlarmDirection::below: return statistic > config_.threshold;
+    case AlarmDirection::both: break;
+  }
+  return false;
 }
 
 void ZScoreMonitor::RunningMoments::learn(double value, long samples, const ZScoreConfig& config) {
@@ -73,7 +82,13 @@ ZScoreStep ZScoreMonitor::step(std::int64_t stamp_ns, double error) {
                                           : 0.0;
 
   out.stabilised = samples_ >= config_.stabilisation_samples;
-  out.beyond = out.stabilised && beyond(out.statistic);
+  if (out.stabilised && contradicts(out.statistic)) {
+    since_contradiction_ = 0;
+  } else if (since_contradiction_ >= 0) {
+    ++since_contradiction_;
+  }
+  const bool held = since_contradiction_ >= 0 && since_contradiction_ < config_.contradiction_hold_samples;
+  out.beyond = out.stabilised && !held && beyond(out.statistic);
   const LatchStep latch = latch_.step(stamp_ns, out.beyond);
   out.alarm = latch.alarm;
   out.raised = latch.raised;

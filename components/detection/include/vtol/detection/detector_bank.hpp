@@ -9,7 +9,8 @@
 // is made continuous; the commanded value is put on the same branch, commanded = measured +
 // wrap(commanded - measured)), and steps every pair. A frame whose stamp does not increase
 // is rejected and counted; a pair whose signals are missing or invalid skips the frame and
-// counts it. No allocation after the first frame of a given layout.
+// counts it. Inputs are shaped (input_shape.hpp) after the field is taken. No allocation
+// after the first frame of a given layout.
 #pragma once
 
 #include <cstdint>
@@ -77,6 +78,7 @@ class DetectorBank {
     SignalField output_field = SignalField::measured;
     std::vector<std::size_t> inputs;
     std::vector<SignalField> input_fields;
+    std::vector<InputTransform> shapes;   // empty: every input linear
     std::vector<double> values;   // scratch u(t)
     std::vector<std::size_t> regime;   // slots of the regime conditions' signals
   };

@@ -19,6 +19,7 @@
 #include "vtol/detection/alarm_latch.hpp"
 #include "vtol/detection/arx_model.hpp"
 #include "vtol/detection/effectiveness_estimator.hpp"
+#include "vtol/detection/input_shape.hpp"
 #include "vtol/detection/zscore_monitor.hpp"
 
 namespace vtol::detection {
@@ -49,6 +50,7 @@ struct PairDetectorConfig {
   ChannelModel model = ChannelModel::arx;
   SignalRef output;
   std::vector<SignalRef> inputs;     // arx: parallel to arx.inputs; effectiveness: exactly one
+  std::vector<InputTransform> shapes;  // parallel to inputs (applied by the bank); empty: all linear
   ArxSpec arx;
   RlsConfig rls;
   EffectivenessConfig effectiveness;

@@ -38,6 +38,11 @@ struct ZScoreConfig {
   double min_sigma = 1e-9;         // floor on sigma, in the unit of the error
   AlarmDirection direction = AlarmDirection::both;
   bool freeze_when_alarmed = false;
+  // One-sided only: after the statistic went beyond the threshold on the side the fault
+  // cannot produce, no alarm for this many samples. An error of the impossible sign (more
+  // thrust than the model predicts) says the model does not hold in this manoeuvre, so an
+  // error of the other sign just after it is no evidence of a fault either.
+  int contradiction_hold_samples = 0;
 };
 
 struct ZScoreStep {
@@ -79,6 +84,7 @@ class ZScoreMonitor {
     void learn(double value, long samples, const ZScoreConfig& config);
   };
   bool beyond(double statistic) const;
+  bool contradicts(double statistic) const;
 
   ZScoreConfig config_;
   RunningMoments error_;
@@ -88,6 +94,7 @@ class ZScoreMonitor {
   SampleHistory window_;
   double window_sum_ = 0.0;
   long window_pushes_ = 0;
+  long since_contradiction_ = -1;   // samples since the last contradiction; -1: none yet
   AlarmLatch latch_;
 };
 
