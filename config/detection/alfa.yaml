@@ -8,12 +8,14 @@
 #             energy controller reacts to: vertical specific force (lift, hence induced
 #             drag), airspeed and altitude errors, the pitch command and the bank angle. An
 #             engine that quits removes T at once: f_x falls below the model. One-sided.
-#             Regime: the model is linear in what drives the throttle, so it holds only while
-#             the energy controller does not saturate. A pitch command beyond 15 deg (the
-#             order of ArduPlane's default pitch limit in automatic throttle modes,
-#             TECS_PITCH_MAX) marks a climb or dive at full or idle throttle; the channel
-#             neither learns nor alarms then and for 10 s after (the throttle recovering).
-#             Without it, idle throttle in a dive looks exactly like a dead engine.
+#             Saturation: the throttle goes to full or idle when the pitch command leaves the
+#             cruise band, so the pitch command also enters as two hinges (the part above
+#             +5 deg and below -5 deg): the model bends there instead of going blind (the
+#             former regime gate, |pitch command| <= 15 deg + 10 s, left the channel blind in
+#             15 % of frames and in the emergency manoeuvres after an engine failure).
+#             Contradiction hold: f_x far *above* the model is something no engine failure
+#             does; it means the model does not hold in this manoeuvre, so a low f_x in the
+#             20 s after it is not taken as a failure either.
 #   sideforce lateral specific force explained by yaw and roll rates. A stuck rudder
 #             produces sideslip, hence a side force no turn explains.
 #   pitch_oe  measured pitch simulated 1 s ahead from the pitch commands with the
@@ -34,12 +36,14 @@
 # against changes of flight condition. Warm-up: 10 s of model fitting, then 10 s of
 # statistics, before any alarm.
 #
-# Thresholds differ per channel because their error distributions differ (the pitch
-# channel's error has heavy tails from the 2.5 Hz attitude updates); the Z-score ones were
-# chosen as round values above the largest healthy excursion seen on these flights, which is
-# tuning on this data; the effectiveness ratio's 0.5 is physical (half the control power) and
-# every value from 0.35 to 0.65 gives the same result. See docs/DETECTION.md for the margins,
-# the sensitivity of each number and what that means for other flights.
+# Thresholds and the thrust channel's window, clip and hold are the free parameters declared
+# in `cv:` below; the values here are the ones `vtol-alfa cv` chooses on all 30 flights of
+# ../shared/alfa and ../shared/alfa_more (the same choice in 29 or 30 of the 30
+# leave-one-flight-out folds). What they are worth on a flight they were not chosen on is
+# the cross-validated figure, not the in-sample one: see docs/DETECTION.md, which also gives
+# the margins and what is still missed. The hinge knees (+-5 deg) are not in the grid: they
+# were picked among 3, 5, 10 and 15 deg by their cross-validated result, a choice made on
+# the same flights (with the knees free as well, the cross-validated accuracy is lower).
 frames:
   clock_topic: mavros-nav_info-roll      # ~20 Hz, one frame per message
   max_age_s: 1.0
@@ -79,9 +83,13 @@ detector:
         - {signal: pitch.commanded, nb: 1}
         - {signal: alt_error.measured, nb: 1}
         - {signal: roll.measured, nb: 1}
+        - {signal: pitch.commanded, nb: 1, above: 5}    # deg: climbing at full throttle
+        - {signal: pitch.commanded, nb: 1, below: -5}   # deg: diving at idle
       direction: below
-      threshold: 4.5
-      regime: [{signal: pitch.commanded, max_abs: 15, hold_s: 10}]
+      threshold: 3.8
+      window_s: 0.5
+      clip_sigma: 2.0
+      contradiction_hold_s: 20
     - name: sideforce
       output: accel_y.measured
       inputs:
@@ -105,3 +113,18 @@ detector:
       persistence_s: 1.0
       threshold: 0.5
       freeze_when_alarmed: true            # a detected loss is not learnt as the new normal
+
+# Free parameters for `vtol-alfa cv` (tools/alfa/include/vtol/alfa/search_space.hpp): each
+# list in value order (neighbours in the list are neighbours in value, which the choice uses
+# to prefer a plateau over an edge). Grid: 6 x 3 x 2 x 3 x 3 x 3 x 3 = 2916 points; the whole
+# leave-one-flight-out run over the 30 flights takes a few seconds on one core.
+cv:
+  folds: flight
+  parameters:
+    - {pair: thrust, key: threshold, values: [3.5, 3.8, 4.0, 4.5, 5.0, 5.5]}
+    - {pair: thrust, key: window_s, values: [0.5, 1.0, 2.0]}
+    - {pair: thrust, key: clip_sigma, values: [2.0, 3.0]}
+    - {pair: thrust, key: contradiction_hold_s, values: [5, 10, 20]}
+    - {pair: sideforce, key: threshold, values: [5.0, 7.0, 9.0]}
+    - {pair: pitch_oe, key: threshold, values: [6.0, 7.0, 8.0]}
+    - {pair: roll_effect, key: threshold, values: [0.4, 0.5, 0.6]}

@@ -174,6 +174,18 @@ TEST_F(SyntheticFlights, AFaultOnlyInTheHeldOutFlightCannotBeLearnt) {
   EXPECT_EQ(cv.in_sample_best.sequences[0].verdict.outcome, Outcome::true_positive) << "in-sample it is found";
 }
 
+TEST_F(SyntheticFlights, TiedPointsResolveToThePlateauNotTheEdge) {
+  // 8, 12 and 16 all separate the fault from noise; 8 sits next to 0.3 (false alarms
+  // everywhere), 16 between detecting values only: it is chosen although 8 is listed first.
+  two_folders();
+  std::string text = kConfig;
+  text = text.substr(0, text.find("cv:")) + "cv: {parameters: [{pair: gain, key: threshold, values: [8, 0.3, 12, 16]}]}\n";
+  std::ofstream(config_) << text;
+  const CvReport cv = cross_validate(data({"one", "two"}), config_, std::nullopt, 5.0);
+  EXPECT_EQ(cv.best_values, (std::vector<std::string>{"16"}));
+  EXPECT_EQ(cv.in_sample_best.total.tp + cv.in_sample_best.total.tn, 5);
+}
+
 TEST_F(SyntheticFlights, BadSearchSpacesNameTheField) {
   const auto fails_with = [&](const std::string& cv, const std::string& expect) {
     std::string text = kConfig;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "vtol/alfa/cross_validation.hpp"
 #include "vtol/alfa/evaluation.hpp"
 
 namespace vtol::alfa {
@@ -28,14 +29,14 @@ TEST(AlfaEvaluation, OurDetectorKeepsItsAccuracyOnTheRealFlights) {
   if (!have_data()) GTEST_SKIP() << "ALFA data not found at " << kData << " (the dataset is not in the repository)";
   const EvaluationReport r = run("config/detection/alfa.yaml", 5.0);
   ASSERT_EQ(r.total.sequences, 22);
-  // Achieved: 17 of 22 (77.3 %), no false positive, mean 1.28 s; a regression in any channel
+  // Achieved: 17 of 22 (77.3 %), no false positive, mean 1.19 s; a regression in any channel
   // fails here.
   EXPECT_GE(r.total.tp + r.total.tn, 17);
   ASSERT_TRUE(r.total.mean_detection_s.has_value());
-  EXPECT_LE(*r.total.mean_detection_s, 2.0);
+  EXPECT_LE(*r.total.mean_detection_s, 1.5);
   EXPECT_EQ(r.total.fp, 0) << "an alarm before the onset (or on a no-failure flight)";
   EXPECT_EQ(r.by_failure.at("rudder").tp, 3);
-  EXPECT_EQ(r.by_failure.at("engines").tp, 7) << "thrust channel (with its regime condition)";
+  EXPECT_EQ(r.by_failure.at("engines").tp, 7) << "thrust channel (hinged pitch command, contradiction hold)";
   EXPECT_GE(r.by_failure.at("aileron").tp, 1) << "roll effectiveness channel";
 }
 
@@ -54,6 +55,29 @@ TEST(AlfaEvaluation, BothFoldersPooledAndPerFolder) {
   EXPECT_EQ(pooled.per_folder[0].metrics.fp, alone.total.fp);
   EXPECT_DOUBLE_EQ(*pooled.per_folder[0].metrics.mean_detection_s, *alone.total.mean_detection_s);
   EXPECT_EQ(pooled.total.tp, pooled.per_folder[0].metrics.tp + pooled.per_folder[1].metrics.tp);
+  // Achieved: 23 of 30, no false positive; 4 of the 5 engine failures with an emergency
+  // trajectory (the regime-gated channel found 1 of them and raised a false alarm on another).
+  EXPECT_GE(pooled.total.tp + pooled.total.tn, 23);
+  EXPECT_EQ(pooled.total.fp, 0);
+  EXPECT_GE(pooled.per_folder[1].metrics.tp, 4);
+}
+
+TEST(AlfaEvaluation, CrossValidatedOnBothFolders) {
+  if (!have_more()) GTEST_SKIP() << "ALFA data not found at " << kData << " and " << kMore;
+  const CvReport cv = cross_validate({{kData, read_manifest(kData + "/manifest.csv")}, {kMore, read_manifest(kMore + "/manifest.csv")}},
+                                     kSource + "/config/detection/alfa.yaml", FoldKind::flight, 5.0);
+  EXPECT_EQ(cv.fold_count, 30u);
+  // The shipped values are the choice on all 30 flights: the same verdict on every flight.
+  ASSERT_EQ(cv.in_sample.sequences.size(), cv.in_sample_best.sequences.size());
+  for (std::size_t i = 0; i < cv.in_sample.sequences.size(); ++i) {
+    EXPECT_EQ(cv.in_sample.sequences[i].verdict.outcome, cv.in_sample_best.sequences[i].verdict.outcome)
+        << cv.in_sample.sequences[i].entry.sequence << ": alfa.yaml no longer holds the values cv chooses on all flights";
+  }
+  // Achieved: 22 of 30 (73.3 %), precision 100 %, mean 0.99 s.
+  EXPECT_GE(cv.cross_validated.total.tp + cv.cross_validated.total.tn, 22);
+  EXPECT_EQ(cv.cross_validated.total.fp, 0);
+  ASSERT_TRUE(cv.cross_validated.total.mean_detection_s.has_value());
+  EXPECT_LE(*cv.cross_validated.total.mean_detection_s, 1.5);
 }
 
 TEST(AlfaEvaluation, FaithfulBaselineRunsAndIsBeaten) {

@@ -3,6 +3,7 @@
 #include "vtol/alfa/cross_validation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -76,29 +77,23 @@ Earliest earliest(const std::vector<const FirstStamps*>& stamps, std::size_t f) 
   return e;
 }
 
-struct Score {
+// One grid point's verdicts on some flights: what the choice is made on.
+struct Tally {
   int correct = 0;
   int fp = 0;
-  int tp = 0;
-  double detection_sum_s = 0.0;
 
   void add(const Verdict& v) {
     correct += (v.outcome == Outcome::true_positive || v.outcome == Outcome::true_negative) ? 1 : 0;
     fp += v.outcome == Outcome::false_positive ? 1 : 0;
-    if (v.outcome == Outcome::true_positive) {
-      ++tp;
-      detection_sum_s += *v.detection_s;
-    }
   }
-  Score minus(const Score& o) const { return {correct - o.correct, fp - o.fp, tp - o.tp, detection_sum_s - o.detection_sum_s}; }
-  double mean_s() const { return tp > 0 ? detection_sum_s / tp : std::numeric_limits<double>::infinity(); }
+  Tally minus(const Tally& o) const { return {correct - o.correct, fp - o.fp}; }
+  bool operator==(const Tally& o) const { return correct == o.correct && fp == o.fp; }
 };
 
-// Strictly better: ties keep the earlier grid point.
-bool better(const Score& a, const Score& b) {
+// Strictly better: more correct verdicts, then fewer false positives.
+bool better(const Tally& a, const Tally& b) {
   if (a.correct != b.correct) return a.correct > b.correct;
-  if (a.fp != b.fp) return a.fp < b.fp;
-  return a.mean_s() < b.mean_s() - 1e-9;
+  return a.fp < b.fp;
 }
 
 class Grid {
@@ -112,6 +107,16 @@ class Grid {
       points_ *= n;
     }
     stamps_.resize(pairs_.size());
+    // Each parameter is one digit of the point index: pairs in order, a pair's parameters in
+    // cv order, the last the least significant.
+    std::size_t stride = 1;
+    for (std::size_t p = pairs_.size(); p-- > 0;) {
+      for (std::size_t k = pairs_[p].parameters.size(); k-- > 0;) {
+        const std::size_t size = pairs_[p].settings.empty() ? 1 : count_values(pairs_[p], k);
+        digits_.push_back({stride, size});
+        stride *= size;
+      }
+    }
   }
   std::size_t points() const { return points_; }
 
@@ -143,8 +148,30 @@ class Grid {
   }
   const std::string& pair_name(std::size_t p) const { return pairs_[p].name; }
 
+  // Points one value away from `point` in one parameter.
+  void neighbours(std::size_t point, std::vector<std::size_t>& out) const {
+    out.clear();
+    for (const Digit& d : digits_) {
+      const std::size_t value = (point / d.stride) % d.size;
+      if (value > 0) out.push_back(point - d.stride);
+      if (value + 1 < d.size) out.push_back(point + d.stride);
+    }
+  }
+
  private:
+  struct Digit {
+    std::size_t stride;
+    std::size_t size;
+  };
+  // Values of a pair's k-th parameter: the largest index used in its settings, plus one.
+  static std::size_t count_values(const PairGrid& g, std::size_t k) {
+    std::size_t n = 0;
+    for (const auto& setting : g.settings) n = std::max(n, setting[k] + 1);
+    return n;
+  }
+
   std::vector<PairGrid> pairs_;
+  std::vector<Digit> digits_;
   std::vector<std::size_t> sizes_;
   std::size_t points_ = 1;
   std::vector<const FirstStamps*> stamps_;
@@ -182,6 +209,38 @@ std::vector<Flight> load_flights(const std::vector<DataSet>& data, const EvalCon
   }
   fold_count = folds == FoldKind::flight ? flights.size() : fold_of_day.size();
   return flights;
+}
+
+// The point to ship given a tally per point: the best tally; among the points that share it,
+// the one whose neighbours (one value away in one parameter) score best on average, so that
+// a choice sits on a plateau rather than on an edge where the next flight may fall off;
+// then the first in grid order.
+template <typename TallyOf>
+std::size_t choose(const Grid& grid, const TallyOf& tally_of) {
+  Tally best = tally_of(0);
+  for (std::size_t point = 1; point < grid.points(); ++point) {
+    if (better(tally_of(point), best)) best = tally_of(point);
+  }
+  std::size_t chosen = 0;
+  double chosen_correct = -1.0, chosen_fp = 0.0;
+  std::vector<std::size_t> near;
+  for (std::size_t point = 0; point < grid.points(); ++point) {
+    if (!(tally_of(point) == best)) continue;
+    grid.neighbours(point, near);
+    double correct = best.correct, fp = best.fp;
+    for (std::size_t n : near) {
+      correct += tally_of(n).correct;
+      fp += tally_of(n).fp;
+    }
+    correct /= static_cast<double>(near.size() + 1);
+    fp /= static_cast<double>(near.size() + 1);
+    if (correct > chosen_correct + 1e-12 || (std::abs(correct - chosen_correct) <= 1e-12 && fp < chosen_fp - 1e-12)) {
+      chosen = point;
+      chosen_correct = correct;
+      chosen_fp = fp;
+    }
+  }
+  return chosen;
 }
 
 }  // namespace
@@ -228,37 +287,29 @@ CvReport cross_validate(const std::vector<DataSet>& data, const std::string& con
   Grid grid(std::move(pairs), root["cv"]["parameters"]);
   report.grid_points = grid.points();
 
-  // One pass over the grid: every fold's best training score and the best overall.
-  std::vector<Score> best_train(report.fold_count);
-  std::vector<std::size_t> best_point(report.fold_count, 0);
-  std::vector<bool> seen(report.fold_count, false);
-  Score best_all;
-  std::size_t best_all_point = 0;
-  std::vector<Score> per_fold(report.fold_count);
+  // One pass over the grid: every point's tally per fold; the last column is the total.
+  const std::size_t columns = report.fold_count + 1;
+  std::vector<Tally> tallies(grid.points() * columns);
   for (std::size_t point = 0; point < grid.points(); ++point) {
     const auto& stamps = grid.at(point);
-    std::fill(per_fold.begin(), per_fold.end(), Score{});
-    Score total;
+    Tally* row = &tallies[point * columns];
     for (std::size_t f = 0; f < flights.size(); ++f) {
       const Earliest e = earliest(stamps, f);
       const Verdict v = judge_sequence(flights[f].entry.onset_ns,
                                        e.stamp ? std::vector<std::int64_t>{*e.stamp} : std::vector<std::int64_t>{}, timeout_s);
-      per_fold[flights[f].fold].add(v);
-      total.add(v);
-    }
-    for (std::size_t k = 0; k < report.fold_count; ++k) {
-      const Score train = total.minus(per_fold[k]);
-      if (!seen[k] || better(train, best_train[k])) {
-        best_train[k] = train;
-        best_point[k] = point;
-        seen[k] = true;
-      }
-    }
-    if (point == 0 || better(total, best_all)) {
-      best_all = total;
-      best_all_point = point;
+      row[flights[f].fold].add(v);
+      row[report.fold_count].add(v);
     }
   }
+  const auto training = [&](std::size_t fold) {
+    return [&, fold](std::size_t point) {
+      const Tally& total = tallies[point * columns + report.fold_count];
+      return fold == report.fold_count ? total : total.minus(tallies[point * columns + fold]);
+    };
+  };
+  std::vector<std::size_t> best_point(report.fold_count);
+  for (std::size_t k = 0; k < report.fold_count; ++k) best_point[k] = choose(grid, training(k));
+  const std::size_t best_all_point = choose(grid, training(report.fold_count));
 
   std::vector<SequenceResult> as_written, best, held_out;
   std::vector<bool> fold_reported(report.fold_count, false);

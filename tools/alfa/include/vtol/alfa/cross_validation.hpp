@@ -7,9 +7,12 @@
 // detections (pairs share nothing), so every grid point's verdict on every flight follows
 // without running the detector again. For each fold (one flight, or one day's flights) the
 // grid point with the best score on the other folds is chosen and the fold's flights are
-// scored with it: nothing of a held-out flight enters the choice made for it. Score: most
-// correct verdicts, then fewest false positives, then the lowest mean detection time, then
-// the first in grid order (values listed in order of preference).
+// scored with it: nothing of a held-out flight enters the choice made for it. Choice: most
+// correct verdicts, then fewest false positives; among the points tied on both, the one
+// whose neighbours (one value away in one parameter) have the most correct verdicts and then
+// the fewest false positives on average (a plateau, not an edge: an edge is where the next
+// flight falls off), then the first in grid order (values listed in order of preference).
+// Detection time does not enter the choice: it would pull every threshold to the edge.
 #pragma once
 
 #include <optional>
@@ -42,7 +45,7 @@ struct CvReport {
 // Runs the search; `folds` overrides cv.folds. ConfigError on a bad cv block or a grid
 // point the detector rejects; InputError on unreadable flights, or day folds for a
 // sequence name without a date. Refuses grids above kMaxGridPoints.
-constexpr std::size_t kMaxGridPoints = 2'000'000;
+constexpr std::size_t kMaxGridPoints = 200'000;
 CvReport cross_validate(const std::vector<DataSet>& data, const std::string& config_path,
                         std::optional<FoldKind> folds, double timeout_s);
 
