@@ -25,5 +25,5 @@ vtol_executable(vtol-detector
   DEPS vtol_detection_node vtol_detection_config)
 
 vtol_benchmark(detection_benchmark
-  SOURCES bench/rls_benchmark.cpp
-  DEPS vtol_detection)
+  SOURCES bench/rls_benchmark.cpp bench/bank_benchmark.cpp
+  DEPS vtol_detection vtol_detection_config)
