@@ -39,9 +39,10 @@
 # Thresholds and the thrust channel's window, clip and hold are the free parameters declared
 # in `cv:` below; the values here are the ones `vtol-alfa cv` chooses on all 30 flights of
 # ../shared/alfa and ../shared/alfa_more (the same choice in 29 or 30 of the 30
-# leave-one-flight-out folds). What they are worth on a flight they were not chosen on is
-# the cross-validated figure, not the in-sample one: see docs/DETECTION.md, which also gives
-# the margins and what is still missed. The hinge knees (+-5 deg) are not in the grid: they
+# leave-one-flight-out folds); thresholds step by 0.5 sigma, a finer grid only finds edges.
+# What they are worth on a flight they were not chosen on is the cross-validated figure, not
+# the in-sample one: see docs/DETECTION.md, which also gives the margins and what is still
+# missed. The hinge knees (+-5 deg) are not in the grid: they
 # were picked among 3, 5, 10 and 15 deg by their cross-validated result, a choice made on
 # the same flights (with the knees free as well, the cross-validated accuracy is lower).
 frames:
@@ -86,8 +87,8 @@ detector:
         - {signal: pitch.commanded, nb: 1, above: 5}    # deg: climbing at full throttle
         - {signal: pitch.commanded, nb: 1, below: -5}   # deg: diving at idle
       direction: below
-      threshold: 3.8
-      window_s: 0.5
+      threshold: 4.0
+      window_s: 1.0
       clip_sigma: 2.0
       contradiction_hold_s: 20
     - name: sideforce
@@ -116,12 +117,12 @@ detector:
 
 # Free parameters for `vtol-alfa cv` (tools/alfa/include/vtol/alfa/search_space.hpp): each
 # list in value order (neighbours in the list are neighbours in value, which the choice uses
-# to prefer a plateau over an edge). Grid: 6 x 3 x 2 x 3 x 3 x 3 x 3 = 2916 points; the whole
+# to prefer a plateau over an edge). Grid: 5 x 3 x 2 x 3 x 3 x 3 x 3 = 2430 points; the whole
 # leave-one-flight-out run over the 30 flights takes a few seconds on one core.
 cv:
   folds: flight
   parameters:
-    - {pair: thrust, key: threshold, values: [3.5, 3.8, 4.0, 4.5, 5.0, 5.5]}
+    - {pair: thrust, key: threshold, values: [3.5, 4.0, 4.5, 5.0, 5.5]}
     - {pair: thrust, key: window_s, values: [0.5, 1.0, 2.0]}
     - {pair: thrust, key: clip_sigma, values: [2.0, 3.0]}
     - {pair: thrust, key: contradiction_hold_s, values: [5, 10, 20]}

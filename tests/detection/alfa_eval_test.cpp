@@ -29,7 +29,7 @@ TEST(AlfaEvaluation, OurDetectorKeepsItsAccuracyOnTheRealFlights) {
   if (!have_data()) GTEST_SKIP() << "ALFA data not found at " << kData << " (the dataset is not in the repository)";
   const EvaluationReport r = run("config/detection/alfa.yaml", 5.0);
   ASSERT_EQ(r.total.sequences, 22);
-  // Achieved: 17 of 22 (77.3 %), no false positive, mean 1.19 s; a regression in any channel
+  // Achieved: 17 of 22 (77.3 %), no false positive, mean 1.30 s; a regression in any channel
   // fails here.
   EXPECT_GE(r.total.tp + r.total.tn, 17);
   ASSERT_TRUE(r.total.mean_detection_s.has_value());
@@ -73,7 +73,7 @@ TEST(AlfaEvaluation, CrossValidatedOnBothFolders) {
     EXPECT_EQ(cv.in_sample.sequences[i].verdict.outcome, cv.in_sample_best.sequences[i].verdict.outcome)
         << cv.in_sample.sequences[i].entry.sequence << ": alfa.yaml no longer holds the values cv chooses on all flights";
   }
-  // Achieved: 22 of 30 (73.3 %), precision 100 %, mean 0.99 s.
+  // Achieved: 22 of 30 (73.3 %), precision 100 %, mean 1.14 s.
   EXPECT_GE(cv.cross_validated.total.tp + cv.cross_validated.total.tn, 22);
   EXPECT_EQ(cv.cross_validated.total.fp, 0);
   ASSERT_TRUE(cv.cross_validated.total.mean_detection_s.has_value());

@@ -115,7 +115,8 @@ void write_trace_meta(const std::string& path, const SequenceResult& r, const Ev
     out << (i ? ", " : "") << "{\"name\": " << json_quoted(p.name) << ", \"model\": \""
         << (effectiveness ? "effectiveness" : "arx") << "\", \"output\": " << json_quoted(p.output.signal)
         << ", \"threshold\": " << p.monitor.threshold << ", \"direction\": \"" << dir
-        << "\", \"persistence_samples\": " << p.monitor.persistence_samples << "}";
+        << "\", \"persistence_samples\": " << p.monitor.persistence_samples
+        << ", \"contradiction_hold_samples\": " << p.monitor.contradiction_hold_samples << "}";
   }
   out << "], \"alarms\": [";
   for (std::size_t i = 0; i < r.alarms.size(); ++i) {
