@@ -24,6 +24,13 @@ bool feed_noise(ZScoreMonitor& m, int n, std::mt19937& rng, std::int64_t& stamp)
   return raised;
 }
 
+// Feeds `error` n times; returns whether the alarm was on after any of them.
+bool alarmed(ZScoreMonitor& m, int n, double error, std::int64_t& stamp) {
+  bool on = false;
+  for (int i = 0; i < n; ++i) on = m.step(stamp++, error).alarm || on;
+  return on;
+}
+
 TEST(ZScoreMonitor, NoAlarmBeforeTheStabilisationGate) {
   ZScoreMonitor m(base());
   std::mt19937 rng(6);
@@ -161,14 +168,10 @@ TEST(ZScoreMonitor, ContradictionHoldsAOneSidedAlarm) {
     std::mt19937 rng(11);
     std::int64_t stamp = 0;
     feed_noise(m, 300, rng, stamp);
-    for (int i = 0; i < 5; ++i) EXPECT_FALSE(m.step(stamp++, 30.0).alarm);   // contradiction
-    bool early = false;
-    for (int i = 0; i < 10; ++i) early = m.step(stamp++, -30.0).alarm || early;
-    EXPECT_EQ(early, hold == 0);
+    EXPECT_FALSE(alarmed(m, 5, 30.0, stamp));   // contradiction
+    EXPECT_EQ(alarmed(m, 10, -30.0, stamp), hold == 0);
     feed_noise(m, 60, rng, stamp);   // past the hold
-    bool late = false;
-    for (int i = 0; i < 10; ++i) late = m.step(stamp++, -30.0).alarm || late;
-    EXPECT_TRUE(late);
+    EXPECT_TRUE(alarmed(m, 10, -30.0, stamp));
   }
   ZScoreConfig both = base();
   both.contradiction_hold_samples = 10;   // accepted, but a two-sided monitor has no impossible sign
@@ -176,9 +179,7 @@ TEST(ZScoreMonitor, ContradictionHoldsAOneSidedAlarm) {
   std::mt19937 rng(12);
   std::int64_t stamp = 0;
   feed_noise(m, 300, rng, stamp);
-  bool raised = false;
-  for (int i = 0; i < 5; ++i) raised = m.step(stamp++, 30.0).raised || raised;
-  EXPECT_TRUE(raised);
+  EXPECT_TRUE(alarmed(m, 5, 30.0, stamp));
 }
 
 }  // namespace
