@@ -8,14 +8,14 @@
 #             energy controller reacts to: vertical specific force (lift, hence induced
 #             drag), airspeed and altitude errors, the pitch command and the bank angle. An
 #             engine that quits removes T at once: f_x falls below the model. One-sided.
-#             Saturation: the throttle goes to full or idle when the pitch command leaves the
-#             cruise band, so the pitch command also enters as two hinges (the part above
-#             +5 deg and below -5 deg): the model bends there instead of going blind (the
+#             Saturation: the throttle goes to full in a steep climb and towards idle in any
+#             descent, so the pitch command also enters as two hinges (the part above +15 deg
+#             and the part below -3 deg): the model bends there instead of going blind (the
 #             former regime gate, |pitch command| <= 15 deg + 10 s, left the channel blind in
 #             15 % of frames and in the emergency manoeuvres after an engine failure).
 #             Contradiction hold: f_x far *above* the model is something no engine failure
 #             does; it means the model does not hold in this manoeuvre, so a low f_x in the
-#             20 s after it is not taken as a failure either.
+#             10 s after it is not taken as a failure either.
 #   sideforce lateral specific force explained by yaw and roll rates. A stuck rudder
 #             produces sideslip, hence a side force no turn explains.
 #   pitch_oe  measured pitch simulated 1 s ahead from the pitch commands with the
@@ -32,19 +32,17 @@
 # Scoring: errors are averaged over 1 s (a fault is a persistent bias, sensor noise is
 # not), the average is Z-scored against its own running mean and spread over 60 s, and the
 # statistics learn only errors clipped at 3 sigma, so a fault cannot hide by inflating the
-# spread. Model memory: forgetting 0.998 (~25 s at 20 Hz), slow against a failure, fast
+# spread (thrust: 0.5 s and 2 sigma, the cv choice). Model memory: forgetting 0.998 (~25 s at 20 Hz), slow against a failure, fast
 # against changes of flight condition. Warm-up: 10 s of model fitting, then 10 s of
 # statistics, before any alarm.
 #
-# Thresholds and the thrust channel's window, clip and hold are the free parameters declared
-# in `cv:` below; the values here are the ones `vtol-alfa cv` chooses on all 30 flights of
-# ../shared/alfa and ../shared/alfa_more (the same choice in 29 or 30 of the 30
+# Thresholds, the thrust channel's window, clip and hold and its hinge knees are the free
+# parameters declared in `cv:` below; the values here are the ones `vtol-alfa cv` chooses on
+# all 30 flights of ../shared/alfa and ../shared/alfa_more (the choice of most of the 30
 # leave-one-flight-out folds); thresholds step by 0.5 sigma, a finer grid only finds edges.
 # What they are worth on a flight they were not chosen on is the cross-validated figure, not
 # the in-sample one: see docs/DETECTION.md, which also gives the margins and what is still
-# missed. The hinge knees (+-5 deg) are not in the grid: they
-# were picked among 3, 5, 10 and 15 deg by their cross-validated result, a choice made on
-# the same flights (with the knees free as well, the cross-validated accuracy is lower).
+# missed.
 frames:
   clock_topic: mavros-nav_info-roll      # ~20 Hz, one frame per message
   max_age_s: 1.0
@@ -84,13 +82,13 @@ detector:
         - {signal: pitch.commanded, nb: 1}
         - {signal: alt_error.measured, nb: 1}
         - {signal: roll.measured, nb: 1}
-        - {signal: pitch.commanded, nb: 1, above: 5}    # deg: climbing at full throttle
-        - {signal: pitch.commanded, nb: 1, below: -5}   # deg: diving at idle
+        - {signal: pitch.commanded, nb: 1, above: 15}   # deg: climbing at full throttle
+        - {signal: pitch.commanded, nb: 1, below: -3}   # deg: descending towards idle
       direction: below
-      threshold: 4.0
-      window_s: 1.0
+      threshold: 4.5
+      window_s: 0.5
       clip_sigma: 2.0
-      contradiction_hold_s: 20
+      contradiction_hold_s: 10
     - name: sideforce
       output: accel_y.measured
       inputs:
@@ -117,8 +115,9 @@ detector:
 
 # Free parameters for `vtol-alfa cv` (tools/alfa/include/vtol/alfa/search_space.hpp): each
 # list in value order (neighbours in the list are neighbours in value, which the choice uses
-# to prefer a plateau over an edge). Grid: 5 x 3 x 2 x 3 x 3 x 3 x 3 = 2430 points; the whole
-# leave-one-flight-out run over the 30 flights takes a few seconds on one core.
+# to prefer a plateau over an edge); inputs.5 and inputs.6 are the thrust hinges. Grid:
+# 5 x 3 x 2 x 3 x 4 x 4 x 3 x 3 x 3 = 38880 points; the leave-one-flight-out run over the
+# 30 flights takes about 25 s of CPU on one core.
 cv:
   folds: flight
   parameters:
@@ -126,6 +125,8 @@ cv:
     - {pair: thrust, key: window_s, values: [0.5, 1.0, 2.0]}
     - {pair: thrust, key: clip_sigma, values: [2.0, 3.0]}
     - {pair: thrust, key: contradiction_hold_s, values: [5, 10, 20]}
+    - {pair: thrust, key: inputs.5.above, values: [3, 5, 10, 15]}
+    - {pair: thrust, key: inputs.6.below, values: [-15, -10, -5, -3]}
     - {pair: sideforce, key: threshold, values: [5.0, 7.0, 9.0]}
     - {pair: pitch_oe, key: threshold, values: [6.0, 7.0, 8.0]}
     - {pair: roll_effect, key: threshold, values: [0.4, 0.5, 0.6]}

@@ -16,7 +16,7 @@ vtol_gtest(detection_alfa_test
   SOURCES alfa_csv_test.cpp protocol_test.cpp alfa_eval_test.cpp alfa_cv_test.cpp
   DEPS vtol_alfa
   LABELS detection
-  TIMEOUT 180)
+  TIMEOUT 300)
 
 vtol_gtest(detection_process_test
   SOURCES detector_dds_test.cpp

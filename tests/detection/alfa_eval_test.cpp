@@ -29,9 +29,9 @@ TEST(AlfaEvaluation, OurDetectorKeepsItsAccuracyOnTheRealFlights) {
   if (!have_data()) GTEST_SKIP() << "ALFA data not found at " << kData << " (the dataset is not in the repository)";
   const EvaluationReport r = run("config/detection/alfa.yaml", 5.0);
   ASSERT_EQ(r.total.sequences, 22);
-  // Achieved: 17 of 22 (77.3 %), no false positive, mean 1.30 s; a regression in any channel
+  // Achieved: 18 of 22 (81.8 %), no false positive, mean 1.30 s; a regression in any channel
   // fails here.
-  EXPECT_GE(r.total.tp + r.total.tn, 17);
+  EXPECT_GE(r.total.tp + r.total.tn, 18);
   ASSERT_TRUE(r.total.mean_detection_s.has_value());
   EXPECT_LE(*r.total.mean_detection_s, 1.5);
   EXPECT_EQ(r.total.fp, 0) << "an alarm before the onset (or on a no-failure flight)";
@@ -55,9 +55,9 @@ TEST(AlfaEvaluation, BothFoldersPooledAndPerFolder) {
   EXPECT_EQ(pooled.per_folder[0].metrics.fp, alone.total.fp);
   EXPECT_DOUBLE_EQ(*pooled.per_folder[0].metrics.mean_detection_s, *alone.total.mean_detection_s);
   EXPECT_EQ(pooled.total.tp, pooled.per_folder[0].metrics.tp + pooled.per_folder[1].metrics.tp);
-  // Achieved: 23 of 30, no false positive; 4 of the 5 engine failures with an emergency
+  // Achieved: 24 of 30, no false positive; 4 of the 5 engine failures with an emergency
   // trajectory (the regime-gated channel found 1 of them and raised a false alarm on another).
-  EXPECT_GE(pooled.total.tp + pooled.total.tn, 23);
+  EXPECT_GE(pooled.total.tp + pooled.total.tn, 24);
   EXPECT_EQ(pooled.total.fp, 0);
   EXPECT_GE(pooled.per_folder[1].metrics.tp, 4);
 }
@@ -73,7 +73,7 @@ TEST(AlfaEvaluation, CrossValidatedOnBothFolders) {
     EXPECT_EQ(cv.in_sample.sequences[i].verdict.outcome, cv.in_sample_best.sequences[i].verdict.outcome)
         << cv.in_sample.sequences[i].entry.sequence << ": alfa.yaml no longer holds the values cv chooses on all flights";
   }
-  // Achieved: 22 of 30 (73.3 %), precision 100 %, mean 1.14 s.
+  // Achieved: 22 of 30 (73.3 %), precision 100 %, mean 1.06 s.
   EXPECT_GE(cv.cross_validated.total.tp + cv.cross_validated.total.tn, 22);
   EXPECT_EQ(cv.cross_validated.total.fp, 0);
   ASSERT_TRUE(cv.cross_validated.total.mean_detection_s.has_value());
