@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 
 #include "vtol/common/errors.hpp"
@@ -26,6 +25,7 @@ using FirstStamps = std::vector<std::optional<std::int64_t>>;
 struct PairGrid {
   std::string name;
   std::vector<std::size_t> parameters;             // indices into SearchSpace::parameters
+  std::vector<std::size_t> sizes;                  // values per parameter
   std::vector<std::vector<std::size_t>> settings;  // value index per parameter, grid order
   std::vector<FirstStamps> first;                  // per setting
   FirstStamps as_written;
@@ -100,9 +100,9 @@ class Grid {
  public:
   // `where`: the cv.parameters node, for a grid too large to search.
   Grid(std::vector<PairGrid> pairs, const ConfigNode& where) : pairs_(std::move(pairs)) {
-    for (const PairGrid& p : pairs_) sizes_.push_back(p.settings.empty() ? 1 : p.settings.size());
+    for (const PairGrid& p : pairs_) pair_settings_.push_back(p.settings.empty() ? 1 : p.settings.size());
     points_ = 1;
-    for (std::size_t n : sizes_) {
+    for (std::size_t n : pair_settings_) {
       if (points_ > kMaxGridPoints / n) where.fail("the grid has more than " + std::to_string(kMaxGridPoints) + " points");
       points_ *= n;
     }
@@ -112,9 +112,8 @@ class Grid {
     std::size_t stride = 1;
     for (std::size_t p = pairs_.size(); p-- > 0;) {
       for (std::size_t k = pairs_[p].parameters.size(); k-- > 0;) {
-        const std::size_t size = pairs_[p].settings.empty() ? 1 : count_values(pairs_[p], k);
-        digits_.push_back({stride, size});
-        stride *= size;
+        digits_.push_back({stride, pairs_[p].sizes[k]});
+        stride *= pairs_[p].sizes[k];
       }
     }
   }
@@ -123,8 +122,8 @@ class Grid {
   // Selects grid point `point` (mixed radix, first pair most significant).
   const std::vector<const FirstStamps*>& at(std::size_t point) {
     for (std::size_t p = pairs_.size(); p-- > 0;) {
-      const std::size_t s = point % sizes_[p];
-      point /= sizes_[p];
+      const std::size_t s = point % pair_settings_[p];
+      point /= pair_settings_[p];
       stamps_[p] = pairs_[p].settings.empty() ? &pairs_[p].as_written : &pairs_[p].first[s];
     }
     return stamps_;
@@ -137,8 +136,8 @@ class Grid {
   std::vector<std::string> values(std::size_t point, const SearchSpace& space) const {
     std::vector<std::string> labels(space.parameters.size());
     for (std::size_t p = pairs_.size(); p-- > 0;) {
-      const std::size_t s = point % sizes_[p];
-      point /= sizes_[p];
+      const std::size_t s = point % pair_settings_[p];
+      point /= pair_settings_[p];
       for (std::size_t k = 0; k < pairs_[p].parameters.size(); ++k) {
         const std::size_t param = pairs_[p].parameters[k];
         labels[param] = space.parameters[param].labels[pairs_[p].settings[s][k]];
@@ -163,16 +162,9 @@ class Grid {
     std::size_t stride;
     std::size_t size;
   };
-  // Values of a pair's k-th parameter: the largest index used in its settings, plus one.
-  static std::size_t count_values(const PairGrid& g, std::size_t k) {
-    std::size_t n = 0;
-    for (const auto& setting : g.settings) n = std::max(n, setting[k] + 1);
-    return n;
-  }
-
   std::vector<PairGrid> pairs_;
   std::vector<Digit> digits_;
-  std::vector<std::size_t> sizes_;
+  std::vector<std::size_t> pair_settings_;
   std::size_t points_ = 1;
   std::vector<const FirstStamps*> stamps_;
 };
@@ -262,15 +254,14 @@ CvReport cross_validate(const std::vector<DataSet>& data, const std::string& con
   for (const detection::PairDetectorConfig& pc : base.detector.bank.pairs) {
     PairGrid g;
     g.name = pc.name;
-    std::vector<std::size_t> sizes;
     for (std::size_t k = 0; k < space.parameters.size(); ++k) {
       if (space.parameters[k].pair != pc.name) continue;
       g.parameters.push_back(k);
-      sizes.push_back(space.parameters[k].values.size());
+      g.sizes.push_back(space.parameters[k].values.size());
     }
     g.as_written = run_pair(flights, base.detector.bank, g.name);
     if (!g.parameters.empty()) {
-      g.settings = product(sizes);
+      g.settings = product(g.sizes);
       for (const std::vector<std::size_t>& setting : g.settings) {
         const ConfigNode edited = with_values(root, space, g.parameters, setting);
         EvalConfig candidate;
