@@ -24,6 +24,13 @@ bool feed_noise(ZScoreMonitor& m, int n, std::mt19937& rng, std::int64_t& stamp)
   return raised;
 }
 
+// Feeds `error` n times; returns whether the alarm was on after any of them.
+bool alarmed(ZScoreMonitor& m, int n, double error, std::int64_t& stamp) {
+  bool on = false;
+  for (int i = 0; i < n; ++i) on = m.step(stamp++, error).alarm || on;
+  return on;
+}
+
 TEST(ZScoreMonitor, NoAlarmBeforeTheStabilisationGate) {
   ZScoreMonitor m(base());
   std::mt19937 rng(6);
@@ -141,6 +148,38 @@ TEST(ZScoreMonitor, RejectsNonFiniteErrors) {
   m.step(1, std::nan(""));
   EXPECT_EQ(m.rejected(), 1);
   EXPECT_EQ(m.samples(), 1);
+}
+
+}  // namespace
+}  // namespace vtol::detection
+
+namespace vtol::detection {
+namespace {
+
+// A one-sided monitor held after an error of the sign its fault cannot produce: the fault's
+// sign just after is not alarmed (the model was shown wrong), the same error later is.
+TEST(ZScoreMonitor, ContradictionHoldsAOneSidedAlarm) {
+  for (const int hold : {0, 50}) {
+    SCOPED_TRACE(hold);
+    ZScoreConfig c = base();
+    c.direction = AlarmDirection::below;
+    c.contradiction_hold_samples = hold;
+    ZScoreMonitor m(c);
+    std::mt19937 rng(11);
+    std::int64_t stamp = 0;
+    feed_noise(m, 300, rng, stamp);
+    EXPECT_FALSE(alarmed(m, 5, 30.0, stamp));   // contradiction
+    EXPECT_EQ(alarmed(m, 10, -30.0, stamp), hold == 0);
+    feed_noise(m, 60, rng, stamp);   // past the hold
+    EXPECT_TRUE(alarmed(m, 10, -30.0, stamp));
+  }
+  ZScoreConfig both = base();
+  both.contradiction_hold_samples = 10;   // accepted, but a two-sided monitor has no impossible sign
+  ZScoreMonitor m(both);
+  std::mt19937 rng(12);
+  std::int64_t stamp = 0;
+  feed_noise(m, 300, rng, stamp);
+  EXPECT_TRUE(alarmed(m, 5, 30.0, stamp));
 }
 
 }  // namespace
