@@ -10,6 +10,7 @@ Reads the CSVs `vtol-topic record` wrote into <run>/recording/ and writes PNGs i
 scenario folder. Needs numpy and matplotlib (Debian: python3-numpy python3-matplotlib).
 """
 import csv
+import json
 import math
 import os
 import sys
@@ -57,6 +58,25 @@ def runs_under(path):
     return found, path
 
 
+GROUPS = (("rotors", "N/s", "N"), ("tilts", "rad/s", "rad"), ("surfaces", "rad/s", "rad"))
+
+
+def quality_text(run_dir, group):
+    """The judge's command quality of one group (summary.json), one line per phase; empty without it."""
+    path = os.path.join(run_dir, "summary.json")
+    if not os.path.exists(path):
+        return ""
+    with open(path) as f:
+        quality = json.load(f).get("command_quality")
+    if not quality:
+        return ""
+    name, tv_unit, unit = group
+    q = quality[name]
+    fmt = lambda v: "-" if v is None else f"{v:.3g}"
+    return (f"TV pre {fmt(q['pre_failure_tv_per_s'])} / post {fmt(q['post_recovery_tv_per_s'])} {tv_unit}, "
+            f"spread {fmt(q['spread'])} {unit}, on limit {fmt(q['on_limit_fraction'])} ({quality['judged_phase']})")
+
+
 def plot_actuators(runs, out):
     fig, axes = plt.subplots(3, len(runs), figsize=(6 * len(runs), 8), squeeze=False, sharex="col")
     for c, (name, d) in enumerate(runs.items()):
@@ -75,6 +95,11 @@ def plot_actuators(runs, out):
         axes[1][c].set_ylabel("tilt [deg]")
         axes[2][c].set_ylabel("surface [deg]")
         axes[2][c].set_xlabel("time [s]")
+        for row, group in enumerate(GROUPS):
+            text = quality_text(d, group)
+            if text:
+                axes[row][c].text(0.01, 0.02, text, transform=axes[row][c].transAxes, fontsize=7,
+                                  bbox=dict(facecolor="white", alpha=0.7, linewidth=0))
         for a in axes[:, c]:
             a.grid(True, alpha=0.3)
             a.legend(fontsize=7, loc="upper right")

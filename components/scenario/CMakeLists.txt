@@ -7,6 +7,7 @@ vtol_library(vtol_scenario
     src/fault_schedule.cpp
     src/planned_path.cpp
     src/scenario_judge.cpp
+    src/command_quality.cpp
   DEPS vtol_control vtol_vehicle vtol_plant_truth vtol_common_config vtol_common_util Eigen3::Eigen)
 
 # The whole control path in one process (plant -> sensing -> controller -> allocator), for

@@ -6,6 +6,7 @@ vtol_gtest(vtol_scenario_tests
     definition_test.cpp
     planned_path_test.cpp
     judge_test.cpp
+    command_quality_test.cpp
     control_fixes_test.cpp
   DEPS vtol_scenario vtol_control
   LABELS scenario

@@ -108,6 +108,21 @@ TEST(ScenarioDefinitions, TheGoodTestFileLoads) {
   EXPECT_DOUBLE_EQ(d.run_duration_s(), 20.0);  // the sim file's own duration
   EXPECT_TRUE(d.criteria.require_mission_complete);
   EXPECT_FALSE(d.criteria.max_recovery_time_s.has_value());
+  EXPECT_DOUBLE_EQ(d.criteria.command_quality.pre_failure_start_s, 1.0);
+  for (const GroupQualityBounds& b : d.criteria.command_quality.groups) EXPECT_FALSE(b.max_tv_ratio.has_value());
+}
+
+TEST(ScenarioDefinitions, CommandQualityBoundsAreReadByGroup) {
+  const std::string text = with("max_final_position_error_m: 1",
+                                "max_final_position_error_m: 1\n  command_quality:\n    pre_failure_start_s: 2.0\n"
+                                "    surfaces: {max_tv_ratio: 3.0, max_on_limit_fraction: 0.05}");
+  const CommandQualityCriteria q = parse_scenario_definition(ConfigNode::parse(text, "<test>")).criteria.command_quality;
+  EXPECT_DOUBLE_EQ(q.pre_failure_start_s, 2.0);
+  const GroupQualityBounds& surfaces = q.groups[static_cast<int>(ActuatorGroup::kSurfaces)];
+  EXPECT_DOUBLE_EQ(*surfaces.max_tv_ratio, 3.0);
+  EXPECT_DOUBLE_EQ(*surfaces.max_on_limit_fraction, 0.05);
+  EXPECT_FALSE(surfaces.max_spread.has_value());
+  EXPECT_FALSE(q.groups[static_cast<int>(ActuatorGroup::kRotors)].max_tv_ratio.has_value());
 }
 
 struct BadCase {
@@ -140,6 +155,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "criteria.max_atitude_error"},
         BadCase{"recovery bound not positive", with("max_final_position_error_m: 1", "max_final_position_error_m: 1\n  max_recovery_time_s: 0"),
                 "criteria.max_recovery_time_s"},
+        BadCase{"unknown quality group", with("max_final_position_error_m: 1", "max_final_position_error_m: 1\n  command_quality:\n    servos: {max_tv_ratio: 3}"),
+                "criteria.command_quality.servos"},
+        BadCase{"misspelt quality bound", with("max_final_position_error_m: 1", "max_final_position_error_m: 1\n  command_quality:\n    surfaces: {max_tv_ratoi: 3}"),
+                "criteria.command_quality.surfaces.max_tv_ratoi"},
+        BadCase{"limit share above one", with("max_final_position_error_m: 1", "max_final_position_error_m: 1\n  command_quality:\n    tilts: {max_on_limit_fraction: 1.5}"),
+                "criteria.command_quality.tilts.max_on_limit_fraction"},
         BadCase{"override names a missing file", with("mission:", "files:\n  controller: config/control/nope.yaml\nmission:"),
                 "files.controller"},
         BadCase{"unknown override", with("mission:", "files:\n  detector: config/detection/tiltrotor.yaml\nmission:"), "files.detector"},

@@ -173,9 +173,10 @@ TEST(Judge, ChatterAtTheControlRateIsNotACommandThatHasNotSettled) {
 
 TEST(Judge, ACommandStillDriftingAtTheEndHasNotRecovered) {
   // A tilt creeping 0.1 rad/s until the end of the run: no recovery time, and a recovery
-  // bound fails.
+  // bound fails; there is no post-recovery phase, so a bound on it fails too.
   ScenarioCriteria c = loose_criteria();
   c.max_recovery_time_s = 20.0;
+  c.command_quality.groups[static_cast<int>(ActuatorGroup::kTilts)].max_post_recovery_tv_per_s = 1.0;
   ScenarioJudge judge(c, hover_mission({{0, 0, -10}}), tiltrotor(), 5.0, 15.0, kDt);
   fly(judge, 0.0, 15.0, [](double t, plant::VehicleTruth& truth, control::ControlSetpoint& sp, plant::ActuatorValues& u) {
     truth = hover_truth({0, 0, -10});
@@ -185,6 +186,8 @@ TEST(Judge, ACommandStillDriftingAtTheEndHasNotRecovered) {
   const ScenarioSummary s = judge.summary();
   EXPECT_FALSE(s.recovery_time_s.has_value());
   EXPECT_FALSE(verdict(s, "max_recovery_time_s").passed);
+  EXPECT_TRUE(std::isnan(s.command_quality.post_recovery.groups[static_cast<int>(ActuatorGroup::kTilts)].tv_per_s));
+  EXPECT_FALSE(verdict(s, "command_quality.tilts.max_post_recovery_tv_per_s").passed);
   EXPECT_FALSE(s.passed);
 }
 
@@ -233,6 +236,58 @@ TEST(Judge, ACrashFailsTheScenarioWhateverElse) {
   EXPECT_FALSE(s.passed);
 }
 
+// Failure at 5 s: rotor 0 is lost (commanded 0 N, its stop), the others carry the weight;
+// surface 0 chatters +-1 mrad the whole run, and after the failure surface 1 beats between
+// neutral and -0.1 rad at the control rate.
+ScenarioSummary quality_flight(const ScenarioCriteria& c, std::uint32_t failed_actuators) {
+  const vehicle::VehicleDescription& v = tiltrotor();
+  ScenarioJudge judge(c, hover_mission({{0, 0, -10}}), v, 5.0, 15.0, kDt, failed_actuators);
+  int k = 0;
+  fly(judge, 0.0, 15.0, [&](double t, plant::VehicleTruth& truth, control::ControlSetpoint& sp, plant::ActuatorValues& u) {
+    truth = hover_truth({0, 0, -10});
+    sp = hover_setpoint(10.0);
+    const bool odd = k++ % 2;
+    u[v.surface_index(0)] = odd ? 1e-3 : -1e-3;
+    if (t < 5.0) return;
+    u[v.thrust_index(0)] = 0.0;
+    for (int r = 1; r < 4; ++r) u[v.thrust_index(r)] = v.weight_n() / 3.0;
+    u[v.surface_index(1)] = odd ? -0.1 : 0.0;
+  });
+  return judge.summary();
+}
+
+TEST(Judge, CommandQualityBeforeTheFailureAndAfterTheRecovery) {
+  const vehicle::VehicleDescription& v = tiltrotor();
+  ScenarioCriteria c = loose_criteria();
+  const auto rotors = static_cast<int>(ActuatorGroup::kRotors), surfaces = static_cast<int>(ActuatorGroup::kSurfaces);
+  c.command_quality.groups[surfaces].max_tv_ratio = 3.0;
+  c.command_quality.groups[rotors].max_on_limit_fraction = 0.05;
+  const ScenarioSummary s = quality_flight(c, 1u << v.thrust_index(0));
+  const CommandQualitySummary& q = s.command_quality;
+  ASSERT_TRUE(s.recovery_time_s.has_value());  // the surfaces move no air: the rotors' step settles
+  EXPECT_NEAR(q.pre_failure.start_s, 1.0, kDt);
+  EXPECT_NEAR(q.pre_failure.end_s, 5.0, kDt);
+  EXPECT_NEAR(q.post_recovery.start_s, 5.0 + *s.recovery_time_s, kDt);
+  EXPECT_NEAR(q.post_recovery.end_s, 15.0 - kDt, 1e-6);  // the last step
+  // 2 mrad per step before; after, 2 mrad + 0.1 rad per step.
+  EXPECT_NEAR(q.pre_failure.groups[surfaces].tv_per_s, 2e-3 / kDt, 1e-6);
+  EXPECT_NEAR(q.post_recovery.groups[surfaces].tv_per_s, 0.102 / kDt, 1e-6);
+  EXPECT_NEAR(q.tv_ratio(ActuatorGroup::kSurfaces), 51.0, 1e-6);
+  EXPECT_NEAR(q.judged().groups[surfaces].spread, 0.05, 1e-4);
+  EXPECT_EQ(q.post_recovery.groups[rotors].tv_per_s, 0.0);
+  EXPECT_EQ(q.post_recovery.groups[rotors].on_limit_fraction, 0.0);  // the lost rotor is not judged
+  EXPECT_FALSE(verdict(s, "command_quality.surfaces.max_tv_ratio").passed);
+  EXPECT_TRUE(verdict(s, "command_quality.rotors.max_on_limit_fraction").passed);
+  EXPECT_FALSE(s.passed);
+
+  // Not told which actuator failed, the judge sees a rotor on its stop; a loose ratio passes.
+  c.command_quality.groups[surfaces].max_tv_ratio = 60.0;
+  const ScenarioSummary unmasked = quality_flight(c, 0u);
+  EXPECT_EQ(unmasked.command_quality.post_recovery.groups[rotors].on_limit_fraction, 1.0);
+  EXPECT_FALSE(verdict(unmasked, "command_quality.rotors.max_on_limit_fraction").passed);
+  EXPECT_TRUE(verdict(unmasked, "command_quality.surfaces.max_tv_ratio").passed);
+}
+
 TEST(Judge, SummaryJsonCarriesTheRequiredKeys) {
   ScenarioJudge judge(loose_criteria(), hover_mission({{0, 0, -10}}), tiltrotor(), kNoFailure, 2.0, kDt);
   fly(judge, 0.0, 2.0, [](double t, plant::VehicleTruth& truth, control::ControlSetpoint& sp, plant::ActuatorValues&) {
@@ -251,6 +306,18 @@ TEST(Judge, SummaryJsonCarriesTheRequiredKeys) {
   EXPECT_EQ(json["criteria"].size(), 6u);  // no crash, four bounds, mission complete
   EXPECT_EQ(json["criteria"][2]["criterion"].as<std::string>(), "max_altitude_loss_m");
   EXPECT_TRUE(json["criteria"][2]["passed"].as<bool>());
+  // Without a failure the whole run after the start-up is the judged phase.
+  const YAML::Node quality = json["command_quality"];
+  EXPECT_EQ(quality["judged_phase"].as<std::string>(), "pre_failure");
+  EXPECT_NEAR(quality["pre_failure_window_s"][0].as<double>(), 1.0, kDt);
+  EXPECT_TRUE(quality["post_recovery_window_s"][0].IsNull());
+  for (const char* group : {"rotors", "tilts", "surfaces"}) {
+    for (const char* key : {"pre_failure_tv_per_s", "post_recovery_tv_per_s", "spread", "on_limit_fraction"}) {
+      EXPECT_TRUE(quality[group][key].IsDefined()) << group << "." << key;
+    }
+    EXPECT_EQ(quality[group]["pre_failure_tv_per_s"].as<double>(), 0.0) << group;  // the commands hold
+    EXPECT_TRUE(quality[group]["post_recovery_tv_per_s"].IsNull());
+  }
 }
 
 }  // namespace

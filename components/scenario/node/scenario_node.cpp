@@ -56,7 +56,7 @@ ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& set
       log_(options_.id),
       dt_s_(setup.control_dt_s),
       judge_(setup.definition.criteria, setup.definition.mission, setup.vehicle, first_fault_time_s(setup.faults),
-             setup.definition.run_duration_s(), setup.control_dt_s),
+             setup.definition.run_duration_s(), setup.control_dt_s, failed_actuator_mask(setup.faults)),
       truth_reader_(participant, "VehicleState"),
       setpoint_reader_(participant, "ControlSetpoint"),
       command_reader_(participant, "ActuatorCommand"),

@@ -77,7 +77,7 @@ ClosedLoop::ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& opti
       controller_(std::make_unique<control::FlightController>(setup.controller, setup.vehicle, setup.definition.mission)),
       allocator_(setup.vehicle, setup.allocation, clock_),
       judge_(setup.definition.criteria, setup.definition.mission, setup.vehicle, first_fault_time_s(setup.faults),
-             setup.sim.duration_s, setup.controller.dt_s) {
+             setup.sim.duration_s, setup.controller.dt_s, failed_actuator_mask(setup.faults)) {
   total_steps_ = static_cast<int>(std::lround(setup.sim.duration_s / setup.controller.dt_s));
   // The plant starts holding its initial (trim) command: the allocator continues from it.
   const sim::ActuatorCommand& initial = plant_->command();

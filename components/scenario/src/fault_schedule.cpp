@@ -58,4 +58,10 @@ double first_fault_time_s(const FaultSchedule& schedule) {
   return schedule.empty() ? std::numeric_limits<double>::quiet_NaN() : schedule.front().at_time_s;
 }
 
+std::uint32_t failed_actuator_mask(const FaultSchedule& schedule) {
+  std::uint32_t mask = 0;
+  for (const ScheduledFault& f : schedule) mask |= 1u << f.actuator;
+  return mask;
+}
+
 }  // namespace vtol::scenario

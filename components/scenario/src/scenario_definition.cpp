@@ -25,10 +25,37 @@ std::string existing_file(const ConfigNode& node, const std::string& key) {
   return path;
 }
 
+GroupQualityBounds parse_group_quality(const ConfigNode& n) {
+  allow_only(n, {"max_pre_failure_tv_per_s", "max_post_recovery_tv_per_s", "max_tv_ratio", "max_spread", "max_on_limit_fraction"});
+  GroupQualityBounds b;
+  const auto optional_in = [&](const char* key, double lo, double hi, std::optional<double>& out) {
+    if (n.has(key)) out = n.get_double_in(key, lo, hi);
+  };
+  optional_in("max_pre_failure_tv_per_s", 0.0, 1e6, b.max_pre_failure_tv_per_s);
+  optional_in("max_post_recovery_tv_per_s", 0.0, 1e6, b.max_post_recovery_tv_per_s);
+  optional_in("max_tv_ratio", 0.0, 1e6, b.max_tv_ratio);
+  optional_in("max_spread", 0.0, 1e6, b.max_spread);
+  optional_in("max_on_limit_fraction", 0.0, 1.0, b.max_on_limit_fraction);
+  return b;
+}
+
+CommandQualityCriteria parse_command_quality(const ConfigNode& n) {
+  allow_only(n, {"pre_failure_start_s", "limit_tolerance_fraction", "rotors", "tilts", "surfaces"});
+  CommandQualityCriteria c;
+  if (n.has("pre_failure_start_s")) c.pre_failure_start_s = n.get_double_in("pre_failure_start_s", 0.0, 3600.0);
+  if (n.has("limit_tolerance_fraction")) c.limit_tolerance_fraction = n.get_double_in("limit_tolerance_fraction", 0.0, 0.1);
+  for (int g = 0; g < kActuatorGroupCount; ++g) {
+    const char* name = group_name(static_cast<ActuatorGroup>(g));
+    if (n.has(name)) c.groups[g] = parse_group_quality(n[name]);
+  }
+  return c;
+}
+
 ScenarioCriteria parse_criteria(const ConfigNode& n) {
   allow_only(n, {"max_attitude_error_deg", "max_altitude_loss_m", "max_cross_track_m", "max_final_position_error_m",
                  "max_recovery_time_s", "require_mission_complete", "settle_band_fraction", "settle_window_s", "settle_smoothing_s",
-                 "settled_attitude_error_deg", "recovery_window_end_s", "settle_min_thrust_fraction", "settle_min_airspeed_mps"});
+                 "settled_attitude_error_deg", "recovery_window_end_s", "settle_min_thrust_fraction", "settle_min_airspeed_mps",
+                 "command_quality"});
   ScenarioCriteria c;
   c.max_attitude_error_deg = n.get_double_in("max_attitude_error_deg", 0.1, 180.0);
   c.max_altitude_loss_m = n.get_double_in("max_altitude_loss_m", 0.0, 1e4);
@@ -45,6 +72,7 @@ ScenarioCriteria parse_criteria(const ConfigNode& n) {
   if (n.has("recovery_window_end_s")) c.recovery_window_end_s = n.get_positive("recovery_window_end_s");
   if (n.has("settle_min_thrust_fraction")) c.settle_min_thrust_fraction = n.get_double_in("settle_min_thrust_fraction", 0.0, 0.5);
   if (n.has("settle_min_airspeed_mps")) c.settle_min_airspeed_mps = n.get_double_in("settle_min_airspeed_mps", 0.0, 100.0);
+  if (n.has("command_quality")) c.command_quality = parse_command_quality(n["command_quality"]);
   return c;
 }
 

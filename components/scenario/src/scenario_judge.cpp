@@ -27,12 +27,15 @@ double attitude_error_deg(const Eigen::Vector3d& commanded_euler_rpy_rad, const 
 
 ScenarioJudge::ScenarioJudge(const ScenarioCriteria& criteria, const control::Mission& mission,
                              const vehicle::VehicleDescription& vehicle, double failure_time_s, double expected_duration_s,
-                             double control_dt_s)
+                             double control_dt_s, std::uint32_t failed_actuators)
     : criteria_(criteria),
       mission_(mission),
       actuator_count_(vehicle.actuator_count()),
       actuators_(vehicle.actuators),
-      failure_time_s_(failure_time_s) {
+      failure_time_s_(failure_time_s),
+      all_actuators_(actuator_count_ >= 32 ? ~0u : (1u << actuator_count_) - 1u),
+      failed_actuators_(failed_actuators),
+      pre_failure_quality_(vehicle.actuators, criteria.command_quality.limit_tolerance_fraction) {
   for (int i = 0; i < actuator_count_; ++i) range_[i] = vehicle.actuators[i].max - vehicle.actuators[i].min;
   for (int r = 0; r < vehicle.rotor_count(); ++r) {
     rotor_max_thrust_n_.push_back(vehicle.rotors[r].max_thrust_n);
@@ -74,6 +77,9 @@ void ScenarioJudge::update(double time_s, const plant::VehicleTruth& truth, cons
   }
   if (evaluating && holds_altitude(setpoint.phase)) {
     altitude_loss_m_ = std::max(altitude_loss_m_, std::min(reference_altitude_m_, setpoint.altitude_m) - altitude_m);
+  }
+  if (time_s >= criteria_.command_quality.pre_failure_start_s && !(time_s >= failure_time_s_)) {
+    pre_failure_quality_.add(time_s, command, all_actuators_);
   }
   const bool in_recovery_window = time_s <= criteria_.recovery_window_end_s.value_or(std::numeric_limits<double>::infinity());
   if (std::isfinite(failure_time_s_) && time_s >= failure_time_s_ && in_recovery_window) {
@@ -146,6 +152,52 @@ void ScenarioJudge::settle_times(ScenarioSummary& s) const {
   if (failure_time_s_ + settled_s <= window_start_s - criteria_.settle_window_s) s.recovery_time_s = settled_s;
 }
 
+double CommandQualitySummary::tv_ratio(ActuatorGroup group) const {
+  const double pre = pre_failure.groups[static_cast<int>(group)].tv_per_s;
+  const double post = post_recovery.groups[static_cast<int>(group)].tv_per_s;
+  if (pre == 0.0) return post == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  return post / pre;
+}
+
+void ScenarioJudge::command_quality(ScenarioSummary& s) const {
+  CommandQualitySummary& q = s.command_quality;
+  q.after_failure = std::isfinite(failure_time_s_);
+  q.pre_failure = pre_failure_quality_.result();
+  // The post-recovery phase replays the history from the recovery on.
+  CommandQualityMeter meter(actuators_, criteria_.command_quality.limit_tolerance_fraction);
+  if (s.recovery_time_s) {
+    const double from_s = failure_time_s_ + *s.recovery_time_s;
+    for (const SettleRow& r : history_) {
+      if (r.time_s >= from_s - 1e-9) meter.add(r.time_s, r.command, all_actuators_ & ~failed_actuators_);
+    }
+  }
+  q.post_recovery = meter.result();
+}
+
+void ScenarioJudge::quality_verdicts(ScenarioSummary& s) const {
+  // Verdict names are static: one per group and bound.
+  static const char* const kNames[kActuatorGroupCount][5] = {
+      {"command_quality.rotors.max_pre_failure_tv_per_s", "command_quality.rotors.max_post_recovery_tv_per_s",
+       "command_quality.rotors.max_tv_ratio", "command_quality.rotors.max_spread", "command_quality.rotors.max_on_limit_fraction"},
+      {"command_quality.tilts.max_pre_failure_tv_per_s", "command_quality.tilts.max_post_recovery_tv_per_s",
+       "command_quality.tilts.max_tv_ratio", "command_quality.tilts.max_spread", "command_quality.tilts.max_on_limit_fraction"},
+      {"command_quality.surfaces.max_pre_failure_tv_per_s", "command_quality.surfaces.max_post_recovery_tv_per_s",
+       "command_quality.surfaces.max_tv_ratio", "command_quality.surfaces.max_spread",
+       "command_quality.surfaces.max_on_limit_fraction"}};
+  const CommandQualitySummary& q = s.command_quality;
+  for (int g = 0; g < kActuatorGroupCount; ++g) {
+    const GroupQualityBounds& b = criteria_.command_quality.groups[g];
+    const double values[5] = {q.pre_failure.groups[g].tv_per_s, q.post_recovery.groups[g].tv_per_s,
+                              q.tv_ratio(static_cast<ActuatorGroup>(g)), q.judged().groups[g].spread,
+                              q.judged().groups[g].on_limit_fraction};
+    const std::optional<double>* bounds[5] = {&b.max_pre_failure_tv_per_s, &b.max_post_recovery_tv_per_s, &b.max_tv_ratio,
+                                              &b.max_spread, &b.max_on_limit_fraction};
+    for (int k = 0; k < 5; ++k) {
+      if (*bounds[k]) s.verdicts.push_back({kNames[g][k], values[k], **bounds[k], std::isfinite(values[k]) && values[k] <= **bounds[k]});
+    }
+  }
+}
+
 ScenarioSummary ScenarioJudge::summary() const {
   ScenarioSummary s;
   s.crashed = crashed_;
@@ -161,6 +213,7 @@ ScenarioSummary ScenarioJudge::summary() const {
   s.waypoint_count = static_cast<int>(mission_.waypoints.size());
   s.mission_complete = path_ && path_->complete() && !crashed_;
   settle_times(s);
+  command_quality(s);
 
   const ScenarioCriteria& c = criteria_;
   const auto at_most = [&](const char* name, double value, double bound) {
@@ -176,6 +229,7 @@ ScenarioSummary ScenarioJudge::summary() const {
                           s.mission_complete});
   }
   if (c.max_recovery_time_s) at_most("max_recovery_time_s", s.recovery_time_s.value_or(kNaN), *c.max_recovery_time_s);
+  quality_verdicts(s);
   s.passed = std::all_of(s.verdicts.begin(), s.verdicts.end(), [](const CriterionVerdict& v) { return v.passed; });
   return s;
 }
@@ -225,6 +279,19 @@ std::string to_json(const ScenarioSummary& s, const std::string& scenario_name, 
   field("mission_complete", boolean(s.mission_complete));
   field("waypoints_reached", std::to_string(s.waypoints_reached));
   field("waypoint_count", std::to_string(s.waypoint_count));
+  const CommandQualitySummary& q = s.command_quality;
+  const auto window = [](const PhaseQuality& p) { return "[" + number(p.start_s) + ", " + number(p.end_s) + "]"; };
+  j += "  \"command_quality\": {\n    \"pre_failure_window_s\": " + window(q.pre_failure) + ",\n    \"post_recovery_window_s\": " +
+       window(q.post_recovery) + ",\n    \"judged_phase\": " + quoted(q.after_failure ? "post_recovery" : "pre_failure") + ",\n";
+  for (int g = 0; g < kActuatorGroupCount; ++g) {
+    const GroupQuality &pre = q.pre_failure.groups[g], &post = q.post_recovery.groups[g], &judged = q.judged().groups[g];
+    j += "    " + quoted(group_name(static_cast<ActuatorGroup>(g))) + ": {\"pre_failure_tv_per_s\": " + number(pre.tv_per_s) +
+         ", \"post_recovery_tv_per_s\": " + number(post.tv_per_s) +
+         ", \"tv_ratio\": " + number(q.tv_ratio(static_cast<ActuatorGroup>(g))) + ", \"spread\": " + number(judged.spread) +
+         ", \"on_limit_fraction\": " + number(judged.on_limit_fraction) + ", \"pre_failure_spread\": " + number(pre.spread) +
+         ", \"pre_failure_on_limit_fraction\": " + number(pre.on_limit_fraction) + "}" + (g + 1 < kActuatorGroupCount ? ",\n" : "\n");
+  }
+  j += "  },\n";
   j += "  \"criteria\": [\n";
   for (std::size_t i = 0; i < s.verdicts.size(); ++i) {
     const CriterionVerdict& v = s.verdicts[i];

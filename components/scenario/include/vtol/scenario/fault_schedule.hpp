@@ -8,6 +8,7 @@
 // not detect or identify anything.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ FaultSchedule read_fault_schedule(const std::string& sim_file, const vehicle::Ve
 // half a control step of tolerance as the plant's own half physics step, so a fault at
 // t = k dt is known at control step k, the step the plant starts it in.
 int known_fault_count(const FaultSchedule& schedule, double time_s, double control_dt_s);
+
+// Bit i set for every actuator i the schedule fails.
+std::uint32_t failed_actuator_mask(const FaultSchedule& schedule);
 
 // Onset of the first fault, or nothing when the scenario injects none.
 double first_fault_time_s(const FaultSchedule& schedule);  // NaN when empty

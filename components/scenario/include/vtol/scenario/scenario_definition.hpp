@@ -32,6 +32,15 @@
 //     settle_min_thrust_fraction: 0.02     # optional: a tilt counts only while its rotor is
 //                                          # commanded more than this fraction of its maximum
 //     settle_min_airspeed_mps: 5.0         # optional: surfaces count only above this airspeed
+//     command_quality:                     # optional: bounds of the command quality (command_quality.hpp)
+//       pre_failure_start_s: 1.0           # optional: the pre-failure phase starts here (after the start-up)
+//       limit_tolerance_fraction: 1.0e-3   # optional: "on a limit" within this fraction of the range
+//       rotors:                            # optional, likewise tilts and surfaces; every bound optional
+//         max_pre_failure_tv_per_s: 50.0   # total variation before the failure, SI units per second
+//         max_post_recovery_tv_per_s: 50.0 # total variation after the recovery
+//         max_tv_ratio: 3.0                # post-recovery over pre-failure total variation
+//         max_spread: 2.0                  # largest standard deviation of one command (judged phase)
+//         max_on_limit_fraction: 0.05      # largest share of steps one actuator sits on a limit
 //
 // The failure knowledge of the "known" runs is not written here: it is the sim file's
 // injected faults (fault_schedule.hpp), so the two can never disagree. Unknown keys and
@@ -39,13 +48,30 @@
 // ClosedLoop's (or the processes') business, judging it ScenarioJudge's.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
 #include "vtol/common/config.hpp"
 #include "vtol/control/mission.hpp"
+#include "vtol/scenario/command_quality.hpp"
 
 namespace vtol::scenario {
+
+// Optional bounds of one actuator group's command quality (summary.json command_quality).
+struct GroupQualityBounds {
+  std::optional<double> max_pre_failure_tv_per_s;
+  std::optional<double> max_post_recovery_tv_per_s;
+  std::optional<double> max_tv_ratio;           // post-recovery / pre-failure total variation
+  std::optional<double> max_spread;             // of the judged phase (scenario_judge.hpp)
+  std::optional<double> max_on_limit_fraction;  // of the judged phase
+};
+
+struct CommandQualityCriteria {
+  double pre_failure_start_s = 1.0;         // the start-up transient is not the allocator's steady state
+  double limit_tolerance_fraction = 1e-3;   // of an actuator's range: "on a limit"
+  std::array<GroupQualityBounds, kActuatorGroupCount> groups;  // by ActuatorGroup
+};
 
 // Pass bounds of one scenario. Every metric is judged against its bound (<=).
 struct ScenarioCriteria {
@@ -64,6 +90,7 @@ struct ScenarioCriteria {
   // stopped, a control surface in (nearly) still air.
   double settle_min_thrust_fraction = 0.02;
   double settle_min_airspeed_mps = 5.0;
+  CommandQualityCriteria command_quality;
 };
 
 // Files the run reads besides the sim file, repository defaults unless overridden.

@@ -34,6 +34,15 @@
 //                           a whole window before the one that sets it, so a command still
 //                           drifting at the end does not count as settled); otherwise (and
 //                           without a failure) there is no recovery time.
+//   command_quality         per actuator group, total variation per second, spread and share
+//                           of steps on a limit (command_quality.hpp) in two phases: pre-failure
+//                           from command_quality.pre_failure_start_s to the onset (the whole run
+//                           from then on without a failure) and post-recovery from the
+//                           recovery (onset + recovery_time_s) to the end of the recovery
+//                           window (none when not recovered). `spread` and `on_limit_fraction`
+//                           are judged in the post-recovery phase of a failure run, in the
+//                           pre-failure phase of a run without one. The actuators the scenario
+//                           fails are not judged from the onset on.
 // It reads no clock and no file; memory for the post-failure history is reserved up front.
 #pragma once
 
@@ -45,6 +54,7 @@
 #include "vtol/control/controller_io.hpp"
 #include "vtol/control/mission.hpp"
 #include "vtol/plant/truth.hpp"
+#include "vtol/scenario/command_quality.hpp"
 #include "vtol/scenario/planned_path.hpp"
 #include "vtol/scenario/scenario_definition.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
@@ -56,6 +66,16 @@ struct CriterionVerdict {
   double value = 0.0;           // the measured metric (NaN: not measured)
   double bound = 0.0;
   bool passed = false;
+};
+
+struct CommandQualitySummary {
+  bool after_failure = false;  // the run has a failure: the post-recovery phase is the judged one
+  PhaseQuality pre_failure{};
+  PhaseQuality post_recovery{};  // NaN throughout when there is no recovery
+  const PhaseQuality& judged() const { return after_failure ? post_recovery : pre_failure; }
+  // Post-recovery over pre-failure total variation (0 when both are 0, infinite when only the
+  // pre-failure one is).
+  double tv_ratio(ActuatorGroup group) const;
 };
 
 struct ScenarioSummary {
@@ -75,15 +95,18 @@ struct ScenarioSummary {
   std::optional<double> recovery_time_s;    // none: no failure, crashed, or not settled
   std::optional<double> command_settle_time_s;   // part (a), from the onset
   std::optional<double> attitude_settle_time_s;  // part (b), from the onset
+  CommandQualitySummary command_quality;
   std::vector<CriterionVerdict> verdicts;
 };
 
 class ScenarioJudge {
  public:
   // `failure_time_s` NaN when the scenario injects no failure; `expected_duration_s` sizes
-  // the post-failure history (it grows beyond that only if the run is longer).
+  // the post-failure history (it grows beyond that only if the run is longer);
+  // `failed_actuators` (bit i: actuator i) the actuators the scenario fails
+  // (failed_actuator_mask of its fault schedule), not judged for command quality after the onset.
   ScenarioJudge(const ScenarioCriteria& criteria, const control::Mission& mission, const vehicle::VehicleDescription& vehicle,
-                double failure_time_s, double expected_duration_s, double control_dt_s);
+                double failure_time_s, double expected_duration_s, double control_dt_s, std::uint32_t failed_actuators = 0);
 
   void update(double time_s, const plant::VehicleTruth& truth, const control::ControlSetpoint& setpoint,
               const plant::ActuatorValues& command);
@@ -102,6 +125,8 @@ class ScenarioJudge {
   };
   std::uint32_t effective_mask(const plant::VehicleTruth& truth, const plant::ActuatorValues& command) const;
   void settle_times(ScenarioSummary& s) const;
+  void command_quality(ScenarioSummary& s) const;
+  void quality_verdicts(ScenarioSummary& s) const;
 
   ScenarioCriteria criteria_;
   control::Mission mission_;
@@ -113,6 +138,9 @@ class ScenarioJudge {
   double failure_time_s_;
   std::optional<PlannedPath> path_;
   std::vector<SettleRow> history_;  // from the failure onset on
+  std::uint32_t all_actuators_ = 0;
+  std::uint32_t failed_actuators_ = 0;
+  CommandQualityMeter pre_failure_quality_;
 
   int samples_ = 0;
   double time_s_ = 0.0;
