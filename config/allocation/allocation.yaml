@@ -39,6 +39,18 @@ trim:
 faults:
   lost_rotor_tilt_rad: 0.0     # a lost motor's tilt is driven here, as in the paper
 
+weak_actuators:                # hold their trim (extra trim weight hold x s^2, s the shortfall below the threshold); a
+  surface_authority: 0.05      # saturated axis drove them bang-bang to a stop. A surface below this authority (largest
+  surface_hold_weight: 1.0e6   # wrench of its column over its range, fraction of the wrench scale: ~5 m/s of airspeed);
+  idle_thrust_fraction: 0.05   # the tilt of a rotor below this fraction of the phase's rotor thrust trim (the partner of
+  idle_tilt_hold_weight:       # a lost motor in hover: its wandering set the settling time), rotor-borne only: wing-borne
+    ground: 0.0                # an idle rotor's tilt is how it comes back (a locked elevator's pitch trim; held, the
+    multirotor: 1.0e4          # vehicle was lost in 3 of 5 seeds)
+    transition_to_fw: 0.0
+    fixed_wing: 0.0
+    transition_to_mc: 0.0
+    landing: 1.0e4
+
 relinearisation:               # sequential QP: linearise again about the solution's rotor thrusts when they land far
   max_passes: 1                # from the measured ones the problem was linearised about (one pass removes the
   threshold: 0.005             # three-rotor limit cycle); fraction of the thrust range (0.01 lets part of it back)

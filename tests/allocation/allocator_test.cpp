@@ -2,6 +2,8 @@
 // actuators are out of the problem and their wrench is compensated, priorities hold when
 // saturated, deadlines and bad input are handled and counted.
 #include <gtest/gtest.h>
+#include <cstdio>
+#include <utility>
 
 #include "test_support.hpp"
 
@@ -228,6 +230,51 @@ TEST_F(AllocatorTest, WhenSaturatedAttitudeComesBeforeThrust) {
     }
   }
   EXPECT_LT(roll_error[0], 0.2 * roll_error[1]);
+}
+
+// Front-right motor lost in hover (its diagonal partner near 0 N), a moment about that
+// diagonal asked of alternating sign, as sensor noise asks it: one sign only the stopped
+// partner could give, so every other step saturates. In still air (0.3 m/s) the surfaces make
+// almost no wrench; the partner's tilt none while it is at 0 N. Returns the largest
+// deflection of a surface from neutral and the total variation of the partner's tilt over
+// the last 200 of 400 steps.
+std::pair<double, double> weak_actuators_under_saturation(const AllocationConfig& config) {
+  const vehicle::VehicleDescription& v = test_vehicle();
+  ScriptedClock clock;
+  ReferenceOperatingPoint still_air = reference_operating_points(v)[0];
+  still_air.dynamic_pressure_pa = vehicle::EffectivenessModel(v).dynamic_pressure_pa(0.3);
+  FaultSet lost;
+  lost.add({v.thrust_index(0), FaultKind::kLoss, 0.0});
+  Allocator allocator(v, config, clock, SolverKind::kIpopt);
+  ActuatorVector previous = still_air.command;
+  double surface_rad = 0.0, tilt_tv_rad = 0.0;
+  for (int step = 0; step < 400; ++step) {
+    const double m = step % 2 ? 0.2 : -0.2;  // Nm about the diagonal (x - y)
+    Wrench desired;
+    desired << 0.0, 0.0, -v.weight_n(), m, -m, 0.0;
+    const AllocationResult& r = allocator.allocate(request_at(still_air, previous, desired), lost);
+    if (step >= 200) {
+      for (int s = 0; s < kSurfaceCount; ++s) surface_rad = std::max(surface_rad, std::abs(r.command[v.surface_index(s)]));
+      tilt_tv_rad += std::abs(r.command[v.tilt_index(1)] - previous[v.tilt_index(1)]);
+    }
+    previous = r.command;
+  }
+  return {surface_rad, tilt_tv_rad};
+}
+
+TEST_F(AllocatorTest, ActuatorsWithoutAuthorityHoldTheirTrimWhenAnAxisSaturates) {
+  const auto [surface_rad, tilt_tv_rad] = weak_actuators_under_saturation(config_);
+  EXPECT_LT(surface_rad, 1e-3);
+  EXPECT_LT(tilt_tv_rad, 0.05);
+  // Without the hold the saturated axis drives the surfaces to a stop.
+  AllocationConfig no_hold = config_;
+  no_hold.surface_authority = 0.0;
+  no_hold.idle_thrust_fraction = 0.0;
+  const auto [free_surface_rad, free_tilt_tv_rad] = weak_actuators_under_saturation(no_hold);
+  EXPECT_GT(free_surface_rad, 0.1);
+  EXPECT_GT(free_tilt_tv_rad, 0.2);
+  std::printf("surfaces %.2g / %.2g rad, partner tilt TV %.2g / %.2g rad (hold / none)\n", surface_rad, free_surface_rad,
+              tilt_tv_rad, free_tilt_tv_rad);
 }
 
 TEST_F(AllocatorTest, OverBudgetSolveReturnsTheBestFeasiblePointAndIsCounted) {

@@ -138,6 +138,24 @@ void AllocationProblemBuilder::build(const AllocationRequest& request, const Fau
   const Wrench inverse_scale = wrench_scale_.cwiseInverse();
   p.b_normalised = inverse_scale.asDiagonal() * p.b * range_.asDiagonal();
   p.v_normalised = inverse_scale.cwiseProduct(request.desired_wrench_body - p.wrench_offset);
+
+  // Weak actuators hold their trim (allocation_config.hpp).
+  const auto hold = [&](int i, double shortfall, double weight) {
+    if (p.is_free(i) && shortfall > 0.0) p.trim_weight[i] += weight * shortfall * shortfall;
+  };
+  if (config_.surface_authority > 0.0) {
+    for (int s = 0; s < kSurfaceCount; ++s) {
+      const int i = vehicle_.surface_index(s);
+      hold(i, 1.0 - p.b_normalised.col(i).cwiseAbs().maxCoeff() / config_.surface_authority, config_.surface_hold_weight);
+    }
+  }
+  if (config_.idle_thrust_fraction > 0.0 && thrust_trim_n > 0.0) {
+    for (int r = 0; r < kRotorCount; ++r) {
+      const double idle_n = config_.idle_thrust_fraction * thrust_trim_n;
+      hold(vehicle_.tilt_index(r), 1.0 - u0[vehicle_.thrust_index(r)] / idle_n,
+           config_.idle_tilt_hold_weight[static_cast<int>(request.phase)]);
+    }
+  }
 }
 
 }  // namespace vtol::allocation

@@ -59,6 +59,24 @@ struct AllocationConfig {
   double surface_trim_rad = 0.0;
   std::array<double, kFlightPhaseCount> thrust_trim_weight_fraction{{0, 1, 0.6, 0.1, 0.6, 1}};
   double lost_rotor_tilt_rad = 0.0;  // the paper drives a lost motor's tilt to zero
+  // Weak actuators hold their trim. An actuator that makes little wrench at the operating
+  // point has a near-zero column: the tracking term barely constrains it, and a saturated
+  // axis (weight gamma p_j) still drives it to a stop. Two such, each with an extra trim
+  // weight hold_weight s^2, s in [0, 1] its shortfall:
+  //  - a surface whose authority a (the largest normalised wrench of its column over its
+  //    range, max_j |Bn_ji|: the airspeed's doing) is below surface_authority:
+  //    s = 1 - a / surface_authority;
+  //  - the tilt of an idle rotor, one whose thrust T (at the linearisation) is below
+  //    idle_thrust_fraction of the phase's rotor thrust trim T_trim (the partner of a lost
+  //    motor in hover): s = 1 - T / (idle_thrust_fraction T_trim). Relative to the trim, as
+  //    a cruise tilt at 1-2 N is no idle rotor's. By flight phase: rotor-borne, a rotor the
+  //    trim leaves idle is one whose thrust would unbalance the moments; wing-borne, an idle
+  //    rotor's tilt is how it comes back (tilted back it carries a locked elevator's pitch
+  //    trim; held, the vehicle was lost in 3 of 5 seeds).
+  double surface_authority = 0.0;  // 0: off
+  double surface_hold_weight = 0.0;
+  double idle_thrust_fraction = 0.0;  // 0: off
+  std::array<double, kFlightPhaseCount> idle_tilt_hold_weight{};
   double active_bound_tolerance = 1e-6;  // fraction of an actuator's range
   int active_set_max_iterations = 100;
   // Sequential QP: where the solution's rotor thrusts land farther than

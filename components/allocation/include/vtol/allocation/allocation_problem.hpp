@@ -16,6 +16,8 @@
 // sigma_j = 1 / sqrt(gamma p_j) with tracking penalty gamma and axis priority p_j.
 // lo/hi intersect position limits with the rate limits over one control step.
 // Removed actuators have zero columns and lo = hi = their (rate-limited) park command.
+// w_i grows for a surface in still air and the tilt of an idle rotor (config
+// `weak_actuators`): they hold their trim instead of following a saturated axis to a stop.
 // It builds numbers; solving is the solvers' business.
 #pragma once
 
