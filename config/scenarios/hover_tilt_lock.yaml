@@ -20,6 +20,9 @@ criteria:                            # pass bounds; measured values in docs/SCEN
   max_altitude_loss_m: 1.0
   max_cross_track_m: 1.5
   max_final_position_error_m: 0.5
-  # How long the actuator commands take to converge is measured (summary.json
-  # recovery_time_s), not a pass bound: it is what the allocator makes of the failure.
   recovery_window_end_s: 22.0        # the failure at 5 s, the next leg at 22 s
+  max_recovery_time_s: 3.0           # issue 12's goal; measured 0.79 s over five seeds, identified 1.6 s
+  command_quality:                   # issue 12: no more motion after the failure than 3x before it;
+    rotors: {max_tv_ratio: 3.0}      # the surfaces, held in still air (0 rad/s before), by their
+    tilts: {max_tv_ratio: 3.0}       # own motion: 0.03 rad/s measured, 18 rad/s when they beat
+    surfaces: {max_post_recovery_tv_per_s: 0.1}
