@@ -2,7 +2,8 @@
 // controller's ControlSetpoint and the actuator command of that step, it keeps the metrics
 // and, at the end, gives the summary and the per-criterion verdicts (summary.json).
 //
-//   ScenarioJudge judge(definition.criteria, definition.mission, vehicle, failure_time_s);
+//   ScenarioJudge judge(definition.criteria, definition.mission, vehicle, failure_time_s, duration_s, dt_s,
+//                       failed_actuator_mask(faults));
 //   every step k:  judge.update(t_k, truth_k, setpoint_k, command_k);
 //   at the end:    const ScenarioSummary s = judge.summary();  write to_json(s, "known").
 //
