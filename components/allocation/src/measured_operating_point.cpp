@@ -27,14 +27,19 @@ OperatingPoint measured_operating_point(const vehicle::VehicleDescription& vehic
   return op;
 }
 
-ActuatorVector trim_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
-                            double tilt_trim_rad, const vehicle::ActuatorEfficiency& efficiency) {
+double thrust_trim_n(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
+                     const vehicle::ActuatorEfficiency& efficiency) {
   const double efficiency_sum = efficiency.rotor.sum();
   const double fraction = config.thrust_trim_weight_fraction[static_cast<std::size_t>(phase)];
-  const double thrust_trim_n = efficiency_sum > 0.0 ? fraction * vehicle.weight_n() / efficiency_sum : 0.0;
+  return efficiency_sum > 0.0 ? fraction * vehicle.weight_n() / efficiency_sum : 0.0;
+}
+
+ActuatorVector trim_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
+                            double tilt_trim_rad, const vehicle::ActuatorEfficiency& efficiency) {
+  const double thrust_n = thrust_trim_n(vehicle, config, phase, efficiency);
   ActuatorVector u;
   for (int r = 0; r < kRotorCount; ++r) {
-    u[vehicle.thrust_index(r)] = thrust_trim_n;
+    u[vehicle.thrust_index(r)] = thrust_n;
     u[vehicle.tilt_index(r)] = tilt_trim_rad;
   }
   for (int s = 0; s < kSurfaceCount; ++s) u[vehicle.surface_index(s)] = config.surface_trim_rad;

@@ -34,6 +34,11 @@ OperatingPoint measured_operating_point(const vehicle::VehicleDescription& vehic
                                         const vehicle::EffectivenessModel& model, const ActuatorFeedback& feedback,
                                         const MeasuredAir& air, const ActuatorVector& previous_command);
 
+// The phase's collective thrust trim per rotor, shared by what the rotors still produce
+// (not limited to a rotor's range).
+double thrust_trim_n(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
+                     const vehicle::ActuatorEfficiency& efficiency);
+
 // The trim of Eq. 1 (u_trim): the phase's collective thrust shared by what the rotors still
 // produce, the scheduled tilt, the configured surface trim; within the actuators' limits.
 ActuatorVector trim_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
