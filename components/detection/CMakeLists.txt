@@ -16,13 +16,7 @@ vtol_library(vtol_detection_config
   SOURCES src/detection_config.cpp src/detector_processes.cpp
   DEPS vtol_detection vtol_common_config)
 
-vtol_library(vtol_detection_node
-  SOURCES src/signal_frame_message.cpp src/detector_node.cpp
-  DEPS vtol_detection vtol_common_dds)
-
-vtol_executable(vtol-detector
-  SOURCES main.cpp
-  DEPS vtol_detection_node vtol_detection_config)
+add_subdirectory(node)
 
 vtol_benchmark(detection_benchmark
   SOURCES bench/rls_benchmark.cpp bench/bank_benchmark.cpp

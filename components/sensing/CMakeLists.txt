@@ -9,11 +9,6 @@ add_library(vtol_plant_truth INTERFACE)
 target_include_directories(vtol_plant_truth INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vtol_plant_truth INTERFACE Eigen3::Eigen)
 
-# Truth <-> VehicleState/ActuatorState, shared by the plant node (writer) and sensing (reader).
-vtol_library(vtol_plant_truth_messages
-  SOURCES src/truth_messages.cpp
-  DEPS vtol_plant_truth vtol_idl)
-
 vtol_library(vtol_sensing
   SOURCES
     src/sensor_config.cpp
@@ -21,12 +16,4 @@ vtol_library(vtol_sensing
     src/signal_pairing.cpp
   DEPS vtol_plant_truth vtol_vehicle vtol_common_config Eigen3::Eigen)
 
-vtol_library(vtol_sensing_node
-  SOURCES
-    src/sensing_messages.cpp
-    src/sensing_node.cpp
-  DEPS vtol_sensing vtol_plant_truth_messages vtol_common_dds)
-
-vtol_executable(vtol-sensing
-  SOURCES src/sensing_main.cpp
-  DEPS vtol_sensing_node)
+add_subdirectory(node)

@@ -13,7 +13,7 @@
 #include "vtol/common/log.hpp"
 #include "vtol/common/shutdown.hpp"
 #include "vtol/common/waitset.hpp"
-#include "vtol/plant/truth_messages.hpp"
+#include "truth_messages.hpp"
 
 namespace vtol::sim {
 

@@ -20,7 +20,7 @@
 #include "vtol/alfa/evaluation.hpp"
 #include "vtol/common/endpoint.hpp"
 #include "vtol/common/lockstep.hpp"
-#include "vtol/detection/signal_frame_message.hpp"
+#include "signal_frame_message.hpp"
 #include "vtol/testing/child_process.hpp"
 
 using namespace std::chrono_literals;

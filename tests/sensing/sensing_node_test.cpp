@@ -17,7 +17,7 @@
 
 #include "vtol/common/endpoint.hpp"
 #include "vtol/common/lockstep.hpp"
-#include "vtol/plant/truth_messages.hpp"
+#include "truth_messages.hpp"
 #include "vtol/testing/child_process.hpp"
 
 namespace vtol::sensing {

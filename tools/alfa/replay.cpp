@@ -14,7 +14,7 @@
 #include "vtol/common/log.hpp"
 #include "vtol/common/shutdown.hpp"
 #include "vtol/detection/name_list.hpp"
-#include "vtol/detection/signal_frame_message.hpp"
+#include "signal_frame_message.hpp"
 
 namespace vtol::alfa {
 

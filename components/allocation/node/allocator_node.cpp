@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "vtol/common/shutdown.hpp"
 
 namespace vtol::allocation {
 
@@ -16,20 +15,17 @@ static_assert(kActuatorCount <= vtol_msg_MAX_ACTUATORS);
 static_assert(kMaxFaults == vtol_msg_MAX_FAULTS);
 
 AllocatorNode::AllocatorNode(bus::Participant& participant, const vehicle::VehicleDescription& vehicle,
-                             const AllocationConfig& config, SolverKind solver, AllocatorNodeOptions options)
-    : participant_(participant),
-      vehicle_(vehicle),
-      options_(std::move(options)),
-      log_(options_.id),
+                             const AllocationConfig& config, SolverKind solver, bus::HostOptions options)
+    : vehicle_(vehicle),
+      host_(participant, std::move(options)),
       allocator_(vehicle, config, clock_, solver),
-      wrench_reader_(participant, "WrenchSetpoint"),
-      sensor_reader_(participant, "SensorData"),
-      fault_reader_(participant, "FaultReport"),
-      step_reader_(participant, "SimStep"),
+      wrench_(host_.trigger<vtol_msg_WrenchSetpoint>("WrenchSetpoint")),
+      sensors_(host_.input<vtol_msg_SensorData>("SensorData")),
       command_writer_(participant, "ActuatorCommand"),
-      status_writer_(participant, "AllocationStatus"),
-      component_writer_(participant, "ComponentStatus") {
-  if (options_.acknowledge_steps) ack_ = std::make_unique<bus::StepAcknowledger>(participant, options_.id);
+      status_writer_(participant, "AllocationStatus") {
+  host_.join(sensors_, 0, bus::Await::kAlways);
+  host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { waiting_reports_.push_back(r); });
+  host_.log().info(std::string("solver ") + solver_name(allocator_.solver_kind()));
 }
 
 std::optional<FaultSet> AllocatorNode::to_fault_set(const vtol_msg_FaultReport& report, std::string& reason) {
@@ -81,7 +77,7 @@ void AllocatorNode::on_fault_report(const vtol_msg_FaultReport& report) {
   }
   if (!reason.empty()) {
     ++rejected_reports_;
-    log_.warn("FaultReport " + std::to_string(report.report_id) + " from " + report.header.source + " rejected: " + reason);
+    host_.log().warn("FaultReport " + std::to_string(report.report_id) + " from " + report.header.source + " rejected: " + reason);
     return;
   }
   if (*set != faults_) {
@@ -92,7 +88,7 @@ void AllocatorNode::on_fault_report(const vtol_msg_FaultReport& report) {
       text += std::string(i ? ", " : "") + vehicle_.actuators[f.actuator].name + (f.kind == FaultKind::kLoss ? " loss " : " lock ") +
               std::to_string(f.value);
     }
-    log_.info("fault set from " + std::string(report.header.source) + ": " + (text.empty() ? "healthy" : text));
+    host_.log().info("fault set from " + std::string(report.header.source) + ": " + (text.empty() ? "healthy" : text));
   }
 }
 
@@ -106,13 +102,13 @@ void AllocatorNode::apply_reports_before(uint64_t step) {
 void AllocatorNode::publish(uint64_t step, int64_t stamp_ns) {
   const AllocationResult& r = last_;
   vtol_msg_ActuatorCommand cmd{};
-  bus::stamp(cmd, step, stamp_ns, options_.id);
+  bus::stamp(cmd, step, stamp_ns, host_.options().id);
   cmd.count = kActuatorCount;
   for (int i = 0; i < kActuatorCount; ++i) cmd.command[i] = r.command[i];
   command_writer_.write(cmd);
 
   vtol_msg_AllocationStatus st{};
-  bus::stamp(st, step, stamp_ns, options_.id);
+  bus::stamp(st, step, stamp_ns, host_.options().id);
   std::snprintf(st.solver, sizeof st.solver, "%s", solver_name(r.status.solver));
   st.outcome = static_cast<vtol_msg_SolverOutcome>(r.status.outcome);
   st.solve_time_us = r.status.solve_time_us;
@@ -128,94 +124,43 @@ void AllocatorNode::publish(uint64_t step, int64_t stamp_ns) {
   status_writer_.write(st);
 }
 
-void AllocatorNode::publish_component_status(uint64_t step, int64_t stamp_ns, vtol_msg_ComponentState state) {
+bus::ComponentHealth AllocatorNode::health() const {
   const AllocationStatus& a = last_.status;
-  vtol_msg_ComponentStatus s{};
-  bus::stamp(s, step, stamp_ns, options_.id);
-  std::snprintf(s.component, sizeof s.component, "%s", options_.id.c_str());
-  s.state = (a.rejected_requests > 0 || rejected_reports_ > 0) && state == vtol_msg_COMPONENT_RUNNING ? vtol_msg_COMPONENT_DEGRADED
-                                                                                                    : state;
-  s.rejected_samples = a.rejected_requests + rejected_reports_;
-  s.deadline_misses = a.deadline_misses;
-  std::snprintf(s.message, sizeof s.message, "%s, %d faults, %llu fault reports rejected", solver_name(a.solver),
-                faults_.count, static_cast<unsigned long long>(rejected_reports_));
-  component_writer_.write(s);
+  bus::ComponentHealth h;
+  h.rejected_samples = a.rejected_requests + rejected_reports_;
+  h.deadline_misses = a.deadline_misses;
+  h.degraded = h.rejected_samples > 0;
+  h.message = std::string(solver_name(a.solver)) + ", " + std::to_string(faults_.count) + " faults, " +
+              std::to_string(rejected_reports_) + " fault reports rejected";
+  return h;
 }
 
-void AllocatorNode::try_solve() {
-  if (!pending_wrench_ || !pending_sensors_) return;
-  const uint64_t step = pending_wrench_->header.step;
-  if (pending_sensors_->header.step != step) {
-    // Inputs of different steps: keep the newer of each and wait for its partner.
-    return;
-  }
-  const int64_t stamp_ns = pending_wrench_->header.stamp_ns;
-  if (have_step_ && step <= last_step_) {
-    if (step == last_step_) {
-      publish(step, stamp_ns);
-      if (ack_) ack_->ack(step);
-    }
-    pending_wrench_.reset();
-    pending_sensors_.reset();
-    return;
-  }
-  apply_reports_before(step);
+void AllocatorNode::step(const bus::StepContext& ctx) {
+  apply_reports_before(ctx.step);
   AllocationRequest request;
-  const vtol_msg_WrenchSetpoint& w = *pending_wrench_;
+  const vtol_msg_WrenchSetpoint& w = *wrench_.at(ctx.step);
+  const vtol_msg_SensorData& sensors = *sensors_.at(ctx.step);
   for (int i = 0; i < 3; ++i) {
     request.desired_wrench_body[i] = w.force_body_n[i];
     request.desired_wrench_body[3 + i] = w.moment_body_nm[i];
   }
   request.phase = static_cast<FlightPhase>(w.phase);
   request.tilt_trim_rad = w.tilt_trim_rad;
-  const ActuatorFeedback feedback = feedback_of(*pending_sensors_);
+  const ActuatorFeedback feedback = feedback_of(sensors);
   // Without history (the run's first step, or a restart) the actuators are where their
   // feedback says, else at trim: not at zero, which in cruise would command the tilts upright.
   const ActuatorVector previous =
-      have_step_ ? last_.command
-                 : startup_command(vehicle_, allocator_.config(), request.phase, request.tilt_trim_rad, feedback);
-  request.operating_point =
-      measured_operating_point(vehicle_, allocator_.model(), feedback, air_of(*pending_sensors_), previous);
+      host_.computed_any() ? last_.command
+                           : startup_command(vehicle_, allocator_.config(), request.phase, request.tilt_trim_rad, feedback);
+  request.operating_point = measured_operating_point(vehicle_, allocator_.model(), feedback, air_of(sensors), previous);
   last_ = allocator_.allocate(request, faults_);
-  have_step_ = true;
-  last_step_ = step;
-  publish(step, stamp_ns);
-  const double t_s = static_cast<double>(stamp_ns) * 1e-9;
-  if (t_s - last_status_time_s_ >= options_.status_period_s) {
-    last_status_time_s_ = t_s;
-    publish_component_status(step, stamp_ns, vtol_msg_COMPONENT_RUNNING);
-  }
-  if (ack_) ack_->ack(step);
-  pending_wrench_.reset();
-  pending_sensors_.reset();
+  publish(ctx.step, ctx.stamp_ns);
 }
 
-int AllocatorNode::run() {
-  bus::WaitSet ws(participant_);
-  ws.attach(wrench_reader_);
-  ws.attach(sensor_reader_);
-  ws.attach(fault_reader_);
-  ws.attach(step_reader_);
-  std::printf("ready\n");
-  std::fflush(stdout);
-  log_.info(std::string("running with solver ") + solver_name(allocator_.solver_kind()));
-  while (!ShutdownSignal::requested() && !final_step_done()) {
-    ws.wait(0.5);
-    fault_reader_.take_each([&](const vtol_msg_FaultReport& r) { waiting_reports_.push_back(r); });
-    sensor_reader_.take_each([&](const vtol_msg_SensorData& s) {
-      if (!pending_sensors_ || s.header.step >= pending_sensors_->header.step) pending_sensors_ = s;
-    });
-    wrench_reader_.take_each([&](const vtol_msg_WrenchSetpoint& w) {
-      if (!pending_wrench_ || w.header.step >= pending_wrench_->header.step) pending_wrench_ = w;
-    });
-    try_solve();
-    step_reader_.take_each([&](const vtol_msg_SimStep& s) { note_final_step(s); });
-  }
-  publish_component_status(last_step_, 0, vtol_msg_COMPONENT_STOPPING);
+int AllocatorNode::finish() {
   const AllocationStatus& a = last_.status;
-  log_.info("stopped at step " + std::to_string(last_step_) + "; deadline misses " + std::to_string(a.deadline_misses) +
-            ", rejected requests " + std::to_string(a.rejected_requests) + ", rejected fault reports " +
-            std::to_string(rejected_reports_));
+  host_.log().info("deadline misses " + std::to_string(a.deadline_misses) + ", rejected requests " +
+                   std::to_string(a.rejected_requests) + ", rejected fault reports " + std::to_string(rejected_reports_));
   return 0;
 }
 

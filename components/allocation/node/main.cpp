@@ -1,8 +1,8 @@
 // vtol-allocator: WrenchSetpoint + SensorData + FaultReport -> ActuatorCommand, AllocationStatus.
 //
 //   vtol-allocator [--config config/allocation/allocation.yaml] [--vehicle config/vehicle/tiltrotor.yaml]
-//                  [--solver ipopt|ipopt_default|ipopt_nlp|active_set|pinv|least_norm] [--id allocator]
-//                  [--no-lockstep] [--no-deadline]
+//                  [--solver ipopt|ipopt_default|ipopt_nlp|active_set|pinv|least_norm] [--no-deadline]
+//                  [host flags: --id allocator --lockstep-id ID --no-lockstep --status-period S --final-grace S]
 //
 // --no-deadline: solves run to convergence (or the iteration cap) however long they take.
 // Lockstep runs use it: a wall-clock budget would make a run's commands depend on how busy
@@ -15,7 +15,8 @@
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-allocator", [&] {
-    const vtol::CommandLine args(argc, argv, {"config", "vehicle", "solver", "id"}, {"no-lockstep", "no-deadline"});
+    const vtol::CommandLine args(argc, argv, vtol::bus::with_host_value_flags({"config", "vehicle", "solver"}),
+                                 vtol::bus::with_host_switch_flags({"no-deadline"}));
     const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
     auto config = vtol::allocation::load_allocation_config(vtol::config_path(args.get("config", "config/allocation/allocation.yaml")));
     if (args.has("no-deadline")) config.solve_budget_us = 1e12;
@@ -33,10 +34,7 @@ int main(int argc, char** argv) {
       if (!known) throw vtol::UsageError("unknown --solver '" + args.get("solver") + "' (ipopt, ipopt_default, ipopt_nlp, active_set, pinv, least_norm)");
     }
     vtol::bus::Participant participant;
-    vtol::allocation::AllocatorNodeOptions options;
-    options.id = args.get("id", "allocator");
-    options.acknowledge_steps = !args.has("no-lockstep");
-    vtol::allocation::AllocatorNode node(participant, vehicle, config, solver, options);
+    vtol::allocation::AllocatorNode node(participant, vehicle, config, solver, vtol::bus::host_options(args, "allocator"));
     return node.run();
   });
 }

@@ -1,7 +1,7 @@
 // vtol-controller: SensorData -> flight controller -> WrenchSetpoint, ControlSetpoint.
 //
 //   vtol-controller --mission config/scenarios/X.yaml [--config config/control/tiltrotor.yaml]
-//                   [--vehicle config/vehicle/tiltrotor.yaml] [--id controller] [--no-lockstep]
+//                   [--vehicle config/vehicle/tiltrotor.yaml] [host flags: --id controller --no-lockstep ...]
 //                   [--allocation-feedback]
 //
 // --allocation-feedback: the allocator's undelivered moment (AllocationStatus) holds the
@@ -16,18 +16,16 @@
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-controller", [&] {
-    const vtol::CommandLine args(argc, argv, {"mission", "config", "vehicle", "id"}, {"no-lockstep", "allocation-feedback"});
+    const vtol::CommandLine args(argc, argv, vtol::bus::with_host_value_flags({"mission", "config", "vehicle"}),
+                                 vtol::bus::with_host_switch_flags({"allocation-feedback"}));
     const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
     const auto config = vtol::control::load_controller_config(vtol::config_path(args.get("config", "config/control/tiltrotor.yaml")), vehicle);
     const auto mission_file = vtol::ConfigNode::load_file(vtol::config_path(args.require("mission")));
     auto controller = std::make_unique<vtol::control::FlightController>(config, vehicle,
                                                                          vtol::control::parse_mission(mission_file["mission"]));
     vtol::bus::Participant participant;
-    vtol::control::ControllerNodeOptions options;
-    options.id = args.get("id", "controller");
-    options.acknowledge_steps = !args.has("no-lockstep");
-    options.allocation_feedback = args.has("allocation-feedback");
-    vtol::control::ControllerNode node(participant, std::move(controller), options);
+    vtol::control::ControllerNode node(participant, std::move(controller), vtol::bus::host_options(args, "controller"),
+                                       args.has("allocation-feedback"));
     return node.run();
   });
 }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "vtol/common/shutdown.hpp"
 
 namespace vtol::identification {
 
@@ -53,34 +52,24 @@ void to_message(const IdentifiedFaultSet& faults, vtol_msg_FaultReport& out) {
 }
 
 IdentifierNode::IdentifierNode(bus::Participant& participant, const vehicle::VehicleDescription& vehicle,
-                               const IdentificationConfig& config, double dt_s, IdentifierNodeOptions options)
-    : participant_(participant),
-      vehicle_(vehicle),
-      options_(std::move(options)),
-      log_(options_.id),
-      model_(vehicle),
+                               const IdentificationConfig& config, double dt_s, bus::HostOptions options)
+    : vehicle_(vehicle),
+      host_(participant, std::move(options)),
       identifier_(vehicle, config, dt_s),
-      sensor_reader_(participant, "SensorData"),
-      command_reader_(participant, "ActuatorCommand"),
-      step_reader_(participant, "SimStep"),
+      sensors_(host_.trigger<vtol_msg_SensorData>("SensorData")),
+      commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand",
+                                                       [this](const vtol_msg_ActuatorCommand& c) { return accept_command(c); })),
       fault_writer_(participant, "FaultReport") {
-  if (options_.acknowledge_steps) ack_ = std::make_unique<bus::StepAcknowledger>(participant, options_.id);
+  // Lockstep: step k is released by ActuatorCommand k (see the header); realtime: at once.
+  host_.join(commands_, 0, bus::Await::kLockstepOnly);
 }
 
-void IdentifierNode::on_command(const vtol_msg_ActuatorCommand& c) {
-  if (c.count != kActuatorCount) {
-    ++rejected_commands_;
-    log_.warn("ActuatorCommand of step " + std::to_string(c.header.step) + " has " + std::to_string(c.count) +
-              " actuators, expected " + std::to_string(kActuatorCount) + "; ignored");
-    return;
-  }
-  auto& newest = commands_[1];
-  if (newest && c.header.step <= newest->header.step) {
-    if (c.header.step == newest->header.step) newest = c;  // a re-sent step
-    return;
-  }
-  commands_[0] = newest;
-  newest = c;
+bool IdentifierNode::accept_command(const vtol_msg_ActuatorCommand& c) {
+  if (c.count == kActuatorCount) return true;
+  ++rejected_commands_;
+  host_.log().warn("ActuatorCommand of step " + std::to_string(c.header.step) + " has " + std::to_string(c.count) +
+                   " actuators, expected " + std::to_string(kActuatorCount) + "; ignored");
+  return false;
 }
 
 void IdentifierNode::publish_report(uint64_t step, int64_t stamp_ns) {
@@ -88,7 +77,7 @@ void IdentifierNode::publish_report(uint64_t step, int64_t stamp_ns) {
   if (faults.revision == published_revision_) return;
   published_revision_ = faults.revision;
   vtol_msg_FaultReport r{};
-  bus::stamp(r, step, stamp_ns, options_.id);
+  bus::stamp(r, step, stamp_ns, host_.options().id);
   r.report_id = ++report_id_;
   to_message(faults, r);
   fault_writer_.write(r);
@@ -101,87 +90,51 @@ void IdentifierNode::publish_report(uint64_t step, int64_t stamp_ns) {
                   f.value, f.confidence, f.evidence == Evidence::kFeedback ? "feedback" : "wrench residual");
     text += entry;
   }
-  log_.info("FaultReport " + std::to_string(report_id_) + " at step " + std::to_string(step) + ": " + text);
+  host_.log().info("FaultReport " + std::to_string(report_id_) + " at step " + std::to_string(step) + ": " + text);
 }
 
-// The command with exactly this step, if held.
-static const vtol_msg_ActuatorCommand* command_of(const std::array<std::optional<vtol_msg_ActuatorCommand>, 2>& held, uint64_t step) {
-  for (const auto& c : held) {
-    if (c && c->header.step == step) return &*c;
-  }
-  return nullptr;
+static ActuatorVector command_vector(const vtol_msg_ActuatorCommand& c) {
+  ActuatorVector u;
+  for (int i = 0; i < kActuatorCount; ++i) u[i] = c.command[i];
+  return u;
 }
 
-void IdentifierNode::try_step() {
-  if (!pending_sensors_) return;
-  const uint64_t step = pending_sensors_->header.step;
-  const int64_t stamp_ns = pending_sensors_->header.stamp_ns;
-  if (have_step_ && step <= last_step_) {
-    if (step == last_step_ && ack_) ack_->ack(step);  // re-sent: answer again, do not feed twice
-    pending_sensors_.reset();
-    return;
-  }
-  // Lockstep: step k is released by ActuatorCommand k (see the header); realtime: at once.
-  const vtol_msg_ActuatorCommand* release = command_of(commands_, step);
-  if (ack_ && release == nullptr) return;
+void IdentifierNode::step(const bus::StepContext& ctx) {
+  const sensing::SensorSample sample = to_sample(*sensors_.at(ctx.step));
   if (!started_) {
-    // The actuators start where the first sample's feedback says, the others where the
-    // first command puts them (the plant's initial state is not on any topic); this sample
-    // is not judged.
-    const vtol_msg_ActuatorCommand* first = release != nullptr ? release : (commands_[1] ? &*commands_[1] : nullptr);
-    if (first == nullptr) return;
-    const sensing::SensorSample sample = to_sample(*pending_sensors_);
-    ActuatorVector u;
-    for (int i = 0; i < kActuatorCount; ++i) {
-      const bool fed_back = sample.actuator_feedback_valid[static_cast<std::size_t>(i)] && std::isfinite(sample.actuator_feedback[i]);
-      u[i] = fed_back ? sample.actuator_feedback[i] : first->command[i];
-    }
-    identifier_.reset(u);
+    // In lockstep the release (command k) is held; in realtime the newest command serves.
+    const vtol_msg_ActuatorCommand* first = commands_.at(ctx.step) ? commands_.at(ctx.step) : commands_.newest();
+    if (first == nullptr) return;  // realtime, no command heard yet: start at a later step
+    identifier_.start(sample, command_vector(*first));
     started_ = true;
   } else {
-    const vtol_msg_ActuatorCommand* input = step > 0 ? command_of(commands_, step - 1) : nullptr;
-    if (input == nullptr && !ack_ && commands_[1]) input = &*commands_[1];  // realtime: the newest
+    const vtol_msg_ActuatorCommand* input =
+        host_.lockstep() ? commands_.at(ctx.step - 1) : commands_.newest_up_to(ctx.step - 1);
     if (input == nullptr) {
-      if (ack_) log_.warn("no ActuatorCommand of step " + std::to_string(step - 1) + " for SensorData " + std::to_string(step));
+      host_.log().warn("no ActuatorCommand of step " + std::to_string(ctx.step - 1) + " for SensorData " + std::to_string(ctx.step));
     } else {
-      const sensing::SensorSample sample = to_sample(*pending_sensors_);
-      IdentifierInput in;
-      in.sample = &sample;
-      for (int i = 0; i < kActuatorCount; ++i) in.applied_command[i] = input->command[i];
-      const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
-      in.dynamic_pressure_pa = model_.dynamic_pressure_pa(airspeed_mps);
-      identifier_.update(in);
+      identifier_.update(sample, command_vector(*input));
     }
   }
-  have_step_ = true;
-  last_step_ = step;
-  publish_report(step, stamp_ns);
-  if (ack_) ack_->ack(step);
-  pending_sensors_.reset();
+  publish_report(ctx.step, ctx.stamp_ns);
 }
 
-int IdentifierNode::run() {
-  bus::WaitSet ws(participant_);
-  ws.attach(sensor_reader_);
-  ws.attach(command_reader_);
-  ws.attach(step_reader_);
-  std::printf("ready\n");
-  std::fflush(stdout);
-  log_.info("running");
-  while (!ShutdownSignal::requested() && !final_step_.done(have_step_, last_step_)) {
-    ws.wait(0.5);
-    command_reader_.take_each([&](const vtol_msg_ActuatorCommand& c) { on_command(c); });
-    sensor_reader_.take_each([&](const vtol_msg_SensorData& s) {
-      if (!pending_sensors_ || s.header.step >= pending_sensors_->header.step) pending_sensors_ = s;
-    });
-    try_step();
-    step_reader_.take_each([&](const vtol_msg_SimStep& s) { final_step_.note(s); });
-  }
+bus::ComponentHealth IdentifierNode::health() const {
   const IdentifierDiagnostics& d = identifier_.diagnostics();
-  log_.info("stopped at step " + std::to_string(last_step_) + "; " + std::to_string(identifier_.faults().count) +
-            " fault(s) identified, " + std::to_string(report_id_) + " report(s), " + std::to_string(d.triggers) +
-            " residual trigger(s), " + std::to_string(d.dropped_fits) + " dropped, " + std::to_string(d.rejected_samples) +
-            " rejected sample(s), " + std::to_string(rejected_commands_) + " rejected command(s)");
+  bus::ComponentHealth h;
+  h.rejected_samples = d.rejected_samples + rejected_commands_;
+  h.degraded = h.rejected_samples > 0;
+  h.message = std::to_string(identifier_.faults().count) + " fault(s) identified, " + std::to_string(report_id_) +
+              " report(s), " + std::to_string(d.triggers) + " residual trigger(s)";
+  return h;
+}
+
+int IdentifierNode::finish() {
+  const IdentifierDiagnostics& d = identifier_.diagnostics();
+  host_.log().info(std::to_string(identifier_.faults().count) + " fault(s) identified, " + std::to_string(report_id_) +
+                   " report(s), " + std::to_string(d.triggers) + " residual trigger(s), " + std::to_string(d.dropped_fits) +
+                   " dropped, " + std::to_string(d.rejected_samples) + " rejected sample(s), " +
+                   std::to_string(rejected_commands_) + " rejected command(s)");
   return 0;
 }
 

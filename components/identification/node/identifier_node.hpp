@@ -9,60 +9,45 @@
 // Stops on SimStep.final_step or SIGTERM. It does not use the detectors' alarms.
 #pragma once
 
-#include <array>
-#include <memory>
-#include <optional>
 #include <string>
 
-#include "vtol/common/lockstep.hpp"
-#include "vtol/common/log.hpp"
+#include "vtol/common/component_host.hpp"
 #include "vtol/identification/fault_identifier.hpp"
 
 namespace vtol::identification {
-
-struct IdentifierNodeOptions {
-  std::string id = "identifier";
-  bool acknowledge_steps = true;
-};
 
 // Edge conversions (public for tests): SensorData into the core's sample; the identified
 // set into a FaultReport body (header and report_id are the node's).
 sensing::SensorSample to_sample(const vtol_msg_SensorData& message);
 void to_message(const IdentifiedFaultSet& faults, vtol_msg_FaultReport& out);
 
-class IdentifierNode {
+class IdentifierNode final : public bus::StepComponent {
  public:
   IdentifierNode(bus::Participant& participant, const vehicle::VehicleDescription& vehicle,
-                 const IdentificationConfig& config, double dt_s, IdentifierNodeOptions options);
-  int run();
+                 const IdentificationConfig& config, double dt_s, bus::HostOptions options);
+  int run() { return host_.run(*this); }
+
+  void step(const bus::StepContext& ctx) override;
+  // FaultReports are reliable and kept for late joiners: a repeated step needs no resend.
+  void resend(const bus::StepContext&) override {}
+  bus::ComponentHealth health() const override;
+  int finish() override;
 
  private:
-  void on_command(const vtol_msg_ActuatorCommand& command);
-  void try_step();
+  bool accept_command(const vtol_msg_ActuatorCommand& command);
   void publish_report(uint64_t step, int64_t stamp_ns);
 
-  bus::Participant& participant_;
   const vehicle::VehicleDescription& vehicle_;
-  IdentifierNodeOptions options_;
-  Log log_;
-  vehicle::EffectivenessModel model_;
+  bus::ComponentHost host_;
   FaultIdentifier identifier_;
-  bus::Reader<vtol_msg_SensorData> sensor_reader_;
-  bus::Reader<vtol_msg_ActuatorCommand> command_reader_;
-  bus::Reader<vtol_msg_SimStep> step_reader_;
+  bus::StepInput<vtol_msg_SensorData>& sensors_;
+  bus::StepInput<vtol_msg_ActuatorCommand>& commands_;   // k-1 is the input of step k, k its release
   bus::Writer<vtol_msg_FaultReport> fault_writer_;
-  std::unique_ptr<bus::StepAcknowledger> ack_;
 
-  // The two newest commands by step: k-1 is the input of step k, k its release.
-  std::array<std::optional<vtol_msg_ActuatorCommand>, 2> commands_{};
-  std::optional<vtol_msg_SensorData> pending_sensors_;
-  bool started_ = false;        // actuators taken to rest at step 0
-  bool have_step_ = false;
-  uint64_t last_step_ = 0;
+  bool started_ = false;        // actuators taken to rest at the first step
   unsigned published_revision_ = 0;
   uint64_t report_id_ = 0;
   uint64_t rejected_commands_ = 0;
-  bus::FinalStepWatch final_step_;
 };
 
 }  // namespace vtol::identification

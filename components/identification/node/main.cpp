@@ -2,7 +2,7 @@
 // at what value), for the allocator.
 //
 //   vtol-identifier [--config config/identification/tiltrotor.yaml] [--vehicle config/vehicle/tiltrotor.yaml]
-//                   [--controller config/control/tiltrotor.yaml] [--id identifier] [--no-lockstep]
+//                   [--controller config/control/tiltrotor.yaml] [host flags: --id identifier --no-lockstep ...]
 //
 // The control period is the controller's (dt_s of --controller).
 #include "identifier_node.hpp"
@@ -14,17 +14,16 @@
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-identifier", [&] {
-    const vtol::CommandLine args(argc, argv, {"config", "vehicle", "controller", "id"}, {"no-lockstep"});
+    const vtol::CommandLine args(argc, argv, vtol::bus::with_host_value_flags({"config", "vehicle", "controller"}),
+                                 vtol::bus::with_host_switch_flags({}));
     const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
     const auto config = vtol::identification::load_identification_config(
         vtol::config_path(args.get("config", vtol::identification::kDefaultIdentificationFile)));
     const auto controller = vtol::control::load_controller_config(
         vtol::config_path(args.get("controller", vtol::control::kDefaultControllerFile)), vehicle);
     vtol::bus::Participant participant;
-    vtol::identification::IdentifierNodeOptions options;
-    options.id = args.get("id", "identifier");
-    options.acknowledge_steps = !args.has("no-lockstep");
-    vtol::identification::IdentifierNode node(participant, vehicle, config, controller.dt_s, options);
+    vtol::identification::IdentifierNode node(participant, vehicle, config, controller.dt_s,
+                                              vtol::bus::host_options(args, "identifier"));
     return node.run();
   });
 }

@@ -18,6 +18,25 @@ FaultIdentifier::FaultIdentifier(const vehicle::VehicleDescription& vehicle, con
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw InputError(config.source_file, 0, "control period must be positive");
 }
 
+void FaultIdentifier::start(const sensing::SensorSample& first, const ActuatorVector& first_command) {
+  ActuatorVector u = first_command;
+  for (int i = 0; i < kActuatorCount && i < first.actuator_count; ++i) {
+    if (first.actuator_feedback_valid[static_cast<std::size_t>(i)] && std::isfinite(first.actuator_feedback[i])) {
+      u[i] = first.actuator_feedback[i];
+    }
+  }
+  reset(u);
+}
+
+const IdentifiedFaultSet& FaultIdentifier::update(const sensing::SensorSample& sample, const ActuatorVector& applied_command) {
+  IdentifierInput in;
+  in.sample = &sample;
+  in.applied_command = applied_command;
+  const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
+  in.dynamic_pressure_pa = model_.dynamic_pressure_pa(airspeed_mps);
+  return update(in);
+}
+
 void FaultIdentifier::reset(const ActuatorVector& position) {
   lag_.reset(position);
   state_ = position;

@@ -2,7 +2,7 @@
 // ("known" runs; "unaware" and "identified" runs it does not), judges the flight, writes
 // summary.json.
 //
-//   vtol-scenario --scenario config/scenarios/X.yaml --knowledge known|unaware|identified [--summary FILE] [--id scenario]
+//   vtol-scenario --scenario config/scenarios/X.yaml --knowledge known|unaware|identified [--summary FILE] [host flags]
 //   vtol-scenario --scenario config/scenarios/X.yaml --describe    (sim_file=, duration_s=, failure=yes|no,
 //                                                                   and the scenario's files: vehicle_file=, ...)
 //
@@ -18,7 +18,8 @@
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-scenario", [&] {
-    const vtol::CommandLine args(argc, argv, {"scenario", "knowledge", "summary", "id"}, {"describe", "no-lockstep"});
+    const vtol::CommandLine args(argc, argv, vtol::bus::with_host_value_flags({"scenario", "knowledge", "summary"}),
+                                 vtol::bus::with_host_switch_flags({"describe"}));
     const auto setup = vtol::scenario::load_scenario_run(vtol::config_path(args.require("scenario")));
     const bool has_failure = !setup.faults.empty();
     if (args.has("describe")) {
@@ -32,9 +33,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     vtol::scenario::ScenarioNodeOptions options;
-    options.id = args.get("id", "scenario");
+    options.host = vtol::bus::host_options(args, "scenario");
     options.summary_file = args.get("summary");
-    options.acknowledge_steps = !args.has("no-lockstep");
     const std::string knowledge = args.get("knowledge", has_failure ? "known" : "nominal");
     if (!has_failure) {
       options.knowledge = vtol::scenario::Knowledge::kNominal;

@@ -5,8 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "vtol/common/shutdown.hpp"
-#include "vtol/plant/truth_messages.hpp"
+#include "truth_messages.hpp"
 #include "vtol/control/controller_config.hpp"
 
 namespace vtol::scenario {
@@ -51,27 +50,33 @@ ScenarioRun load_scenario_run(const std::string& scenario_file) {
 }
 
 ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& setup, ScenarioNodeOptions options)
-    : participant_(participant),
-      setup_(setup),
+    : setup_(setup),
       options_(std::move(options)),
-      log_(options_.id),
+      host_(participant, options_.host),
       dt_s_(setup.control_dt_s),
       judge_(setup.definition.criteria, setup.definition.mission, setup.vehicle, first_fault_time_s(setup.faults),
              setup.definition.run_duration_s(), setup.control_dt_s, failed_actuator_mask(setup.faults)),
-      truth_reader_(participant, "VehicleState"),
-      setpoint_reader_(participant, "ControlSetpoint"),
-      command_reader_(participant, "ActuatorCommand"),
-      step_reader_(participant, "SimStep"),
+      truth_(host_.trigger<vtol_msg_VehicleState>("VehicleState",
+                                                  [this](const vtol_msg_VehicleState& s) {
+                                                    on_truth(s);
+                                                    return true;
+                                                  })),
+      setpoints_(host_.input<vtol_msg_ControlSetpoint>("ControlSetpoint")),
+      commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand")),
       fault_writer_(participant, "FaultReport"),
-      alarm_reader_(participant, "Alarm"),
-      report_reader_(participant, "FaultReport"),
       pipeline_(setup.faults, setup.vehicle) {
-  if (options_.acknowledge_steps) ack_.emplace(participant, options_.id);
+  host_.join(setpoints_, 0, bus::Await::kAlways);
+  host_.join(commands_, 0, bus::Await::kAlways);
+  host_.events<vtol_msg_Alarm>("Alarm", [this](const vtol_msg_Alarm& a) {
+    pipeline_.on_alarm(a.pair, a.raised, static_cast<double>(a.header.stamp_ns) * 1e-9);
+  });
+  host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { on_report(r); });
+  host_.log().info(std::string("judging ") + setup_.definition.name + " (" + to_string(options_.knowledge) + ")");
 }
 
 void ScenarioNode::publish_faults(uint64_t step, int64_t stamp_ns, int count) {
   vtol_msg_FaultReport r{};
-  bus::stamp(r, step, stamp_ns, options_.id);
+  bus::stamp(r, step, stamp_ns, host_.options().id);
   r.report_id = ++report_id_;
   r.count = count;
   for (int i = 0; i < count; ++i) {
@@ -83,8 +88,8 @@ void ScenarioNode::publish_faults(uint64_t step, int64_t stamp_ns, int count) {
     r.faults[i].detected_stamp_ns = static_cast<int64_t>(std::llround(f.at_time_s * 1e9));
   }
   fault_writer_.write(r);
-  log_.info("told the allocator: " + std::to_string(count) + " fault(s), latest " + setup_.faults[count - 1].actuator_name +
-            " at " + std::to_string(setup_.faults[count - 1].at_time_s) + " s");
+  host_.log().info("told the allocator: " + std::to_string(count) + " fault(s), latest " + setup_.faults[count - 1].actuator_name +
+                   " at " + std::to_string(setup_.faults[count - 1].at_time_s) + " s");
 }
 
 void ScenarioNode::on_truth(const vtol_msg_VehicleState& s) {
@@ -98,47 +103,41 @@ void ScenarioNode::on_truth(const vtol_msg_VehicleState& s) {
   }
 }
 
-void ScenarioNode::try_judge() {
-  if (!truth_ || !setpoint_ || !command_) return;
-  const uint64_t step = truth_->header.step;
-  if (setpoint_->header.step != step || command_->header.step != step) return;  // wait for the partners
-  if (!have_step_ || step > last_step_) {
-    plant::ActuatorValues command = plant::ActuatorValues::Zero();
-    for (int i = 0; i < command_->count && i < plant::kMaxActuators; ++i) command[i] = command_->command[i];
-    const plant::VehicleTruth truth = plant::from_message(*truth_);
-    judge_.update(truth.time_s, truth, to_setpoint(*setpoint_), command);
-    have_step_ = true;
-    last_step_ = step;
-    if (truth.time_s - last_progress_s_ >= options_.progress_period_s) {
-      last_progress_s_ = truth.time_s;
-      std::printf("t %6.1f s  phase %-22s  height %6.1f m  speed %5.1f m/s  attitude error %5.1f deg%s\n", truth.time_s,
-                  control::to_string(static_cast<control::FlightPhase>(setpoint_->phase)), -truth.position_ned_m.z(),
-                  truth.velocity_ned_mps.norm(), judge_.last_attitude_error_deg(), truth.crashed ? "  CRASHED" : "");
-      std::fflush(stdout);
-    }
+void ScenarioNode::step(const bus::StepContext& ctx) {
+  const vtol_msg_ActuatorCommand& c = *commands_.at(ctx.step);
+  const vtol_msg_ControlSetpoint& setpoint = *setpoints_.at(ctx.step);
+  plant::ActuatorValues command = plant::ActuatorValues::Zero();
+  for (int i = 0; i < c.count && i < plant::kMaxActuators; ++i) command[i] = c.command[i];
+  const plant::VehicleTruth truth = plant::from_message(*truth_.at(ctx.step));
+  judge_.update(truth.time_s, truth, to_setpoint(setpoint), command);
+  if (truth.time_s - last_progress_s_ >= options_.progress_period_s) {
+    last_progress_s_ = truth.time_s;
+    std::printf("t %6.1f s  phase %-22s  height %6.1f m  speed %5.1f m/s  attitude error %5.1f deg%s\n", truth.time_s,
+                control::to_string(static_cast<control::FlightPhase>(setpoint.phase)), -truth.position_ned_m.z(),
+                truth.velocity_ned_mps.norm(), judge_.last_attitude_error_deg(), truth.crashed ? "  CRASHED" : "");
+    std::fflush(stdout);
   }
-  if (ack_ && step == last_step_) ack_->ack(step);
-  truth_.reset();
 }
 
-void ScenarioNode::record_pipeline() {
-  alarm_reader_.take_each([&](const vtol_msg_Alarm& a) {
-    pipeline_.on_alarm(a.pair, a.raised, static_cast<double>(a.header.stamp_ns) * 1e-9);
-  });
-  report_reader_.take_each([&](const vtol_msg_FaultReport& r) {
-    ReportEntry entry;
-    entry.time_s = static_cast<double>(r.header.stamp_ns) * 1e-9;
-    entry.source = r.header.source;
-    for (int i = 0; i < std::clamp(r.count, 0, vtol_msg_MAX_FAULTS); ++i) {
-      const vtol_msg_ActuatorFault& f = r.faults[i];
-      if (f.kind == vtol_msg_FAULT_NONE) continue;
-      entry.faults.push_back({f.actuator, f.kind == vtol_msg_FAULT_LOCK ? plant::FaultKind::kLock : plant::FaultKind::kLoss, f.value});
-    }
-    pipeline_.on_report(entry, entry.source == options_.id);
-  });
+void ScenarioNode::on_report(const vtol_msg_FaultReport& r) {
+  ReportEntry entry;
+  entry.time_s = static_cast<double>(r.header.stamp_ns) * 1e-9;
+  entry.source = r.header.source;
+  for (int i = 0; i < std::clamp(r.count, 0, vtol_msg_MAX_FAULTS); ++i) {
+    const vtol_msg_ActuatorFault& f = r.faults[i];
+    if (f.kind == vtol_msg_FAULT_NONE) continue;
+    entry.faults.push_back({f.actuator, f.kind == vtol_msg_FAULT_LOCK ? plant::FaultKind::kLock : plant::FaultKind::kLoss, f.value});
+  }
+  pipeline_.on_report(entry, entry.source == host_.options().id);
 }
 
-bool ScenarioNode::write_summary() {
+bus::ComponentHealth ScenarioNode::health() const {
+  bus::ComponentHealth h;
+  h.message = std::to_string(judge_.samples()) + " steps judged, " + std::to_string(faults_told_) + " fault(s) told";
+  return h;
+}
+
+int ScenarioNode::finish() {
   const ScenarioSummary s = judge_.summary();
   if (!options_.summary_file.empty()) {
     std::vector<std::pair<std::string, std::string>> fields = pipeline_.json_fields();
@@ -152,35 +151,8 @@ bool ScenarioNode::write_summary() {
     out << to_json(s, setup_.definition.name, to_string(options_.knowledge), fields) << '\n';
     if (!out) throw std::runtime_error("cannot write " + options_.summary_file);
   }
-  log_.info(std::string("judged ") + std::to_string(judge_.samples()) + " steps: " + (s.passed ? "passed" : "failed"));
-  return s.passed;
-}
-
-int ScenarioNode::run() {
-  bus::WaitSet ws(participant_);
-  ws.attach(truth_reader_);
-  ws.attach(setpoint_reader_);
-  ws.attach(command_reader_);
-  ws.attach(step_reader_);
-  log_.info(std::string("judging ") + setup_.definition.name + " (" + to_string(options_.knowledge) + ")");
-  while (!ShutdownSignal::requested() && !final_step_done()) {
-    ws.wait(0.5);
-    truth_reader_.take_each([&](const vtol_msg_VehicleState& s) {
-      on_truth(s);
-      if (!truth_ || s.header.step >= truth_->header.step) truth_ = s;
-    });
-    setpoint_reader_.take_each([&](const vtol_msg_ControlSetpoint& s) {
-      if (!setpoint_ || s.header.step >= setpoint_->header.step) setpoint_ = s;
-    });
-    command_reader_.take_each([&](const vtol_msg_ActuatorCommand& c) {
-      if (!command_ || c.header.step >= command_->header.step) command_ = c;
-    });
-    try_judge();
-    step_reader_.take_each([&](const vtol_msg_SimStep& s) { note_final_step(s); });
-    record_pipeline();
-  }
-  record_pipeline();
-  return write_summary() ? 0 : 1;
+  host_.log().info(std::string("judged ") + std::to_string(judge_.samples()) + " steps: " + (s.passed ? "passed" : "failed"));
+  return s.passed ? 0 : 1;
 }
 
 }  // namespace vtol::scenario

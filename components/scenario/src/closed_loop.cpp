@@ -113,12 +113,7 @@ void ClosedLoop::update_fault_knowledge(double time_s) {
 // The identifier's set as the allocator's (as the allocator node turns a FaultReport into a
 // FaultSet); a set the allocator would reject is not given to it.
 void ClosedLoop::update_identified_faults(const sensing::SensorSample& sample, const allocation::ActuatorVector& command_in_force) {
-  identification::IdentifierInput input;
-  input.sample = &sample;
-  input.applied_command = command_in_force;
-  const double airspeed_mps = sample.airspeed_valid ? sample.airspeed_mps : sample.velocity_ned_mps.norm();
-  input.dynamic_pressure_pa = allocator_.model().dynamic_pressure_pa(airspeed_mps);
-  const identification::IdentifiedFaultSet& found = identifier_->update(input);
+  const identification::IdentifiedFaultSet& found = identifier_->update(sample, command_in_force);
   if (found.revision == identified_revision_) return;
   identified_revision_ = found.revision;
   allocation::FaultSet set;
@@ -158,15 +153,8 @@ bool ClosedLoop::step() {
   const int allocated_faults = known_faults_;  // the set this step was solved with
   // After this step's allocation: what sample k shows reaches the allocator at step k+1,
   // as a vtol-identifier's FaultReport k does in lockstep (written after ActuatorCommand k).
-  // As the identifier node, it starts at the first sample's feedback, else at the first
-  // command, and does not judge that sample.
   if (identifier_ && first_step) {
-    const allocation::ActuatorFeedback feedback = actuator_feedback(sample);
-    allocation::ActuatorVector start = allocated.command;
-    for (int i = 0; i < allocation::kActuatorCount; ++i) {
-      if (feedback.has(i)) start[i] = feedback.value[i];
-    }
-    identifier_->reset(start);
+    identifier_->start(sample, allocated.command);
   } else if (identifier_) {
     update_identified_faults(sample, command_in_force);
   }

@@ -46,6 +46,14 @@ class FaultIdentifier {
   void reset(const ActuatorVector& position);
   // One control step; returns the current fault set.
   const IdentifiedFaultSet& update(const IdentifierInput& input);
+
+  // The step graph's two edges, the same for the identifier node and the in-process loop:
+  // the run's first sample starts the actuators where their feedback says, else at the
+  // first command (the plant's initial state is on no topic), and is not judged; every
+  // later sample k is judged against the command the actuators followed up to it (k-1),
+  // with the dynamic pressure from airspeed where valid, else from ground speed.
+  void start(const sensing::SensorSample& first, const ActuatorVector& first_command);
+  const IdentifiedFaultSet& update(const sensing::SensorSample& sample, const ActuatorVector& applied_command);
   const IdentifiedFaultSet& faults() const { return faults_; }
   const IdentifierDiagnostics& diagnostics() const { return diagnostics_; }
   // The residual of the latest step (zero while the residual path sleeps).

@@ -1,5 +1,5 @@
 // SignalFrame topic <-> core SignalFrame, with the edge checks of the detector node.
-#include "vtol/detection/signal_frame_message.hpp"
+#include "signal_frame_message.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "vtol/plant/truth_messages.hpp"
+#include "truth_messages.hpp"
 
 #include "message_arrays.hpp"
 

@@ -2,33 +2,34 @@
 // pair), or several.
 //
 //   vtol-detector --config config/detection/X.yaml [--pairs a,b] [--id NAME] [--lockstep-id NAME]
-//                 [--status-period S] [--final-grace S]
+//                 [--status-period S] [--final-grace S] [--no-lockstep]
 //   vtol-detector --config config/detection/X.yaml --process ID [--status-period S] [--final-grace S]
 //   vtol-detector --config config/detection/X.yaml --list-processes
 //
-// config `detector:` -> DetectorBankConfig (the named pairs, else all) -> DetectorNode ->
-// "ready" on stdout -> run until SIGTERM/SIGINT or the final SimStep -> the node's counters
-// as one line on stdout. --id defaults to the lockstep id, else "detector".
+// config `detector:` -> DetectorBankConfig (the named pairs, else all) -> DetectorNode on the
+// component host -> "ready" on stdout -> run until SIGTERM/SIGINT or the final SimStep -> the
+// node's counters as one line on stdout. --id defaults to the lockstep id, else "detector";
+// steps are acknowledged only with a lockstep id (--lockstep-id or --process).
 // --process ID: one entry of the config's `processes:` block (its pairs; id and lockstep id
 // ID). --list-processes: one line "ID pair,pair" per entry, for deploy/run.sh.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "detector_node.hpp"
 #include "vtol/common/cli.hpp"
 #include "vtol/common/config.hpp"
 #include "vtol/common/paths.hpp"
 #include "vtol/common/shutdown.hpp"
 #include "vtol/detection/detection_config.hpp"
-#include "vtol/detection/detector_node.hpp"
 #include "vtol/detection/detector_processes.hpp"
 #include "vtol/detection/name_list.hpp"
 
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-detector", [&] {
-    const vtol::CommandLine args(argc, argv, {"config", "pairs", "id", "lockstep-id", "status-period", "final-grace", "process"},
-                                 {"list-processes"});
+    const vtol::CommandLine args(argc, argv, vtol::bus::with_host_value_flags({"config", "pairs", "process"}),
+                                 vtol::bus::with_host_switch_flags({"list-processes"}));
     if (!args.positional().empty()) throw vtol::UsageError("unexpected argument '" + args.positional()[0] + "'");
     const vtol::ConfigNode root = vtol::ConfigNode::load_file(vtol::config_path(args.require("config")));
     const vtol::ConfigNode detector = root["detector"];
@@ -65,19 +66,19 @@ int main(int argc, char** argv) {
         throw vtol::UsageError(std::string("--pairs: ") + e.what());
       }
     }
-    vtol::detection::DetectorNodeOptions options;
-    options.lockstep_id = process_id.empty() ? args.get("lockstep-id") : process_id;
-    options.id = args.get("id", options.lockstep_id.empty() ? "detector" : options.lockstep_id);
-    options.status_period_s = args.get_double("status-period", options.status_period_s);
-    options.final_grace_s = args.get_double("final-grace", options.final_grace_s);
-    options.frame_period_ns = static_cast<std::int64_t>(std::llround(1e9 / setup.frame_rate_hz));
-    if (!(options.status_period_s > 0.0)) throw vtol::UsageError("--status-period must be > 0 s");
-    if (!(options.final_grace_s >= 0.0)) throw vtol::UsageError("--final-grace must be >= 0 s");
-
+    // A process of the config is named by its id; without --lockstep-id a hand-started
+    // detector acknowledges nothing (no plant waits for it).
+    vtol::bus::HostOptions options = vtol::bus::host_options(args, process_id.empty() ? "detector" : process_id);
+    if (!process_id.empty()) {
+      options.lockstep_id = process_id;
+    } else if (args.has("lockstep-id")) {
+      options.id = args.get("id", options.lockstep_id);
+    } else {
+      options.lockstep = false;
+    }
     vtol::bus::Participant participant;
-    vtol::detection::DetectorNode node(participant, setup.bank, options);
-    std::printf("ready\n");
-    std::fflush(stdout);
+    vtol::detection::DetectorNode node(participant, setup.bank, options,
+                                       static_cast<std::int64_t>(std::llround(1e9 / setup.frame_rate_hz)));
     node.run();
     std::printf("%s\n", node.summary().c_str());
     return vtol::kExitOk;

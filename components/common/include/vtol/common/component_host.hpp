@@ -1,0 +1,281 @@
+// The component host: the lockstep machinery every DDS node shares, written once
+// (docs/ARCHITECTURE.md, "The component host").
+//
+// A component declares the input that names its steps (the trigger: SensorData for the
+// controller, VehicleState for sensing, ...), the inputs joined to it (the sample of the
+// same step k, or of k-1) and its side inputs (every sample, in arrival order: fault
+// reports, alarms). The host owns the rest, the same in realtime and lockstep mode:
+//   - joining: step k is computed once its trigger and every awaited join are held;
+//   - a repeated step (the plant re-sent it) is answered again, not computed twice;
+//   - the StepAck, made once the writers of the trigger and of every awaited join are
+//     matched (a plant that waits for the ack writer before step 0 is then heard);
+//   - the final-step watch, ComponentStatus (at the first step, then every
+//     status_period_s of simulation time, and STOPPING at the end), the `ready` line and
+//     shutdown on SIGTERM.
+// Nothing stalls on a slow partner: once a newer trigger is held (the plant has moved on,
+// which in lockstep it does not), a step still missing a join is skipped (counted).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "vtol/common/cli.hpp"
+#include "vtol/common/endpoint.hpp"
+#include "vtol/common/lockstep.hpp"
+#include "vtol/common/log.hpp"
+
+namespace vtol::bus {
+
+struct HostOptions {
+  std::string id;                 // log prefix, header.source, ComponentStatus.component
+  std::string lockstep_id;        // the name steps are acknowledged under; empty: id
+  bool lockstep = true;           // acknowledge steps; await lockstep-only joins
+  double status_period_s = 1.0;   // ComponentStatus period, simulation time (sample stamps)
+  double final_grace_s = 2.0;     // stop this long after the final step is announced, answered or not
+  double poll_s = 0.5;            // wake-up period for shutdown and the final-step grace
+};
+
+// The flags every node takes, the same everywhere: --id NAME, --lockstep-id NAME,
+// --status-period S, --final-grace S (values) and --no-lockstep (a switch).
+std::set<std::string> with_host_value_flags(std::set<std::string> flags);
+std::set<std::string> with_host_switch_flags(std::set<std::string> flags);
+// Reads them from a CommandLine built with the lists above; UsageError on a bad value.
+HostOptions host_options(const CommandLine& args, const std::string& default_id);
+
+// What a component says about itself in ComponentStatus.
+struct ComponentHealth {
+  uint64_t rejected_samples = 0;
+  uint64_t clamped_samples = 0;
+  uint64_t deadline_misses = 0;
+  bool degraded = false;          // reported as DEGRADED while running
+  std::string message;
+};
+
+// When a joined input is awaited.
+enum class Await {
+  kAlways,
+  kLockstepOnly,  // in realtime the component uses whatever it holds
+};
+
+struct StepContext {
+  uint64_t step = 0;
+  int64_t stamp_ns = 0;           // the trigger's stamp: simulation time of the step
+  double time_s() const { return static_cast<double>(stamp_ns) * 1e-9; }
+};
+
+// The component side: compute a step, answer it again, describe itself.
+class StepComponent {
+ public:
+  virtual ~StepComponent() = default;
+  // Computes ctx.step from the host's inputs and writes its outputs.
+  virtual void step(const StepContext& ctx) = 0;
+  // The plant re-sent the step last computed: write its outputs again (no recompute).
+  virtual void resend(const StepContext& ctx) = 0;
+  virtual ComponentHealth health() const = 0;
+  // After the loop ends: log what the run did; the process's exit code.
+  virtual int finish() { return 0; }
+};
+
+// One subscribed topic, untyped, as the host's loop sees it.
+class HostInput {
+ public:
+  virtual ~HostInput() = default;
+  virtual void drain() = 0;
+  virtual const Endpoint& endpoint() const = 0;
+  virtual bool holds(uint64_t step) const = 0;
+  virtual void forget_before(uint64_t step) = 0;
+  uint32_t matched_writers() const { return reader_status(endpoint().handle()).matched_writers; }
+};
+
+// A topic whose samples are held by step (a re-sent step replaces its sample), a few steps
+// back, for the component to read in step(). An optional callback sees every sample as it
+// arrives, before any step is computed from it, and may refuse it (returns false): a
+// refused sample is not held (the component counts why).
+template <typename T>
+class StepInput final : public HostInput {
+ public:
+  StepInput(Participant& p, const std::string& topic, std::function<bool(const T&)> on_sample)
+      : reader_(p, topic), on_sample_(std::move(on_sample)) {}
+
+  // The sample of exactly this step, if held.
+  const T* at(uint64_t step) const {
+    const auto it = held_.find(step);
+    return it == held_.end() ? nullptr : &it->second;
+  }
+  // The newest held sample, if any.
+  const T* newest() const { return held_.empty() ? nullptr : &held_.rbegin()->second; }
+  // The newest held sample of a step <= `step`, if any.
+  const T* newest_up_to(uint64_t step) const {
+    auto it = held_.upper_bound(step);
+    return it == held_.begin() ? nullptr : &std::prev(it)->second;
+  }
+  ReaderStatus status() const { return reader_.status(); }
+
+  void drain() override {
+    reader_.take_each([&](const T& s) {
+      if (on_sample_ && !on_sample_(s)) return;
+      held_[s.header.step] = s;
+      arrived_.push_back(s.header.step);
+    });
+  }
+  const Endpoint& endpoint() const override { return reader_; }
+  bool holds(uint64_t step) const override { return held_.count(step) > 0; }
+  void forget_before(uint64_t step) override { held_.erase(held_.begin(), held_.lower_bound(step)); }
+
+  // Host side: steps that arrived since the last call, and the held steps in order.
+  std::vector<uint64_t> take_arrived() {
+    std::vector<uint64_t> a;
+    a.swap(arrived_);
+    return a;
+  }
+  std::optional<uint64_t> first_after(std::optional<uint64_t> step) const {
+    const auto it = step ? held_.upper_bound(*step) : held_.begin();
+    return it == held_.end() ? std::nullopt : std::optional<uint64_t>(it->first);
+  }
+  bool holds_after(uint64_t step) const { return held_.upper_bound(step) != held_.end(); }
+  int64_t stamp_of(uint64_t step) const { return held_.at(step).header.stamp_ns; }
+
+ private:
+  Reader<T> reader_;
+  std::function<bool(const T&)> on_sample_;
+  std::map<uint64_t, T> held_;
+  std::vector<uint64_t> arrived_;
+};
+
+// A topic whose every sample goes to a callback, in arrival order, before the step inputs
+// are looked at (fault reports, alarms, allocation feedback).
+template <typename T>
+class EventInput final : public HostInput {
+ public:
+  EventInput(Participant& p, const std::string& topic, std::function<void(const T&)> fn) : reader_(p, topic), fn_(std::move(fn)) {}
+  void drain() override { reader_.take_each([&](const T& s) { fn_(s); }); }
+  const Endpoint& endpoint() const override { return reader_; }
+  bool holds(uint64_t) const override { return false; }
+  void forget_before(uint64_t) override {}
+
+ private:
+  Reader<T> reader_;
+  std::function<void(const T&)> fn_;
+};
+
+struct HostCounters {
+  uint64_t steps = 0;        // computed
+  uint64_t repeated = 0;     // answered again
+  uint64_t skipped = 0;      // dropped, a join missing, once a newer step was held
+};
+
+class ComponentHost {
+ public:
+  ComponentHost(Participant& p, HostOptions options);
+  ~ComponentHost();
+  ComponentHost(const ComponentHost&) = delete;
+  ComponentHost& operator=(const ComponentHost&) = delete;
+
+  // The input that names the steps. Exactly one per component.
+  template <typename T>
+  StepInput<T>& trigger(const std::string& topic, std::function<bool(const T&)> on_sample = {}) {
+    auto& in = add(std::make_unique<StepInput<T>>(participant_, topic, std::move(on_sample)));
+    trigger_ = std::make_unique<TriggerView<T>>(in);
+    return in;
+  }
+  // An input read by step; join() says which of its steps each computed step awaits.
+  template <typename T>
+  StepInput<T>& input(const std::string& topic, std::function<bool(const T&)> on_sample = {}) {
+    return add(std::make_unique<StepInput<T>>(participant_, topic, std::move(on_sample)));
+  }
+  // Step k awaits `input`'s sample of step k + offset (offset 0 or -1). A k-1 join is not
+  // awaited for the first step computed or after a gap (its partner was never asked for).
+  void join(const HostInput& input, int offset, Await await);
+  template <typename T>
+  void events(const std::string& topic, std::function<void(const T&)> fn) {
+    add(std::make_unique<EventInput<T>>(participant_, topic, std::move(fn)));
+  }
+
+  // Runs until the final step is answered (or its grace passes) or shutdown is requested.
+  int run(StepComponent& component);
+
+  // Publishes ComponentStatus now (for example at once after a rejection).
+  void publish_status_now();
+
+  bool lockstep() const { return options_.lockstep; }
+  const HostOptions& options() const { return options_; }
+  const Log& log() const { return log_; }
+  Participant& participant() { return participant_; }
+  const HostCounters& counters() const { return counters_; }
+  bool computed_any() const { return last_step_.has_value(); }
+  std::optional<uint64_t> last_step() const { return last_step_; }
+
+  // One pass of the loop without waiting (tests drive the host with it).
+  void spin_once(StepComponent& component);
+  bool finished() const;
+
+ private:
+  struct Join {
+    const HostInput* input;
+    int offset;
+    Await await;
+  };
+  // The trigger, typed access kept behind an interface.
+  class Trigger {
+   public:
+    virtual ~Trigger() = default;
+    virtual std::vector<uint64_t> take_arrived() = 0;
+    virtual std::optional<uint64_t> first_after(std::optional<uint64_t> step) const = 0;
+    virtual bool holds_after(uint64_t step) const = 0;
+    virtual int64_t stamp_of(uint64_t step) const = 0;
+    virtual const HostInput& input() const = 0;
+    virtual void forget_before(uint64_t step) = 0;
+  };
+  template <typename T>
+  class TriggerView final : public Trigger {
+   public:
+    explicit TriggerView(StepInput<T>& in) : in_(in) {}
+    std::vector<uint64_t> take_arrived() override { return in_.take_arrived(); }
+    std::optional<uint64_t> first_after(std::optional<uint64_t> step) const override { return in_.first_after(step); }
+    bool holds_after(uint64_t step) const override { return in_.holds_after(step); }
+    int64_t stamp_of(uint64_t step) const override { return in_.stamp_of(step); }
+    const HostInput& input() const override { return in_; }
+    void forget_before(uint64_t step) override { in_.forget_before(step); }
+
+   private:
+    StepInput<T>& in_;
+  };
+
+  template <typename In>
+  In& add(std::unique_ptr<In> in) {
+    In& ref = *in;
+    inputs_.push_back(std::move(in));
+    return ref;
+  }
+  bool complete(uint64_t step) const;
+  void compute(StepComponent& component, uint64_t step);
+  void advance(StepComponent& component);
+  void answer_repeats(StepComponent& component);
+  void make_ack_when_heard();
+  void publish_status(int state);
+
+  Participant& participant_;
+  HostOptions options_;
+  Log log_;
+  std::vector<std::unique_ptr<HostInput>> inputs_;
+  std::unique_ptr<Trigger> trigger_;
+  std::vector<Join> joins_;
+  Reader<vtol_msg_SimStep> sim_step_;
+  Writer<vtol_msg_ComponentStatus> status_writer_;
+  std::optional<StepAcknowledger> ack_;
+  FinalStepWatch final_step_;
+  StepComponent* component_ = nullptr;   // while run() or spin_once() is on the stack
+  std::optional<uint64_t> last_step_;
+  int64_t last_stamp_ns_ = 0;
+  std::optional<double> last_status_time_s_;
+  HostCounters counters_;
+};
+
+}  // namespace vtol::bus

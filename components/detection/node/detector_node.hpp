@@ -1,0 +1,83 @@
+// The detector node: a DetectorBank on the component host (the DDS shell of
+// components/detection).
+//
+//   SignalFrame k --edge checks, from_message--> DetectorBank::step --> PairResidual k (one per pair)
+//                                                                  \--> Alarm (raised / cleared)
+//   StepAck k, the final step, the `ready` line: the component host's
+//   ComponentStatus: frame and rejection counters, at start, on each rejection, every status
+//   period of simulation time, and at stop
+//
+// Bad frames (pair count or name malformed, a non-finite number in a valid pair, a stamp that
+// does not increase) are rejected, counted, logged and acknowledged, never stepped. A
+// re-sent frame (the producer's barrier timed out) has its outputs written again, nothing
+// recomputed. Gaps in header.step (frames lost before they reached us) are counted.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vtol/common/component_host.hpp"
+#include "vtol/detection/detector_bank.hpp"
+
+namespace vtol::detection {
+
+struct DetectorNodeCounters {
+  long frames = 0;               // SignalFrame samples taken
+  long accepted = 0;             // stepped through the bank
+  long rejected_malformed = 0;   // pair count or name outside the topic's bounds
+  long rejected_non_finite = 0;  // NaN or Inf in a valid pair
+  long rejected_stamp = 0;       // stamp not increasing
+  long missed_steps = 0;         // header.step gaps
+  long decimated = 0;            // frames between the configured rate's ticks, acknowledged only
+  long alarms_raised = 0;
+  long rejected() const { return rejected_malformed + rejected_non_finite + rejected_stamp; }
+};
+
+class DetectorNode final : public bus::StepComponent {
+ public:
+  // Creates every endpoint; throws std::invalid_argument on an invalid bank configuration.
+  // frame_period_ns: the configuration's frame period (frame_rate_hz). From a source
+  // clearly faster (sensing publishes at the control rate) good frames between its ticks
+  // are acknowledged and skipped. 0: use every frame.
+  DetectorNode(bus::Participant& participant, const DetectorBankConfig& bank, bus::HostOptions options,
+               std::int64_t frame_period_ns);
+  int run() { return host_.run(*this); }
+
+  void step(const bus::StepContext& ctx) override;
+  void resend(const bus::StepContext& ctx) override;
+  bus::ComponentHealth health() const override;
+
+  const DetectorNodeCounters& counters() const { return counters_; }
+  const DetectorBank& bank() const { return bank_; }
+  // One line: "frames N accepted N rejected R (malformed a, non-finite b, stamp c) repeated r missed m alarms k
+  // decimated d".
+  std::string summary() const;
+
+ private:
+  bool skip_for_rate(std::int64_t stamp_ns);  // a good frame between the configured rate's ticks
+  void publish_outputs(const FrameResult& result, std::uint64_t step);
+  void reject(const char* reason, std::uint64_t step);
+
+  bus::ComponentHost host_;
+  std::int64_t frame_period_ns_;
+  DetectorBank bank_;
+  bus::StepInput<vtol_msg_SignalFrame>& frames_;
+  bus::Writer<vtol_msg_PairResidual> residual_writer_;
+  bus::Writer<vtol_msg_Alarm> alarm_writer_;
+
+  SignalFrame frame_;                              // reused: no allocation per frame
+  std::vector<vtol_msg_PairResidual> residuals_;   // outputs of the last handled frame
+  std::vector<vtol_msg_Alarm> alarms_;
+  std::size_t alarm_count_ = 0;
+  bool handled_any_ = false;
+  bool used_any_ = false;
+  std::int64_t last_used_stamp_ns_ = 0;   // frame last stepped through the bank
+  std::int64_t last_input_stamp_ns_ = 0;  // frame last seen, stepped or skipped
+  double input_spacing_ns_ = 0.0;         // average spacing of the input's frames
+  std::uint64_t last_step_ = 0;
+  std::int64_t last_stamp_ns_ = 0;
+  DetectorNodeCounters counters_;
+};
+
+}  // namespace vtol::detection

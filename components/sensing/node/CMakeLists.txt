@@ -1,0 +1,13 @@
+# Sensing's DDS shell: the edge conversions, the node on the component host, the main.
+# Truth <-> VehicleState/ActuatorState is shared by the plant node (writer) and sensing (reader).
+add_library(vtol_plant_truth_messages STATIC truth_messages.cpp)
+target_include_directories(vtol_plant_truth_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vtol_plant_truth_messages PUBLIC vtol_plant_truth vtol_idl)
+vtol_warnings(vtol_plant_truth_messages)
+
+add_library(vtol_sensing_node STATIC sensing_messages.cpp sensing_node.cpp)
+target_include_directories(vtol_sensing_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vtol_sensing_node PUBLIC vtol_sensing vtol_plant_truth_messages vtol_common_dds)
+vtol_warnings(vtol_sensing_node)
+
+vtol_executable(vtol-sensing SOURCES main.cpp DEPS vtol_sensing_node)

@@ -1,0 +1,78 @@
+#include "sensing_node.hpp"
+
+#include <cinttypes>
+#include <cstdio>
+
+#include "sensing_messages.hpp"
+#include "truth_messages.hpp"
+
+namespace vtol::sensing {
+
+SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& config, const vehicle::VehicleDescription& vehicle,
+                         bus::HostOptions options, bool expect_setpoints)
+    : host_(participant, std::move(options)),
+      model_(config, vehicle),
+      vehicle_state_(host_.trigger<vtol_msg_VehicleState>("VehicleState")),
+      actuator_state_(host_.input<vtol_msg_ActuatorState>("ActuatorState")),
+      sensor_data_(participant, "SensorData"),
+      signal_frame_(participant, "SignalFrame") {
+  host_.join(actuator_state_, 0, bus::Await::kAlways);
+  // Setpoints pair the signals whenever they come; with expect_setpoints step k also waits for k-1's.
+  auto& setpoints =
+      host_.input<vtol_msg_ControlSetpoint>("ControlSetpoint", [this](const vtol_msg_ControlSetpoint& s) { return on_setpoint(s); });
+  if (expect_setpoints) host_.join(setpoints, -1, bus::Await::kAlways);
+}
+
+bool SensingNode::on_setpoint(const vtol_msg_ControlSetpoint& s) {
+  if (auto sp = from_message(s)) {
+    commanded_ = sp;
+  } else {
+    ++rejected_setpoints_;
+    host_.log().warn("ControlSetpoint of step " + std::to_string(s.header.step) +
+                     " rejected: non-finite value, attitude outside its range or unknown phase");
+  }
+  return true;  // held either way: it still releases the next step, which keeps the last good setpoint
+}
+
+void SensingNode::step(const bus::StepContext& ctx) {
+  const std::uint64_t rejected_before = model_.rejected_inputs();
+  const SensorSample& sample =
+      model_.update(plant::from_message(*vehicle_state_.at(ctx.step)), plant::from_message(*actuator_state_.at(ctx.step)));
+  const bool rejected = model_.rejected_inputs() > rejected_before;
+  if (rejected && truth_rejected_logged_++ < 10) {
+    host_.log().warn("truth of step " + std::to_string(ctx.step) +
+                     " rejected (non-finite or wrong actuator count): holding the last good sample");
+  }
+  // Acknowledged even without an output: a plant with nothing valid to measure must not stall here.
+  if (rejected && !have_output_) return;
+  const SignalFrame frame = commanded_ ? pair_signals(*commanded_, sample) : frame_without_setpoint(sample);
+  const std::string& id = host_.options().id;
+  to_message(sample, last_data_);
+  to_message(frame, last_frame_);
+  bus::stamp(last_data_, ctx.step, ctx.stamp_ns, id);
+  bus::stamp(last_frame_, ctx.step, ctx.stamp_ns, id);
+  sensor_data_.write(last_data_);
+  signal_frame_.write(last_frame_);
+  have_output_ = true;
+}
+
+void SensingNode::resend(const bus::StepContext& ctx) {
+  if (!have_output_ || last_data_.header.step != ctx.step) return;
+  sensor_data_.write(last_data_);
+  signal_frame_.write(last_frame_);
+}
+
+bus::ComponentHealth SensingNode::health() const {
+  bus::ComponentHealth h;
+  const std::uint64_t rejected_truth = model_.rejected_inputs();
+  h.rejected_samples = rejected_truth + rejected_setpoints_;
+  h.deadline_misses = host_.counters().skipped;
+  h.degraded = h.rejected_samples > 0;
+  char text[160];
+  std::snprintf(text, sizeof text, "rejected %" PRIu64 " truth, %" PRIu64 " setpoints; %" PRIu64 " steps skipped", rejected_truth,
+                rejected_setpoints_, host_.counters().skipped);
+  h.message = text;
+  return h;
+}
+
+}  // namespace vtol::sensing
