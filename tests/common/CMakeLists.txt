@@ -18,3 +18,8 @@ vtol_gtest(test_common_topic_tool
   LABELS common integration
   TIMEOUT 120)
 add_dependencies(test_common_topic_tool vtol-bus-peer vtol-topic)
+
+vtol_gtest(test_common_component_host
+  SOURCES test_component_host.cpp
+  DEPS vtol_common_dds vtol_test_support
+  LABELS common)
