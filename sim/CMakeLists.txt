@@ -20,15 +20,7 @@ vtol_library(vtol_sim
 # DART's headers stay private: the public headers do not include them.
 target_link_libraries(vtol_sim PRIVATE dart)
 
-vtol_library(vtol_sim_node
-  SOURCES
-    src/plant_messages.cpp
-    src/plant_node.cpp
-  DEPS vtol_sim vtol_plant_truth_messages vtol_common_dds)
-
-vtol_executable(vtol-plant
-  SOURCES src/plant_main.cpp
-  DEPS vtol_sim_node)
+add_subdirectory(node)
 
 # A stand-in for the control chain in lockstep (tests and benchmarks only, never a product).
 add_library(vtol_sim_lockstep_commander STATIC testing/lockstep_commander.cpp)

@@ -21,10 +21,10 @@ vtol_gtest(vtol_sim_process_tests
   TIMEOUT 60)
 add_dependencies(vtol_sim_process_tests vtol-plant)
 
-# vtol-plant + vtol-sensing in lockstep, recorded twice by vtol-topic.
+# vtol-plant + vtol-sensing in lockstep, recorded twice by vtol-topic; the example component in the loop.
 vtol_gtest(vtol_sim_sensing_lockstep_tests
   SOURCES plant_sensing_lockstep_test.cpp
   DEPS vtol_sim vtol_sim_lockstep_commander vtol_test_support
   LABELS sim sensing integration
   TIMEOUT 60)
-add_dependencies(vtol_sim_sensing_lockstep_tests vtol-plant vtol-sensing vtol-topic)
+add_dependencies(vtol_sim_sensing_lockstep_tests vtol-plant vtol-sensing vtol-topic vtol-attitude-monitor)

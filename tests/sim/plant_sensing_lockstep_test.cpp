@@ -91,5 +91,37 @@ TEST_F(PlantSensingLockstep, TwoIdenticalRunsRecordByteIdenticalStreams) {
   std::filesystem::remove_all(base);
 }
 
+// The example component of docs/ARCHITECTURE.md ("Write a new component") in the lockstep
+// loop: the plant waits for its acknowledgement at every step, so the run completes only if
+// it answers each one; its last ComponentStatus counts them.
+TEST_F(PlantSensingLockstep, TheExampleComponentRunsInTheLoop) {
+  bus::Reader<vtol_msg_ComponentStatus> status(*participant, "ComponentStatus");
+  testing::LockstepCommander commander(*participant, "commander", false);
+  auto sensing = start_logged("vtol-sensing", {"--config", "config/sensing/sensors.yaml"});
+  ASSERT_TRUE(read_until(*sensing, "ready", 15s));
+  auto monitor = start_logged("vtol-attitude-monitor", {"--limit-deg", "20"});
+  ASSERT_TRUE(read_until(*monitor, "ready", 15s));
+  auto plant = start_logged("vtol-plant", {"--scenario", "config/sim/gusty_hover.yaml", "--lockstep",
+                                            "sensing,attitude_monitor,commander", "--duration", "1", "--wait-readers", "2"});
+  ASSERT_TRUE(read_until(*plant, "ready", 15s));
+  ASSERT_TRUE(commander.wait_for_plant(10.0));
+  const std::vector<double> trim = hover_trim_command();
+  EXPECT_EQ(fly(commander, [&](std::uint64_t) { return trim; }), 251);
+  while (plant->read_line(10s)) {
+  }
+  EXPECT_EQ(plant->wait(10s), 0);
+  while (monitor->read_line(10s)) {
+  }
+  EXPECT_EQ(monitor->wait(10s), 0) << "the example exits after the final step";
+  std::string last;
+  status.take_each([&](const vtol_msg_ComponentStatus& s) {
+    if (std::string(s.component) == "attitude_monitor") last = s.message;
+  });
+  EXPECT_EQ(last, "251 steps, 0 outside") << "a level hover stays within 20 deg";
+  while (sensing->read_line(10s)) {
+  }
+  EXPECT_EQ(sensing->wait(10s), 0);
+}
+
 }  // namespace
 }  // namespace vtol::sim::test

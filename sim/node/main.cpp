@@ -15,10 +15,10 @@
 #include <set>
 #include <sstream>
 
+#include "plant_node.hpp"
 #include "vtol/common/cli.hpp"
 #include "vtol/common/paths.hpp"
 #include "vtol/common/shutdown.hpp"
-#include "vtol/sim/plant_node.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "vtol/sim/plant_node.hpp"
+#include "plant_node.hpp"
 
 #include <chrono>
 #include <cinttypes>
