@@ -10,7 +10,7 @@ vtol_library(vtol_detection
     src/effectiveness_estimator.cpp
     src/pair_detector.cpp
     src/detector_bank.cpp
-  DEPS Eigen3::Eigen)
+  DEPS vtol_common_types Eigen3::Eigen)
 
 vtol_library(vtol_detection_config
   SOURCES src/detection_config.cpp src/detector_processes.cpp

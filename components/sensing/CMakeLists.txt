@@ -7,7 +7,7 @@
 # (VTOL_BUILD_SIM) and sensing consumes them; the plant produces them.
 add_library(vtol_plant_truth INTERFACE)
 target_include_directories(vtol_plant_truth INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vtol_plant_truth INTERFACE Eigen3::Eigen)
+target_link_libraries(vtol_plant_truth INTERFACE vtol_common_types Eigen3::Eigen)
 
 vtol_library(vtol_sensing
   SOURCES

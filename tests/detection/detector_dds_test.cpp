@@ -20,7 +20,7 @@
 #include "vtol/alfa/evaluation.hpp"
 #include "vtol/common/endpoint.hpp"
 #include "vtol/common/lockstep.hpp"
-#include "signal_frame_message.hpp"
+#include "vtol/common/signal_frame_message.hpp"
 #include "vtol/testing/child_process.hpp"
 
 using namespace std::chrono_literals;
@@ -147,7 +147,7 @@ struct SideforceDetector {
   vtol::bus::Writer<vtol_msg_SimStep> steps{participant, "SimStep"};
   vtol::bus::LockstepBarrier barrier{participant, {"det"}};
   ChildProcess process{{bin_path("vtol-detector"), "--config", kConfig, "--pairs", "sideforce", "--lockstep-id", "det"}};
-  vtol::detection::SignalFrame frame;
+  vtol::SignalFrame frame;
   vtol_msg_SignalFrame message{};
 
   SideforceDetector() { frame.signals = {{"accel_y", 0, 0.1, true}, {"gyro_z", 0, 0.01, true}, {"gyro_x", 0, -0.02, true}}; }
@@ -166,7 +166,7 @@ TEST_F(DetectorProcess, BadFramesAreRejectedCountedAndReported) {
   auto& [participant, status, residuals, frames, steps, barrier, det, f, m] = d;
   const auto send = [&](std::uint64_t step, std::int64_t stamp_ns, auto&& edit) {
     f.stamp_ns = stamp_ns;
-    vtol::detection::to_message(f, step, "test", m);
+    vtol::to_message(f, step, "test", m);
     edit(m);
     send_in_lockstep(frames, barrier, m);
   };
@@ -254,7 +254,7 @@ TEST_F(DetectorProcess, FramesFasterThanTheConfiguredRateAreAcknowledgedButNotUs
   constexpr std::uint64_t kFrames = 20;
   for (std::uint64_t k = 0; k < kFrames; ++k) {
     f.stamp_ns = static_cast<std::int64_t>(k) * 10'000'000;
-    vtol::detection::to_message(f, k, "test", m);
+    vtol::to_message(f, k, "test", m);
     send_in_lockstep(frames, barrier, m);
   }
   d.end_at(kFrames - 1, static_cast<std::int64_t>(kFrames - 1) * 10'000'000);

@@ -9,7 +9,7 @@
 #include "vtol/detection/detection_config.hpp"
 #include "vtol/detection/detector_processes.hpp"
 #include "vtol/detection/name_list.hpp"
-#include "signal_frame_message.hpp"
+#include "vtol/common/signal_frame_message.hpp"
 
 namespace vtol::detection {
 namespace {

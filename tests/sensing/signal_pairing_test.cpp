@@ -33,9 +33,9 @@ SensorSample distinct_sample() {
   return s;
 }
 
-const SignalPair& pair_named(const SignalFrame& f, const std::string& name) {
-  for (int i = 0; i < f.count; ++i) {
-    if (name == f.pairs[i].name) return f.pairs[i];
+const SignalSample& pair_named(const SignalFrame& f, const std::string& name) {
+  for (const SignalSample& p : f.signals) {
+    if (name == p.name) return p;
   }
   throw std::runtime_error("no pair " + name);
 }
@@ -44,22 +44,22 @@ TEST(SignalPairing, PairsCarryTheRightSignals) {
   const CommandedSetpoint sp = distinct_setpoint();
   const SensorSample s = distinct_sample();
   const SignalFrame f = pair_signals(sp, s);
-  ASSERT_EQ(f.count, 10);
-  EXPECT_EQ(f.physics_step, 400u);
+  ASSERT_EQ(f.signals.size(), 10u);
+  EXPECT_EQ(f.stamp_ns, 400'000'000);
   const char* expected_names[] = {"roll",       "pitch",    "yaw",       "velocity_x", "velocity_y",
                                   "velocity_z", "airspeed", "roll_rate", "pitch_rate", "yaw_rate"};
   for (int i = 0; i < 10; ++i) {
-    EXPECT_STREQ(f.pairs[i].name, expected_names[i]);
-    EXPECT_LE(std::string(f.pairs[i].name).size(), 23u);  // the topic's string bound
-    EXPECT_TRUE(f.pairs[i].valid) << f.pairs[i].name;
+    EXPECT_EQ(f.signals[i].name, expected_names[i]);
+    EXPECT_LE(f.signals[i].name.size(), 23u);  // the topic's string bound
+    EXPECT_TRUE(f.signals[i].valid) << f.signals[i].name;
   }
   for (int axis = 0; axis < 3; ++axis) {
-    EXPECT_EQ(f.pairs[axis].commanded, sp.euler_rpy_rad[axis]);
-    EXPECT_EQ(f.pairs[axis].measured, s.euler_rpy_rad[axis]);
-    EXPECT_EQ(f.pairs[3 + axis].commanded, sp.velocity_ned_mps[axis]);
-    EXPECT_EQ(f.pairs[3 + axis].measured, s.velocity_ned_mps[axis]);
-    EXPECT_EQ(f.pairs[7 + axis].commanded, sp.body_rate_radps[axis]);
-    EXPECT_EQ(f.pairs[7 + axis].measured, s.gyro_body_radps[axis]);
+    EXPECT_EQ(f.signals[axis].commanded, sp.euler_rpy_rad[axis]);
+    EXPECT_EQ(f.signals[axis].measured, s.euler_rpy_rad[axis]);
+    EXPECT_EQ(f.signals[3 + axis].commanded, sp.velocity_ned_mps[axis]);
+    EXPECT_EQ(f.signals[3 + axis].measured, s.velocity_ned_mps[axis]);
+    EXPECT_EQ(f.signals[7 + axis].commanded, sp.body_rate_radps[axis]);
+    EXPECT_EQ(f.signals[7 + axis].measured, s.gyro_body_radps[axis]);
   }
   EXPECT_EQ(pair_named(f, "airspeed").commanded, 18.0);
   EXPECT_EQ(pair_named(f, "airspeed").measured, 17.6);
@@ -70,7 +70,7 @@ TEST(SignalPairing, MeasuredYawIsUnwrappedNextToTheCommand) {
   SensorSample s = distinct_sample();
   sp.euler_rpy_rad.z() = 3.1;
   s.euler_rpy_rad.z() = -3.1;  // 0.083 rad away across the +-pi seam
-  const SignalPair yaw = pair_named(pair_signals(sp, s), "yaw");
+  const SignalSample yaw = pair_named(pair_signals(sp, s), "yaw");
   EXPECT_NEAR(yaw.measured - yaw.commanded, 2.0 * M_PI - 6.2, 1e-12);
 }
 
@@ -104,7 +104,7 @@ TEST(SignalPairing, NonFiniteValuesMakeThePairInvalidNotNan) {
   s.euler_rpy_rad.x() = std::numeric_limits<double>::infinity();
   const SignalFrame f = pair_signals(sp, s);
   for (const char* name : {"pitch_rate", "roll"}) {
-    const SignalPair& p = pair_named(f, name);
+    const SignalSample& p = pair_named(f, name);
     EXPECT_FALSE(p.valid) << name;
     EXPECT_TRUE(std::isfinite(p.commanded) && std::isfinite(p.measured)) << name;
   }

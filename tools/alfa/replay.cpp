@@ -14,7 +14,7 @@
 #include "vtol/common/log.hpp"
 #include "vtol/common/shutdown.hpp"
 #include "vtol/detection/name_list.hpp"
-#include "signal_frame_message.hpp"
+#include "vtol/common/signal_frame_message.hpp"
 
 namespace vtol::alfa {
 
@@ -65,7 +65,7 @@ bool wait_matched(const W& writer, long count, Clock::time_point deadline) {
   return true;
 }
 
-double interval_s(const std::vector<detection::SignalFrame>& frames, std::size_t k) {
+double interval_s(const std::vector<SignalFrame>& frames, std::size_t k) {
   if (frames.size() < 2) return 0.0;
   const std::size_t a = k == 0 ? 0 : k - 1;
   return 1e-9 * static_cast<double>(frames[a + 1].stamp_ns - frames[a].stamp_ns);
@@ -77,7 +77,7 @@ int run_replay(const ReplayOptions& o) {
   const Log log("alfa-replay");
   const FrameSpec spec = load_frame_spec(ConfigNode::load_file(o.config)["frames"]);
   const SequenceFrames flight = assemble_frames(o.data + "/" + o.sequence, spec);
-  const std::vector<detection::SignalFrame>& frames = flight.frames;
+  const std::vector<SignalFrame>& frames = flight.frames;
 
   bus::Participant participant;
   bus::Writer<vtol_msg_SignalFrame> frame_writer(participant, "SignalFrame");
@@ -107,7 +107,7 @@ int run_replay(const ReplayOptions& o) {
       const double due_s = 1e-9 * static_cast<double>(frames[k].stamp_ns - first_stamp_ns) / o.speed;
       std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(due_s)));
     }
-    detection::to_message(frames[k], k, o.source, message);
+    vtol::to_message(frames[k], k, o.source, message);
     step.header.step = k;
     step.header.stamp_ns = frames[k].stamp_ns;
     step.dt_s = interval_s(frames, k);

@@ -6,10 +6,6 @@
 
 namespace vtol::allocation {
 
-static_assert(static_cast<int>(FlightPhase::kGround) == vtol_msg_PHASE_GROUND);
-static_assert(static_cast<int>(FlightPhase::kLanding) == vtol_msg_PHASE_LANDING);
-static_assert(static_cast<int>(FaultKind::kLoss) == vtol_msg_FAULT_LOSS);
-static_assert(static_cast<int>(FaultKind::kLock) == vtol_msg_FAULT_LOCK);
 static_assert(static_cast<int>(SolveOutcome::kDeadline) == vtol_msg_SOLVE_DEADLINE);
 static_assert(kActuatorCount <= vtol_msg_MAX_ACTUATORS);
 static_assert(kMaxFaults == vtol_msg_MAX_FAULTS);

@@ -1,12 +1,12 @@
 // SignalFrame topic <-> core SignalFrame, with the edge checks of the detector node.
-#include "signal_frame_message.hpp"
+#include "vtol/common/signal_frame_message.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
-namespace vtol::detection {
+namespace vtol {
 
 namespace {
 constexpr std::size_t kNameCapacity = sizeof(vtol_msg_SignalPair{}.name);
@@ -65,4 +65,4 @@ void to_message(const SignalFrame& frame, std::uint64_t step, const std::string&
   }
 }
 
-}  // namespace vtol::detection
+}  // namespace vtol

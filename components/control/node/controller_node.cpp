@@ -5,12 +5,6 @@
 
 namespace vtol::control {
 
-static_assert(static_cast<int>(FlightPhase::kGround) == vtol_msg_PHASE_GROUND);
-static_assert(static_cast<int>(FlightPhase::kMultirotor) == vtol_msg_PHASE_MULTIROTOR);
-static_assert(static_cast<int>(FlightPhase::kTransitionToFixedWing) == vtol_msg_PHASE_TRANSITION_TO_FW);
-static_assert(static_cast<int>(FlightPhase::kFixedWing) == vtol_msg_PHASE_FIXED_WING);
-static_assert(static_cast<int>(FlightPhase::kTransitionToMultirotor) == vtol_msg_PHASE_TRANSITION_TO_MC);
-static_assert(static_cast<int>(FlightPhase::kLanding) == vtol_msg_PHASE_LANDING);
 
 namespace {
 template <int N>

@@ -16,7 +16,7 @@
 namespace {
 
 using vtol::detection::DetectorBankConfig;
-using vtol::detection::SignalFrame;
+using vtol::SignalFrame;
 
 constexpr int kFrames = 4096;   // pre-generated, cycled
 

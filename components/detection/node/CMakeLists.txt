@@ -1,5 +1,5 @@
-# The detector's DDS shell: the SignalFrame edge, the node on the component host, the main.
-add_library(vtol_detection_node STATIC signal_frame_message.cpp detector_node.cpp)
+# The detector's DDS shell: the node on the component host and the main.
+add_library(vtol_detection_node STATIC detector_node.cpp)
 target_include_directories(vtol_detection_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vtol_detection_node PUBLIC vtol_detection vtol_common_dds)
 vtol_warnings(vtol_detection_node)

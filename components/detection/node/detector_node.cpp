@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "signal_frame_message.hpp"
+#include "vtol/common/signal_frame_message.hpp"
 
 namespace vtol::detection {
 

@@ -7,8 +7,6 @@
 
 namespace vtol::identification {
 
-static_assert(static_cast<int>(FaultKind::kLoss) == vtol_msg_FAULT_LOSS);
-static_assert(static_cast<int>(FaultKind::kLock) == vtol_msg_FAULT_LOCK);
 static_assert(kActuatorCount <= vtol_msg_MAX_ACTUATORS);
 static_assert(kMaxIdentifiedFaults == vtol_msg_MAX_FAULTS);
 

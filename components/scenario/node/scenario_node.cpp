@@ -31,7 +31,7 @@ Eigen::Matrix<double, N, 1> vec(const double (&a)[N]) {
 
 control::ControlSetpoint to_setpoint(const vtol_msg_ControlSetpoint& s) {
   control::ControlSetpoint c;
-  c.phase = static_cast<control::FlightPhase>(s.phase);
+  c.phase = static_cast<FlightPhase>(s.phase);
   c.position_ned_m = vec(s.position_ned_m);
   c.velocity_ned_mps = vec(s.velocity_ned_mps);
   c.euler_rpy_rad = vec(s.euler_rpy_rad);
@@ -113,7 +113,7 @@ void ScenarioNode::step(const bus::StepContext& ctx) {
   if (truth.time_s - last_progress_s_ >= options_.progress_period_s) {
     last_progress_s_ = truth.time_s;
     std::printf("t %6.1f s  phase %-22s  height %6.1f m  speed %5.1f m/s  attitude error %5.1f deg%s\n", truth.time_s,
-                control::to_string(static_cast<control::FlightPhase>(setpoint.phase)), -truth.position_ned_m.z(),
+                control::to_string(static_cast<FlightPhase>(setpoint.phase)), -truth.position_ned_m.z(),
                 truth.velocity_ned_mps.norm(), judge_.last_attitude_error_deg(), truth.crashed ? "  CRASHED" : "");
     std::fflush(stdout);
   }

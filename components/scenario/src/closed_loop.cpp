@@ -38,18 +38,6 @@ control::SensorEstimate estimate_from(const sensing::SensorSample& s) {
   return e;
 }
 
-namespace {
-
-allocation::FaultKind allocation_kind(plant::FaultKind kind) {
-  switch (kind) {
-    case plant::FaultKind::kLoss: return allocation::FaultKind::kLoss;
-    case plant::FaultKind::kLock: return allocation::FaultKind::kLock;
-    case plant::FaultKind::kNone: break;
-  }
-  return allocation::FaultKind::kNone;
-}
-
-}  // namespace
 
 static allocation::ActuatorFeedback actuator_feedback(const sensing::SensorSample& sample) {
   allocation::ActuatorFeedback f;
@@ -66,7 +54,7 @@ allocation::AllocationRequest allocation_request(const control::WrenchSetpoint& 
                                                  const vehicle::EffectivenessModel& model) {
   allocation::AllocationRequest request;
   request.desired_wrench_body << wrench.force_body_n, wrench.moment_body_nm;
-  request.phase = static_cast<allocation::FlightPhase>(wrench.phase);  // same order (controller_io.hpp)
+  request.phase = wrench.phase;
   request.tilt_trim_rad = wrench.tilt_trim_rad;
   allocation::MeasuredAir air;
   air.airspeed_valid = sample.airspeed_valid;
@@ -105,7 +93,7 @@ void ClosedLoop::update_fault_knowledge(double time_s) {
   fault_set_ = allocation::FaultSet();
   for (int i = 0; i < count; ++i) {
     const ScheduledFault& f = setup_.faults[i];
-    fault_set_.add({f.actuator, allocation_kind(f.kind), f.value});
+    fault_set_.add({f.actuator, f.kind, f.value});
   }
   known_faults_ = count;
 }
@@ -119,8 +107,7 @@ void ClosedLoop::update_identified_faults(const sensing::SensorSample& sample, c
   allocation::FaultSet set;
   for (int i = 0; i < std::min(found.count, allocation::kMaxFaults); ++i) {
     const identification::IdentifiedFault& f = found.faults[static_cast<std::size_t>(i)];
-    set.add({f.actuator, f.kind == identification::FaultKind::kLoss ? allocation::FaultKind::kLoss : allocation::FaultKind::kLock,
-             f.value});
+    set.add({f.actuator, f.kind, f.value});
   }
   if (!allocation::validate_fault_set(setup_.vehicle, set).valid) return;
   fault_set_ = set;
@@ -141,7 +128,7 @@ bool ClosedLoop::step() {
   const bool first_step = steps_ == 0;
   if (first_step) {
     previous_command_ = allocation::startup_command(setup_.vehicle, setup_.allocation,
-                                                    static_cast<allocation::FlightPhase>(out.wrench.phase),
+                                                    out.wrench.phase,
                                                     out.wrench.tilt_trim_rad, actuator_feedback(sample));
   }
   const allocation::ActuatorVector command_in_force = previous_command_;

@@ -29,26 +29,6 @@ void to_message(const SensorSample& s, vtol_msg_SensorData& out) {
   }
 }
 
-void to_message(const SignalFrame& f, vtol_msg_SignalFrame& out) {
-  out.count = f.count;
-  for (int i = 0; i < kMaxSignalPairs; ++i) {
-    const SignalPair& p = f.pairs[i];
-    std::snprintf(out.pairs[i].name, sizeof out.pairs[i].name, "%s", i < f.count ? p.name : "");
-    out.pairs[i].commanded = p.commanded;
-    out.pairs[i].measured = p.measured;
-    out.pairs[i].valid = i < f.count && p.valid;
-  }
-}
-
-SignalFrame frame_without_setpoint(const SensorSample& sample) {
-  SignalFrame frame;
-  frame.physics_step = sample.physics_step;
-  frame.time_s = sample.time_s;
-  frame.count = kSignalPairCount;
-  for (int i = 0; i < kSignalPairCount; ++i) frame.pairs[i] = SignalPair{kSignalPairNames[i], 0.0, 0.0, false};
-  return frame;
-}
-
 std::optional<CommandedSetpoint> from_message(const vtol_msg_ControlSetpoint& m) {
   if (m.phase < vtol_msg_PHASE_GROUND || m.phase > vtol_msg_PHASE_LANDING) return std::nullopt;
   CommandedSetpoint sp;

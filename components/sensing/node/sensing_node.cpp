@@ -5,6 +5,7 @@
 
 #include "sensing_messages.hpp"
 #include "truth_messages.hpp"
+#include "vtol/common/signal_frame_message.hpp"
 
 namespace vtol::sensing {
 
@@ -45,12 +46,12 @@ void SensingNode::step(const bus::StepContext& ctx) {
   }
   // Acknowledged even without an output: a plant with nothing valid to measure must not stall here.
   if (rejected && !have_output_) return;
-  const SignalFrame frame = commanded_ ? pair_signals(*commanded_, sample) : frame_without_setpoint(sample);
+  SignalFrame frame = commanded_ ? pair_signals(*commanded_, sample) : frame_without_setpoint(sample);
+  frame.stamp_ns = ctx.stamp_ns;  // the step's stamp, exactly
   const std::string& id = host_.options().id;
   to_message(sample, last_data_);
-  to_message(frame, last_frame_);
   bus::stamp(last_data_, ctx.step, ctx.stamp_ns, id);
-  bus::stamp(last_frame_, ctx.step, ctx.stamp_ns, id);
+  to_message(frame, ctx.step, id, last_frame_);
   sensor_data_.write(last_data_);
   signal_frame_.write(last_frame_);
   have_output_ = true;

@@ -1,6 +1,7 @@
 #include "vtol/sensing/signal_pairing.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace vtol::sensing {
 
@@ -16,10 +17,11 @@ bool commands_airspeed(FlightPhase phase) {
 
 }  // namespace
 
+static std::int64_t stamp_of(const SensorSample& s) { return static_cast<std::int64_t>(std::llround(s.time_s * 1e9)); }
+
 SignalFrame pair_signals(const CommandedSetpoint& sp, const SensorSample& s) {
   SignalFrame frame;
-  frame.physics_step = s.physics_step;
-  frame.time_s = s.time_s;
+  frame.stamp_ns = stamp_of(s);
   const double yaw_measured = sp.euler_rpy_rad.z() + std::remainder(s.euler_rpy_rad.z() - sp.euler_rpy_rad.z(), 2.0 * M_PI);
   const double commanded[kSignalPairCount] = {sp.euler_rpy_rad.x(),   sp.euler_rpy_rad.y(),   sp.euler_rpy_rad.z(),   sp.velocity_ned_mps.x(),
                                               sp.velocity_ned_mps.y(), sp.velocity_ned_mps.z(), sp.airspeed_mps,        sp.body_rate_radps.x(),
@@ -31,14 +33,21 @@ SignalFrame pair_signals(const CommandedSetpoint& sp, const SensorSample& s) {
                                             s.gnss_valid, s.gnss_valid, s.gnss_valid,
                                             s.airspeed_valid && commands_airspeed(sp.phase),
                                             true,         true,         true};
-  frame.count = kSignalPairCount;
+  frame.signals.resize(kSignalPairCount);
   for (int i = 0; i < kSignalPairCount; ++i) {
-    SignalPair& pair = frame.pairs[i];
+    SignalSample& pair = frame.signals[static_cast<std::size_t>(i)];
     pair.name = kSignalPairNames[i];
     pair.valid = available[i] && std::isfinite(commanded[i]) && std::isfinite(measured[i]);
     pair.commanded = pair.valid ? commanded[i] : 0.0;
     pair.measured = pair.valid ? measured[i] : 0.0;
   }
+  return frame;
+}
+
+SignalFrame frame_without_setpoint(const SensorSample& sample) {
+  SignalFrame frame;
+  frame.stamp_ns = stamp_of(sample);
+  for (const char* name : kSignalPairNames) frame.signals.push_back(SignalSample{name, 0.0, 0.0, false});
   return frame;
 }
 

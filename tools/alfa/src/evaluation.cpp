@@ -61,9 +61,9 @@ class TraceWriter {
     }
     out_ << '\n';
   }
-  void row(const detection::SignalFrame& f, const detection::FrameResult& r) {
+  void row(const SignalFrame& f, const detection::FrameResult& r) {
     out_ << f.stamp_ns;
-    for (const detection::SignalSample& s : f.signals) {
+    for (const SignalSample& s : f.signals) {
       if (s.valid) {
         out_ << ',' << s.commanded << ',' << s.measured;
       } else {
@@ -141,7 +141,7 @@ SequenceResult evaluate_sequence(const std::string& data_dir, const ManifestEntr
   std::unique_ptr<TraceWriter> trace;
   if (!trace_dir.empty()) trace = std::make_unique<TraceWriter>(trace_dir + "/" + entry.sequence + ".csv", config.frames, bank);
   std::vector<std::int64_t> detections;
-  for (const detection::SignalFrame& frame : frames.frames) {
+  for (const SignalFrame& frame : frames.frames) {
     const detection::FrameResult& r = bank.step(frame);
     for (const detection::AlarmEvent& e : r.events) {
       result.alarms.push_back({bank.pair_name(e.pair), e.stamp_ns, e.raised});
@@ -199,7 +199,7 @@ EvaluationReport evaluate(const std::string& data_dir, const std::vector<Manifes
 std::vector<std::int64_t> detection_stamps(const SequenceFrames& frames, const detection::DetectorBankConfig& config) {
   detection::DetectorBank bank(config);
   std::vector<std::int64_t> stamps;
-  for (const detection::SignalFrame& frame : frames.frames) {
+  for (const SignalFrame& frame : frames.frames) {
     for (const detection::AlarmEvent& e : bank.step(frame).events) {
       if (e.raised) stamps.push_back(e.stamp_ns);
     }

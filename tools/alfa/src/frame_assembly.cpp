@@ -90,14 +90,14 @@ SequenceFrames assemble_frames(const std::string& sequence_dir, const FrameSpec&
     const std::int64_t stamp = clock.time_ns[i];
     if (!out.frames.empty() && stamp <= last_stamp) continue;  // duplicate clock stamp: one frame
     last_stamp = stamp;
-    detection::SignalFrame frame;
+    SignalFrame frame;
     frame.stamp_ns = stamp;
     frame.signals.resize(spec.signals.size());
     for (std::size_t k = 0; k < spec.signals.size(); ++k) {
       Cursor& c = cursors[k];
       const TopicSeries& s = *c.series;
       while (c.next < s.size() && s.time_ns[c.next] <= stamp) ++c.next;
-      detection::SignalSample& sample = frame.signals[k];
+      SignalSample& sample = frame.signals[k];
       sample.name = spec.signals[k].name;
       if (c.next == 0 || stamp - s.time_ns[c.next - 1] > max_age_ns) {
         sample.valid = false;

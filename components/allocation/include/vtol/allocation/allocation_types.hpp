@@ -12,6 +12,8 @@
 #include <array>
 #include <cstdint>
 
+#include "vtol/common/fault_kind.hpp"
+#include "vtol/common/flight_phase.hpp"
 #include "vtol/vehicle/effectiveness.hpp"
 
 namespace vtol::allocation {
@@ -22,16 +24,9 @@ using vehicle::kRotorCount;
 using vehicle::kSurfaceCount;
 using vehicle::Wrench;
 
-// Same order and meaning as the IDL FlightPhase.
-enum class FlightPhase { kGround, kMultirotor, kTransitionToFixedWing, kFixedWing, kTransitionToMultirotor, kLanding };
-constexpr int kFlightPhaseCount = 6;
-
-// Same meaning as the IDL FaultKind.
-enum class FaultKind {
-  kNone,  // healthy (an entry that changes nothing)
-  kLoss,  // value = remaining efficiency 0..1 (rotor thrust or surface); 0 = lost
-  kLock,  // value = stuck angle, rad (tilt servo or surface)
-};
+using vtol::FaultKind;
+using vtol::FlightPhase;
+using vtol::kFlightPhaseCount;
 
 struct ActuatorFault {
   int actuator = 0;  // index into the actuator vector

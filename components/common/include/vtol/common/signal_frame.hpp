@@ -1,5 +1,6 @@
-// The detector's input sample: one time stamp and named commanded/measured pairs, the
-// core-side twin of the SignalFrame topic (idl/sensing.idl) without any DDS type. A signal
+// Named commanded/measured pairs at one time stamp: what sensing (and ALFA replay) produce
+// and the detectors consume, the core-side twin of the SignalFrame topic (idl/sensing.idl)
+// without any DDS type. A signal
 // that is only measured (an accelerometer axis) carries its value in `measured` and leaves
 // `commanded` at 0. Units are whatever the producer speaks (deg for ALFA, rad for the
 // simulation); the detector only sees numbers.
@@ -12,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace vtol::detection {
+namespace vtol {
 
 struct SignalSample {
   std::string name;        // e.g. "roll", "velocity_x", "accel_x"
@@ -26,4 +27,4 @@ struct SignalFrame {
   std::vector<SignalSample> signals;
 };
 
-}  // namespace vtol::detection
+}  // namespace vtol

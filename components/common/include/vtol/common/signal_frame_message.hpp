@@ -1,7 +1,7 @@
 // The edge between the SignalFrame topic (idl/sensing.idl, C type vtol_msg_SignalFrame) and
-// the core's SignalFrame (signal_frame.hpp). The detector node converts each received sample
-// with from_message; producers of recorded or simulated frames (ALFA replay, sensing) fill
-// the topic sample with to_message. Nothing here touches DDS entities: only the generated
+// the core's SignalFrame (signal_frame.hpp), the one codec of the topic. The detector node
+// converts each received sample with from_message; producers of recorded or simulated
+// frames (sensing, ALFA replay) fill the topic sample with to_message. Nothing here touches DDS entities: only the generated
 // plain C struct.
 //
 // from_message refuses a sample that the core must never see: a pair count outside
@@ -14,9 +14,9 @@
 #include <string>
 
 #include "sensing.h"
-#include "vtol/detection/signal_frame.hpp"
+#include "vtol/common/signal_frame.hpp"
 
-namespace vtol::detection {
+namespace vtol {
 
 enum class FrameCheck { ok, bad_count, bad_name, non_finite };
 
@@ -31,4 +31,4 @@ FrameCheck from_message(const vtol_msg_SignalFrame& message, SignalFrame& out);
 // longer than the topic's bound: such a frame cannot be published faithfully.
 void to_message(const SignalFrame& frame, std::uint64_t step, const std::string& source, vtol_msg_SignalFrame& out);
 
-}  // namespace vtol::detection
+}  // namespace vtol

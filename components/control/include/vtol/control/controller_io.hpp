@@ -48,17 +48,11 @@
 
 #include <Eigen/Core>
 
+#include "vtol/common/flight_phase.hpp"
+
 namespace vtol::control {
 
-// Same order as vtol::msg::FlightPhase (idl/common.idl), so the node converts by cast.
-enum class FlightPhase {
-  kGround = 0,
-  kMultirotor = 1,
-  kTransitionToFixedWing = 2,
-  kFixedWing = 3,
-  kTransitionToMultirotor = 4,
-  kLanding = 5,
-};
+using vtol::FlightPhase;
 
 const char* to_string(FlightPhase phase);
 

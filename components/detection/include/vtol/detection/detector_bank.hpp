@@ -19,9 +19,12 @@
 
 #include "vtol/detection/angle.hpp"
 #include "vtol/detection/pair_detector.hpp"
-#include "vtol/detection/signal_frame.hpp"
+#include "vtol/common/signal_frame.hpp"
 
 namespace vtol::detection {
+
+using vtol::SignalFrame;
+using vtol::SignalSample;
 
 struct AngleSignal {
   std::string signal;

@@ -6,6 +6,7 @@
 
 #include <array>
 
+#include "vtol/common/fault_kind.hpp"
 #include "vtol/sensing/sensor_types.hpp"
 #include "vtol/vehicle/effectiveness.hpp"
 
@@ -15,8 +16,7 @@ using vehicle::ActuatorVector;
 using vehicle::kActuatorCount;
 using vehicle::Wrench;
 
-// Same meaning and order as the IDL FaultKind.
-enum class FaultKind { kNone, kLoss, kLock };
+using vtol::FaultKind;
 
 // Which evidence named the actuator.
 enum class Evidence { kFeedback, kWrenchResidual };

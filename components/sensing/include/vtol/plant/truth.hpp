@@ -14,14 +14,15 @@
 #include <cmath>
 #include <cstdint>
 
+#include "vtol/common/fault_kind.hpp"
+
 namespace vtol::plant {
 
 // Bound on actuators per vehicle, as MAX_ACTUATORS of idl/common.idl.
 constexpr int kMaxActuators = 16;
 using ActuatorValues = Eigen::Matrix<double, kMaxActuators, 1>;
 
-// As FaultKind of idl/common.idl.
-enum class FaultKind { kNone, kLoss, kLock };
+using vtol::FaultKind;
 
 // Rigid-body truth of the airframe (VehicleState).
 struct VehicleTruth {

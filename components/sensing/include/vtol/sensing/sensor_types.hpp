@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 
+#include "vtol/common/flight_phase.hpp"
 #include "vtol/plant/truth.hpp"
 
 namespace vtol::sensing {
@@ -34,8 +35,7 @@ struct SensorSample {
   ActuatorValues actuator_feedback = ActuatorValues::Zero();  // rotor thrust estimate N, angles rad
 };
 
-// As FlightPhase of idl/common.idl.
-enum class FlightPhase { kGround, kMultirotor, kTransitionToFixedWing, kFixedWing, kTransitionToMultirotor, kLanding };
+using vtol::FlightPhase;
 
 // As ControlSetpoint: what the controller commands.
 struct CommandedSetpoint {
@@ -46,21 +46,6 @@ struct CommandedSetpoint {
   Eigen::Vector3d body_rate_radps = Eigen::Vector3d::Zero();
   double airspeed_mps = 0.0;            // 0 in multirotor phases
   double altitude_m = 0.0;
-};
-
-// As SignalPair / SignalFrame. Names are static strings (at most 23 characters).
-constexpr int kMaxSignalPairs = 16;
-struct SignalPair {
-  const char* name = "";
-  double commanded = 0.0;
-  double measured = 0.0;
-  bool valid = false;
-};
-struct SignalFrame {
-  std::uint64_t physics_step = 0;
-  double time_s = 0.0;
-  int count = 0;
-  std::array<SignalPair, kMaxSignalPairs> pairs{};
 };
 
 }  // namespace vtol::sensing

@@ -13,6 +13,7 @@
 // A pair with a non-finite commanded or measured value is marked invalid, never passed on.
 #pragma once
 
+#include "vtol/common/signal_frame.hpp"
 #include "vtol/sensing/sensor_types.hpp"
 
 namespace vtol::sensing {
@@ -22,5 +23,9 @@ constexpr int kSignalPairCount = 10;
 extern const char* const kSignalPairNames[kSignalPairCount];
 
 SignalFrame pair_signals(const CommandedSetpoint& setpoint, const SensorSample& sample);
+
+// A frame for a step without any commanded motion yet: every pair named, none valid
+// (a commanded value equal to the measurement would look like perfect tracking).
+SignalFrame frame_without_setpoint(const SensorSample& sample);
 
 }  // namespace vtol::sensing

@@ -14,7 +14,7 @@
 
 #include "vtol/alfa/topic_csv.hpp"
 #include "vtol/common/config.hpp"
-#include "vtol/detection/signal_frame.hpp"
+#include "vtol/common/signal_frame.hpp"
 
 namespace vtol::alfa {
 
@@ -40,7 +40,7 @@ struct TopicReport {
 };
 
 struct SequenceFrames {
-  std::vector<detection::SignalFrame> frames;
+  std::vector<SignalFrame> frames;
   std::vector<TopicReport> topics;
   long stale_samples = 0;   // signal values marked invalid for age or absence
 };
