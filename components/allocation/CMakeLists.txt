@@ -19,7 +19,8 @@ vtol_library(vtol_allocation
     src/ipopt_task_clock.cpp
     src/ipopt_solver.cpp
     src/allocator.cpp
-  DEPS vtol_vehicle vtol_common_config Eigen3::Eigen PkgConfig::IPOPT)
+    src/step_allocator.cpp
+  DEPS vtol_vehicle vtol_sensing vtol_common_config Eigen3::Eigen PkgConfig::IPOPT)
 # Every executable exports Ipopt's task clock (src/ipopt_task_clock.cpp) so libipopt binds
 # to it instead of its getrusage() versions (vtol/allocation/ipopt_task_clock.hpp). ld
 # exports a symbol that a linked shared library also names anyway; the options make it

@@ -12,6 +12,7 @@ vtol_library(vtol_control
     src/mission_tracker.cpp
     src/navigation_filter.cpp
     src/rotation.cpp
+    src/sensor_estimate.cpp
     src/rotor_borne_law.cpp
     src/sensor_check.cpp
     src/thrust_vector.cpp
@@ -19,7 +20,7 @@ vtol_library(vtol_control
     src/total_energy_controller.cpp
     src/velocity_controller.cpp
     src/wing_borne_law.cpp
-  DEPS vtol_vehicle vtol_common_config Eigen3::Eigen)
+  DEPS vtol_vehicle vtol_sensing vtol_common_config Eigen3::Eigen)
 
 # Per-step cost of the controller, beside the bare attitude loop (tools/bench.d/control.sh).
 vtol_benchmark(vtol_control_bench
@@ -29,6 +30,6 @@ vtol_benchmark(vtol_control_bench
 # DDS node and process.
 add_library(vtol_control_node STATIC node/controller_node.cpp)
 target_include_directories(vtol_control_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node)
-target_link_libraries(vtol_control_node PUBLIC vtol_control vtol_common_dds)
+target_link_libraries(vtol_control_node PUBLIC vtol_control vtol_sensing_messages vtol_common_dds)
 vtol_warnings(vtol_control_node)
 vtol_executable(vtol-controller SOURCES node/main.cpp DEPS vtol_control_node vtol_common_util)

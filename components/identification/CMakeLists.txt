@@ -15,7 +15,7 @@ vtol_library(vtol_identification
 # DDS node and process.
 add_library(vtol_identification_node STATIC node/identifier_node.cpp)
 target_include_directories(vtol_identification_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node)
-target_link_libraries(vtol_identification_node PUBLIC vtol_identification vtol_common_dds)
+target_link_libraries(vtol_identification_node PUBLIC vtol_identification vtol_sensing_messages vtol_common_dds)
 vtol_warnings(vtol_identification_node)
 vtol_executable(vtol-identifier SOURCES node/main.cpp DEPS vtol_identification_node vtol_common_util)
 

@@ -1,5 +1,7 @@
 #include "allocator_node.hpp"
 
+#include "sensing_messages.hpp"
+
 #include <cmath>
 #include <cstring>
 
@@ -21,7 +23,7 @@ AllocatorNode::AllocatorNode(bus::Participant& participant, const vehicle::Vehic
       status_writer_(participant, "AllocationStatus") {
   host_.join(sensors_, 0, bus::Await::kAlways);
   host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { waiting_reports_.push_back(r); });
-  host_.log().info(std::string("solver ") + solver_name(allocator_.solver_kind()));
+  host_.log().info(std::string("solver ") + solver_name(allocator_.allocator().solver_kind()));
 }
 
 std::optional<FaultSet> AllocatorNode::to_fault_set(const vtol_msg_FaultReport& report, std::string& reason) {
@@ -44,24 +46,6 @@ std::optional<FaultSet> AllocatorNode::to_fault_set(const vtol_msg_FaultReport& 
     set.add({f.actuator, static_cast<FaultKind>(f.kind), f.value});
   }
   return set;
-}
-
-ActuatorFeedback AllocatorNode::feedback_of(const vtol_msg_SensorData& s) {
-  ActuatorFeedback f;
-  for (int i = 0; i < kActuatorCount; ++i) {
-    f.valid[static_cast<std::size_t>(i)] = s.actuator_feedback_valid[i];
-    f.value[i] = s.actuator_feedback[i];
-  }
-  return f;
-}
-
-MeasuredAir AllocatorNode::air_of(const vtol_msg_SensorData& s) {
-  MeasuredAir air;
-  air.airspeed_valid = s.airspeed_valid;
-  air.airspeed_mps = s.airspeed_mps;
-  air.ground_speed_mps = std::sqrt(s.velocity_ned_mps[0] * s.velocity_ned_mps[0] + s.velocity_ned_mps[1] * s.velocity_ned_mps[1] +
-                                   s.velocity_ned_mps[2] * s.velocity_ned_mps[2]);
-  return air;
 }
 
 void AllocatorNode::on_fault_report(const vtol_msg_FaultReport& report) {
@@ -96,7 +80,7 @@ void AllocatorNode::apply_reports_before(uint64_t step) {
 }
 
 void AllocatorNode::publish(uint64_t step, int64_t stamp_ns) {
-  const AllocationResult& r = last_;
+  const AllocationResult& r = allocator_.last();
   vtol_msg_ActuatorCommand cmd{};
   bus::stamp(cmd, step, stamp_ns, host_.options().id);
   cmd.count = kActuatorCount;
@@ -121,7 +105,7 @@ void AllocatorNode::publish(uint64_t step, int64_t stamp_ns) {
 }
 
 bus::ComponentHealth AllocatorNode::health() const {
-  const AllocationStatus& a = last_.status;
+  const AllocationStatus& a = allocator_.last().status;
   bus::ComponentHealth h;
   h.rejected_samples = a.rejected_requests + rejected_reports_;
   h.deadline_misses = a.deadline_misses;
@@ -133,28 +117,17 @@ bus::ComponentHealth AllocatorNode::health() const {
 
 void AllocatorNode::step(const bus::StepContext& ctx) {
   apply_reports_before(ctx.step);
-  AllocationRequest request;
   const vtol_msg_WrenchSetpoint& w = *wrench_.at(ctx.step);
-  const vtol_msg_SensorData& sensors = *sensors_.at(ctx.step);
-  for (int i = 0; i < 3; ++i) {
-    request.desired_wrench_body[i] = w.force_body_n[i];
-    request.desired_wrench_body[3 + i] = w.moment_body_nm[i];
-  }
-  request.phase = static_cast<FlightPhase>(w.phase);
-  request.tilt_trim_rad = w.tilt_trim_rad;
-  const ActuatorFeedback feedback = feedback_of(sensors);
-  // Without history (the run's first step, or a restart) the actuators are where their
-  // feedback says, else at trim: not at zero, which in cruise would command the tilts upright.
-  const ActuatorVector previous =
-      host_.computed_any() ? last_.command
-                           : startup_command(vehicle_, allocator_.config(), request.phase, request.tilt_trim_rad, feedback);
-  request.operating_point = measured_operating_point(vehicle_, allocator_.model(), feedback, air_of(sensors), previous);
-  last_ = allocator_.allocate(request, faults_);
+  Wrench desired_body;
+  desired_body << w.force_body_n[0], w.force_body_n[1], w.force_body_n[2], w.moment_body_nm[0], w.moment_body_nm[1],
+      w.moment_body_nm[2];
+  allocator_.step(desired_body, static_cast<FlightPhase>(w.phase), w.tilt_trim_rad, sensing::from_message(*sensors_.at(ctx.step)),
+                  faults_);
   publish(ctx.step, ctx.stamp_ns);
 }
 
 int AllocatorNode::finish() {
-  const AllocationStatus& a = last_.status;
+  const AllocationStatus& a = allocator_.last().status;
   host_.log().info("deadline misses " + std::to_string(a.deadline_misses) + ", rejected requests " +
                    std::to_string(a.rejected_requests) + ", rejected fault reports " + std::to_string(rejected_reports_));
   return 0;

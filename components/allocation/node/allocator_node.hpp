@@ -1,4 +1,5 @@
-// The allocator bound to its topics. Per step k it needs WrenchSetpoint k and SensorData k
+// The allocator bound to its topics. Per step k it needs WrenchSetpoint k and SensorData k,
+// and runs the step graph's StepAllocator on them
 // (the operating point of vtol/allocation/measured_operating_point.hpp: actuator feedback
 // where fitted, else the previous command, and the dynamic pressure from airspeed). Before
 // solving k it applies every FaultReport stamped before k, in order: each report replaces
@@ -15,8 +16,7 @@
 #include <optional>
 #include <string>
 
-#include "vtol/allocation/allocator.hpp"
-#include "vtol/allocation/measured_operating_point.hpp"
+#include "vtol/allocation/step_allocator.hpp"
 #include "vtol/common/component_host.hpp"
 
 namespace vtol::allocation {
@@ -29,8 +29,6 @@ class AllocatorNode final : public bus::StepComponent {
 
   // Edge conversions and checks (public for tests).
   static std::optional<FaultSet> to_fault_set(const vtol_msg_FaultReport& report, std::string& reason);
-  static ActuatorFeedback feedback_of(const vtol_msg_SensorData& sensors);
-  static MeasuredAir air_of(const vtol_msg_SensorData& sensors);
 
   void step(const bus::StepContext& ctx) override;
   void resend(const bus::StepContext& ctx) override { publish(ctx.step, ctx.stamp_ns); }
@@ -45,8 +43,7 @@ class AllocatorNode final : public bus::StepComponent {
   const vehicle::VehicleDescription& vehicle_;
   bus::ComponentHost host_;
   SteadySolveClock clock_;
-  Allocator allocator_;
-  AllocationResult last_;         // the result answered for the last step
+  StepAllocator allocator_;       // holds the result answered for the last step
   bus::StepInput<vtol_msg_WrenchSetpoint>& wrench_;
   bus::StepInput<vtol_msg_SensorData>& sensors_;
   bus::Writer<vtol_msg_ActuatorCommand> command_writer_;

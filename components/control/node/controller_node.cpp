@@ -1,5 +1,8 @@
 #include "controller_node.hpp"
 
+#include "sensing_messages.hpp"
+#include "vtol/control/sensor_estimate.hpp"
+
 #include <cstring>
 
 
@@ -7,31 +10,11 @@ namespace vtol::control {
 
 
 namespace {
-template <int N>
-Eigen::Matrix<double, N, 1> vec(const double (&a)[N]) {
-  Eigen::Matrix<double, N, 1> v;
-  for (int i = 0; i < N; ++i) v[i] = a[i];
-  return v;
-}
 template <typename V, int N>
 void copy(const V& v, double (&a)[N]) {
   for (int i = 0; i < N; ++i) a[i] = v[i];
 }
 }  // namespace
-
-SensorEstimate to_estimate(const vtol_msg_SensorData& s) {
-  SensorEstimate e;
-  e.accel_body_mps2 = vec(s.accel_body_mps2);
-  e.gyro_body_radps = vec(s.gyro_body_radps);
-  e.attitude_q_wxyz = vec(s.attitude_q_wxyz);
-  e.euler_rpy_rad = vec(s.euler_rpy_rad);
-  e.airspeed_valid = s.airspeed_valid;
-  e.airspeed_mps = s.airspeed_mps;
-  e.gnss_valid = s.gnss_valid;
-  e.position_ned_m = vec(s.position_ned_m);
-  e.velocity_ned_mps = vec(s.velocity_ned_mps);
-  return e;
-}
 
 void to_message(const WrenchSetpoint& w, vtol_msg_WrenchSetpoint& out) {
   out.phase = static_cast<vtol_msg_FlightPhase>(w.phase);
@@ -108,7 +91,7 @@ bus::ComponentHealth ControllerNode::health() const {
 }
 
 void ControllerNode::step(const bus::StepContext& ctx) {
-  controller_->step(to_estimate(*sensors_.at(ctx.step)));
+  controller_->step(estimate_from(sensing::from_message(*sensors_.at(ctx.step))));
   const ControllerStatus& st = controller_->status();
   if (st.samples_rejected > rejected_reported_) {
     rejected_reported_ = st.samples_rejected;

@@ -48,8 +48,7 @@ class ControllerNode final : public bus::StepComponent {
   uint64_t rejected_feedback_ = 0;
 };
 
-// Edge conversions (public for tests).
-SensorEstimate to_estimate(const vtol_msg_SensorData& s);
+// Edge conversions (public for tests); SensorData comes in through sensing's codec.
 void to_message(const WrenchSetpoint& w, vtol_msg_WrenchSetpoint& out);
 void to_message(const ControlSetpoint& c, vtol_msg_ControlSetpoint& out);
 

@@ -1,6 +1,8 @@
 // The fault identifier bound to its topics (see identifier_node.hpp).
 #include "identifier_node.hpp"
 
+#include "sensing_messages.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -9,32 +11,6 @@ namespace vtol::identification {
 
 static_assert(kActuatorCount <= vtol_msg_MAX_ACTUATORS);
 static_assert(kMaxIdentifiedFaults == vtol_msg_MAX_FAULTS);
-
-namespace {
-Eigen::Vector3d vec3(const double (&a)[3]) { return Eigen::Vector3d(a[0], a[1], a[2]); }
-}  // namespace
-
-sensing::SensorSample to_sample(const vtol_msg_SensorData& m) {
-  sensing::SensorSample s;
-  s.physics_step = m.header.step;
-  s.time_s = static_cast<double>(m.header.stamp_ns) * 1e-9;
-  s.accel_body_mps2 = vec3(m.accel_body_mps2);
-  s.gyro_body_radps = vec3(m.gyro_body_radps);
-  s.attitude_body_to_ned = Eigen::Quaterniond(m.attitude_q_wxyz[0], m.attitude_q_wxyz[1], m.attitude_q_wxyz[2], m.attitude_q_wxyz[3]);
-  s.euler_rpy_rad = vec3(m.euler_rpy_rad);
-  s.airspeed_valid = m.airspeed_valid;
-  s.airspeed_mps = m.airspeed_mps;
-  s.gnss_valid = m.gnss_valid;
-  s.position_ned_m = vec3(m.position_ned_m);
-  s.velocity_ned_mps = vec3(m.velocity_ned_mps);
-  // A count outside the bound marks no feedback valid rather than reading past the arrays.
-  s.actuator_count = m.actuator_count >= 0 && m.actuator_count <= vtol_msg_MAX_ACTUATORS ? m.actuator_count : 0;
-  for (int i = 0; i < s.actuator_count && i < sensing::kMaxActuators; ++i) {
-    s.actuator_feedback_valid[static_cast<std::size_t>(i)] = m.actuator_feedback_valid[i];
-    s.actuator_feedback[i] = m.actuator_feedback[i];
-  }
-  return s;
-}
 
 void to_message(const IdentifiedFaultSet& faults, vtol_msg_FaultReport& out) {
   out.count = faults.count;
@@ -98,7 +74,7 @@ static ActuatorVector command_vector(const vtol_msg_ActuatorCommand& c) {
 }
 
 void IdentifierNode::step(const bus::StepContext& ctx) {
-  const sensing::SensorSample sample = to_sample(*sensors_.at(ctx.step));
+  const sensing::SensorSample sample = sensing::from_message(*sensors_.at(ctx.step));
   if (!started_) {
     // In lockstep the release (command k) is held; in realtime the newest command serves.
     const vtol_msg_ActuatorCommand* first = commands_.at(ctx.step) ? commands_.at(ctx.step) : commands_.newest();

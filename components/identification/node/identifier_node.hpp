@@ -16,9 +16,8 @@
 
 namespace vtol::identification {
 
-// Edge conversions (public for tests): SensorData into the core's sample; the identified
-// set into a FaultReport body (header and report_id are the node's).
-sensing::SensorSample to_sample(const vtol_msg_SensorData& message);
+// Edge conversion (public for tests): the identified set into a FaultReport body (header
+// and report_id are the node's). SensorData comes in through sensing's codec.
 void to_message(const IdentifiedFaultSet& faults, vtol_msg_FaultReport& out);
 
 class IdentifierNode final : public bus::StepComponent {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vtol/allocation/measured_operating_point.hpp"
+#include "vtol/control/sensor_estimate.hpp"
 
 namespace vtol::scenario {
 
@@ -23,54 +24,13 @@ FaultKnowledge parse_knowledge(const std::string& text) {
   throw UsageError("--knowledge must be known, unaware or identified, got '" + text + "'");
 }
 
-control::SensorEstimate estimate_from(const sensing::SensorSample& s) {
-  control::SensorEstimate e;
-  e.accel_body_mps2 = s.accel_body_mps2;
-  e.gyro_body_radps = s.gyro_body_radps;
-  const Eigen::Quaterniond& q = s.attitude_body_to_ned;
-  e.attitude_q_wxyz = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
-  e.euler_rpy_rad = s.euler_rpy_rad;
-  e.airspeed_valid = s.airspeed_valid;
-  e.airspeed_mps = s.airspeed_mps;
-  e.gnss_valid = s.gnss_valid;
-  e.position_ned_m = s.position_ned_m;
-  e.velocity_ned_mps = s.velocity_ned_mps;
-  return e;
-}
-
-
-static allocation::ActuatorFeedback actuator_feedback(const sensing::SensorSample& sample) {
-  allocation::ActuatorFeedback f;
-  for (int i = 0; i < allocation::kActuatorCount; ++i) {
-    f.valid[static_cast<std::size_t>(i)] = sample.actuator_feedback_valid[static_cast<std::size_t>(i)];
-    f.value[i] = sample.actuator_feedback[i];
-  }
-  return f;
-}
-
-allocation::AllocationRequest allocation_request(const control::WrenchSetpoint& wrench, const sensing::SensorSample& sample,
-                                                 const allocation::ActuatorVector& previous_command,
-                                                 const vehicle::VehicleDescription& vehicle,
-                                                 const vehicle::EffectivenessModel& model) {
-  allocation::AllocationRequest request;
-  request.desired_wrench_body << wrench.force_body_n, wrench.moment_body_nm;
-  request.phase = wrench.phase;
-  request.tilt_trim_rad = wrench.tilt_trim_rad;
-  allocation::MeasuredAir air;
-  air.airspeed_valid = sample.airspeed_valid;
-  air.airspeed_mps = sample.airspeed_mps;
-  air.ground_speed_mps = sample.velocity_ned_mps.norm();
-  request.operating_point = allocation::measured_operating_point(vehicle, model, actuator_feedback(sample), air, previous_command);
-  return request;
-}
-
 ClosedLoop::ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& options)
     : setup_(setup),
       options_(options),
       plant_(std::make_unique<sim::TiltrotorPlant>(setup.vehicle, setup.plant, setup.sim)),
       sensors_(setup.sensors, setup.vehicle),
       controller_(std::make_unique<control::FlightController>(setup.controller, setup.vehicle, setup.definition.mission)),
-      allocator_(setup.vehicle, setup.allocation, clock_),
+      allocator_(setup.vehicle, setup.allocation, clock_, setup.allocation.solver),
       judge_(setup.definition.criteria, setup.definition.mission, setup.vehicle, first_fault_time_s(setup.faults),
              setup.sim.duration_s, setup.controller.dt_s, failed_actuator_mask(setup.faults)) {
   total_steps_ = static_cast<int>(std::lround(setup.sim.duration_s / setup.controller.dt_s));
@@ -122,21 +82,16 @@ bool ClosedLoop::step() {
 
   const sensing::SensorSample& sample = sensors_.update(truth, actual);
   controller_->set_unallocated_moment(unallocated_moment_body_nm_);
-  const control::ControllerOutput& out = controller_->step(estimate_from(sample));
+  const control::ControllerOutput& out = controller_->step(control::estimate_from(sample));
 
   update_fault_knowledge(t);
   const bool first_step = steps_ == 0;
-  if (first_step) {
-    previous_command_ = allocation::startup_command(setup_.vehicle, setup_.allocation,
-                                                    out.wrench.phase,
-                                                    out.wrench.tilt_trim_rad, actuator_feedback(sample));
-  }
-  const allocation::ActuatorVector command_in_force = previous_command_;
-  const allocation::AllocationRequest request =
-      allocation_request(out.wrench, sample, previous_command_, setup_.vehicle, allocator_.model());
-  const allocation::AllocationResult& allocated = allocator_.allocate(request, fault_set_);
+  const allocation::ActuatorVector command_in_force = allocator_.last_command();  // the identifier's input (not at step 0)
+  allocation::Wrench desired_body;
+  desired_body << out.wrench.force_body_n, out.wrench.moment_body_nm;
+  const allocation::AllocationResult& allocated =
+      allocator_.step(desired_body, out.wrench.phase, out.wrench.tilt_trim_rad, sample, fault_set_);
   ++outcomes_[static_cast<int>(allocated.status.outcome)];
-  previous_command_ = allocated.command;
   const int allocated_faults = known_faults_;  // the set this step was solved with
   // After this step's allocation: what sample k shows reaches the allocator at step k+1,
   // as a vtol-identifier's FaultReport k does in lockstep (written after ActuatorCommand k).

@@ -12,6 +12,9 @@
 namespace vtol::sensing {
 
 void to_message(const SensorSample& sample, vtol_msg_SensorData& out);
+// SensorData back into the core's sample (controller, allocator and identifier nodes). A
+// count outside the topic's bound marks no feedback valid rather than reading past the arrays.
+SensorSample from_message(const vtol_msg_SensorData& message);
 
 // The setpoint, or nothing when a field the pairs use is not finite or the phase is not
 // one of FlightPhase.

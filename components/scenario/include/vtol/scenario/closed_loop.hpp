@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "vtol/allocation/allocator.hpp"
+#include "vtol/allocation/step_allocator.hpp"
 #include "vtol/control/flight_controller.hpp"
 #include "vtol/identification/fault_identifier.hpp"
 #include "vtol/scenario/scenario_judge.hpp"
@@ -103,13 +103,12 @@ class ClosedLoop {
   std::unique_ptr<sim::TiltrotorPlant> plant_;
   sensing::SensorModel sensors_;
   std::unique_ptr<control::FlightController> controller_;
-  allocation::Allocator allocator_;
+  allocation::StepAllocator allocator_;
   ScenarioJudge judge_;
   allocation::FaultSet fault_set_;
   std::unique_ptr<identification::FaultIdentifier> identifier_;
   unsigned identified_revision_ = 0;
   int known_faults_ = 0;
-  allocation::ActuatorVector previous_command_;
   Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();  // saturation feedback
   std::array<std::uint64_t, 4> outcomes_{};
   int steps_ = 0;
@@ -117,24 +116,6 @@ class ClosedLoop {
   bool over_ = false;
   std::vector<TraceRow> trace_;
 };
-
-// The controller's input from a sensor sample (the controller does not use the actuator
-// feedback). What the controller node does with SensorData.
-control::SensorEstimate estimate_from(const sensing::SensorSample& sample);
-
-// The allocator's request for one step, as the allocator node builds it from
-// WrenchSetpoint k and SensorData k: the wrench, phase and tilt trim, and the operating
-// point of allocation::measured_operating_point (the dynamic pressure of the measured
-// airspeed, ground speed without a valid airspeed; the measured rotor thrusts and tilts
-// where SensorData has that feedback, else the previous command). The measured state matters: linearised about the previous command,
-// a rotor commanded to ~0 N makes its tilt column vanish and the allocation flips between
-// rotor pairs from step to step (in cruise with a locked elevator the vehicle dives); the
-// measured thrust lags the command (motor time constants) and keeps the linearisation
-// smooth.
-allocation::AllocationRequest allocation_request(const control::WrenchSetpoint& wrench, const sensing::SensorSample& sample,
-                                                 const allocation::ActuatorVector& previous_command,
-                                                 const vehicle::VehicleDescription& vehicle,
-                                                 const vehicle::EffectivenessModel& model);
 
 // Flies a scenario file in one call.
 ClosedLoopResult fly_scenario(const std::string& scenario_file, FaultKnowledge knowledge);

@@ -1,0 +1,41 @@
+#include "vtol/allocation/step_allocator.hpp"
+
+namespace vtol::allocation {
+
+ActuatorFeedback actuator_feedback(const sensing::SensorSample& sample) {
+  ActuatorFeedback f;
+  for (int i = 0; i < kActuatorCount; ++i) {
+    f.valid[static_cast<std::size_t>(i)] = sample.actuator_feedback_valid[static_cast<std::size_t>(i)];
+    f.value[i] = sample.actuator_feedback[i];
+  }
+  return f;
+}
+
+MeasuredAir measured_air(const sensing::SensorSample& sample) {
+  MeasuredAir air;
+  air.airspeed_valid = sample.airspeed_valid;
+  air.airspeed_mps = sample.airspeed_mps;
+  air.ground_speed_mps = sample.velocity_ned_mps.norm();
+  return air;
+}
+
+StepAllocator::StepAllocator(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, const SolveClock& clock,
+                             SolverKind solver)
+    : vehicle_(vehicle), allocator_(vehicle, config, clock, solver) {}
+
+const AllocationResult& StepAllocator::step(const Wrench& desired_wrench_body, FlightPhase phase, double tilt_trim_rad,
+                                            const sensing::SensorSample& sample, const FaultSet& faults) {
+  AllocationRequest request;
+  request.desired_wrench_body = desired_wrench_body;
+  request.phase = phase;
+  request.tilt_trim_rad = tilt_trim_rad;
+  const ActuatorFeedback feedback = actuator_feedback(sample);
+  const ActuatorVector previous =
+      started_ ? last_.command : startup_command(vehicle_, allocator_.config(), phase, tilt_trim_rad, feedback);
+  request.operating_point = measured_operating_point(vehicle_, allocator_.model(), feedback, measured_air(sample), previous);
+  last_ = allocator_.allocate(request, faults);
+  started_ = true;
+  return last_;
+}
+
+}  // namespace vtol::allocation
