@@ -45,6 +45,7 @@ bool worth_logging(std::uint64_t count) { return count <= 10 || count % 1000 == 
 
 PlantNodeConfig parse_plant_node_config(const ConfigNode& root) {
   const ConfigNode n = root["node"];
+  n.allow_only({"resend_after_s", "give_up_after_s", "end_after_crash_s", "status_period_s", "observer_settle_s"});
   PlantNodeConfig c;
   c.resend_after_s = n.get_double_in("resend_after_s", 0.01, 60.0);
   c.give_up_after_s = n.get_double_in("give_up_after_s", c.resend_after_s, 3600.0);

@@ -10,6 +10,8 @@ int PlantConfig::substeps_per_control_period() const {
 }
 
 PlantConfig parse_plant_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
+  // `node:` is the plant node's block (its lockstep timing), read there.
+  root.allow_only({"physics_rate_hz", "control_rate_hz", "arms", "rotor_drag_coefficient", "contact", "node"});
   PlantConfig c;
   c.source_file = root.file();
   c.physics_rate_hz = root.get_double_in("physics_rate_hz", 100.0, 100000.0);
@@ -18,6 +20,7 @@ PlantConfig parse_plant_config(const ConfigNode& root, const vehicle::VehicleDes
   if (std::abs(ratio - std::round(ratio)) > 1e-9) root.fail("control_rate_hz", "physics_rate_hz must be an integer multiple of it");
 
   const ConfigNode arms = root["arms"];
+  arms.allow_only({"mass_kg", "inertia_kgm2"});
   c.arm_mass_kg = arms.get_positive("mass_kg");
   c.arm_inertia_kgm2 = arms.get_positive("inertia_kgm2");
   if (c.arm_mass_kg * vehicle.rotor_count() >= vehicle.mass_kg) arms.fail("mass_kg", "the arms weigh as much as the whole vehicle");
@@ -25,6 +28,7 @@ PlantConfig parse_plant_config(const ConfigNode& root, const vehicle::VehicleDes
   c.rotor_drag_coefficient = root.get_double_in("rotor_drag_coefficient", 0.0, 1.0);
 
   const ConfigNode contact = root["contact"];
+  contact.allow_only({"gear_radius_m", "friction_coefficient", "restitution", "airframe_boxes"});
   c.gear_radius_m = contact.get_double_in("gear_radius_m", 0.001, 0.5);
   c.friction_coefficient = contact.get_double_in("friction_coefficient", 0.0, 5.0);
   c.restitution = contact.get_double_in("restitution", 0.0, 1.0);
@@ -35,6 +39,7 @@ PlantConfig parse_plant_config(const ConfigNode& root, const vehicle::VehicleDes
   if (!boxes.is_sequence()) boxes.fail("must be a list");
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const ConfigNode b = boxes.at(i);
+    b.allow_only({"size_m", "centre_body_m"});
     CollisionBox box;
     box.size_m = b.get_vector3("size_m");
     if (box.size_m.minCoeff() <= 0.0) b.fail("size_m", "every side must be > 0");

@@ -11,6 +11,8 @@ Eigen::Vector3d vector3_or_zero(const ConfigNode& n, const std::string& key) {
 }
 
 InitialCondition parse_initial(const ConfigNode& n, const vehicle::VehicleDescription& vehicle) {
+  n.allow_only({"trim", "on_ground", "position_ned_m", "velocity_ned_mps", "euler_rpy_rad", "angular_velocity_body_radps",
+                "airspeed_mps", "actuators"});
   InitialCondition ic;
   const std::string trim = n.get_string_or("trim", "none");
   if (trim == "none") {
@@ -46,6 +48,7 @@ InitialCondition parse_initial(const ConfigNode& n, const vehicle::VehicleDescri
 }
 
 WindConfig parse_wind(const ConfigNode& n) {
+  n.allow_only({"mean_ned_mps", "turbulence_std_mps", "turbulence_time_constant_s", "gusts"});
   WindConfig w;
   w.mean_ned_mps = vector3_or_zero(n, "mean_ned_mps");
   w.turbulence_std_mps = vector3_or_zero(n, "turbulence_std_mps");
@@ -56,6 +59,7 @@ WindConfig parse_wind(const ConfigNode& n) {
     if (!gusts.is_sequence()) gusts.fail("must be a list");
     for (std::size_t i = 0; i < gusts.size(); ++i) {
       const ConfigNode g = gusts.at(i);
+      g.allow_only({"start_s", "duration_s", "amplitude_ned_mps"});
       w.gusts.push_back({g.get_double_in("start_s", 0.0, 1e6), g.get_positive("duration_s"), g.get_vector3("amplitude_ned_mps")});
     }
   }
@@ -63,6 +67,7 @@ WindConfig parse_wind(const ConfigNode& n) {
 }
 
 ActuatorFault parse_fault(const ConfigNode& n, const vehicle::VehicleDescription& vehicle) {
+  n.allow_only({"actuator", "kind", "efficiency", "angle_rad", "at_time_s"});
   ActuatorFault f;
   const std::string name = n.get_string("actuator");
   f.actuator = vehicle.actuator_index(name);
@@ -117,6 +122,7 @@ InjectResult check_fault(const ActuatorFault& f, const vehicle::VehicleDescripti
 }
 
 Scenario parse_scenario(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
+  root.allow_only({"name", "seed", "duration_s", "initial", "wind", "faults"});
   Scenario s;
   s.source_file = root.file();
   s.name = root.get_string("name");

@@ -17,6 +17,7 @@ SolverKind parse_solver(const ConfigNode& root) {
 }
 
 KindWeights parse_weights(const ConfigNode& n) {
+  n.allow_only({"rotor_thrust", "tilt", "surface"});
   KindWeights w;
   w.rotor_thrust = n.get_positive("rotor_thrust");
   w.tilt = n.get_positive("tilt");
@@ -54,6 +55,8 @@ std::vector<IpoptOption> parse_ipopt_options(const ConfigNode& n) {
 }
 
 IpoptSettings parse_ipopt(const ConfigNode& n) {
+  n.allow_only({"linear_solver", "tol", "max_iter", "warm_start", "mehrotra", "mu_strategy", "mu_init",
+                "warm_start_bound_push", "warm_start_mult_bound_push", "options"});
   IpoptSettings s;
   s.source_file = n.file();
   s.section = n.path();
@@ -103,6 +106,8 @@ IpoptSettings default_ipopt_settings() {
 }
 
 AllocationConfig parse_allocation_config(const ConfigNode& root) {
+  root.allow_only({"solver", "control_period_s", "solve_budget_us", "cost", "tracking", "trim", "faults", "weak_actuators",
+                   "relinearisation", "active_bound_tolerance", "active_set_max_iterations", "ipopt", "ipopt_nlp"});
   AllocationConfig c;
   c.source_file = root.file();
   c.solver = parse_solver(root);
@@ -110,10 +115,12 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
   c.solve_budget_us = root.get_double_in("solve_budget_us", 1.0, 1e6);
 
   const ConfigNode cost = root["cost"];
+  cost.allow_only({"trim_weight", "change_weight"});
   c.trim_weight = parse_weights(cost["trim_weight"]);
   c.change_weight = parse_weights(cost["change_weight"]);
 
   const ConfigNode tracking = root["tracking"];
+  tracking.allow_only({"penalty", "axis_priority", "saturation_tolerance"});
   c.tracking_penalty = tracking.get_double_in("penalty", 1.0, 1e12);
   const std::vector<double> priority = tracking["axis_priority"].as_doubles();
   if (priority.size() != 6) tracking.fail("axis_priority", "needs 6 weights: Fx Fy Fz Mx My Mz");
@@ -124,14 +131,17 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
   c.saturation_tolerance = tracking.get_double_in("saturation_tolerance", 1e-12, 1.0);
 
   const ConfigNode trim = root["trim"];
+  trim.allow_only({"surface_rad", "thrust_weight_fraction"});
   c.surface_trim_rad = trim.get_double_in("surface_rad", -0.5, 0.5);
   const ConfigNode fractions = trim["thrust_weight_fraction"];
   for (int p = 0; p < kFlightPhaseCount; ++p) c.thrust_trim_weight_fraction[p] = fractions.get_double_in(kPhaseKeys[p], 0.0, 2.0);
 
   const ConfigNode faults = root["faults"];
+  faults.allow_only({"lost_rotor_tilt_rad"});
   c.lost_rotor_tilt_rad = faults.get_double_in("lost_rotor_tilt_rad", -M_PI, M_PI);
 
   const ConfigNode weak = root["weak_actuators"];
+  weak.allow_only({"surface_authority", "surface_hold_weight", "idle_thrust_fraction", "idle_tilt_hold_weight"});
   c.surface_authority = weak.get_double_in("surface_authority", 0.0, 10.0);
   c.surface_hold_weight = weak.get_double_in("surface_hold_weight", 0.0, 1e10);
   c.idle_thrust_fraction = weak.get_double_in("idle_thrust_fraction", 0.0, 1.0);
@@ -141,6 +151,7 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
   c.active_bound_tolerance = root.get_double_in("active_bound_tolerance", 0.0, 0.1);
   c.active_set_max_iterations = static_cast<int>(root.get_int_in("active_set_max_iterations", 1, 10000));
   const ConfigNode relinearisation = root["relinearisation"];
+  relinearisation.allow_only({"max_passes", "threshold"});
   c.relinearisation_passes = static_cast<int>(relinearisation.get_int_in("max_passes", 0, 5));
   c.relinearisation_threshold = relinearisation.get_double_in("threshold", 0.0, 1.0);
   c.ipopt = parse_ipopt(root["ipopt"]);

@@ -1,5 +1,7 @@
 #include "vtol/common/config.hpp"
 
+#include <algorithm>
+
 #include <fstream>
 #include <sstream>
 
@@ -136,6 +138,16 @@ long ConfigNode::get_int_in(const std::string& key, long lo, long hi) const {
 }
 
 void ConfigNode::fail(const std::string& reason) const { throw ConfigError(file_, line(), path_, reason); }
+
+void ConfigNode::allow_only(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) fail("expected a map");
+  for (const std::string& key : keys()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    fail(key, "unknown key (allowed: " + list + ")");
+  }
+}
 
 void ConfigNode::fail(const std::string& key, const std::string& reason) const {
   const int at_line = has(key) ? (*this)[key].line() : line();

@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "config_keys.hpp"
 
 namespace vtol::control {
 
@@ -15,7 +14,6 @@ double rotors_total_max_thrust_n(const vehicle::VehicleDescription& vehicle) {
 
 namespace {
 
-using detail::reject_unknown_keys;
 
 Eigen::Vector3d positive_vector3(const ConfigNode& node, const std::string& key) {
   const Eigen::Vector3d v = node.get_vector3(key);
@@ -30,7 +28,7 @@ Eigen::Vector3d non_negative_vector3(const ConfigNode& node, const std::string& 
 }
 
 AttitudeGains parse_attitude(const ConfigNode& n) {
-  reject_unknown_keys(n, {"attitude_gain_per_s", "rate_gain_per_s", "rate_integral_gain_per_s2",
+  n.allow_only({"attitude_gain_per_s", "rate_gain_per_s", "rate_integral_gain_per_s2",
                           "rate_integral_limit_radps2", "max_rate_radps"});
   AttitudeGains g;
   g.attitude_gain_per_s = positive_vector3(n, "attitude_gain_per_s");
@@ -42,7 +40,7 @@ AttitudeGains parse_attitude(const ConfigNode& n) {
 }
 
 MultirotorConfig parse_multirotor(const ConfigNode& n, const vehicle::VehicleDescription& v) {
-  reject_unknown_keys(n, {"position_gain_horizontal_per_s", "position_gain_vertical_per_s",
+  n.allow_only({"position_gain_horizontal_per_s", "position_gain_vertical_per_s",
                           "velocity_gain_horizontal_per_s", "velocity_gain_vertical_per_s",
                           "velocity_integral_gain_horizontal_per_s2", "velocity_integral_gain_vertical_per_s2",
                           "velocity_integral_limit_mps2", "max_horizontal_speed_mps", "max_climb_speed_mps",
@@ -82,7 +80,7 @@ MultirotorConfig parse_multirotor(const ConfigNode& n, const vehicle::VehicleDes
 }
 
 LandingConfig parse_landing(const ConfigNode& n) {
-  reject_unknown_keys(n, {"descent_speed_mps", "touchdown_height_m", "touchdown_vertical_speed_mps", "touchdown_time_s",
+  n.allow_only({"descent_speed_mps", "touchdown_height_m", "touchdown_vertical_speed_mps", "touchdown_time_s",
                           "max_tilt_rad"});
   LandingConfig c;
   c.descent_speed_mps = n.get_positive("descent_speed_mps");
@@ -97,7 +95,7 @@ LandingConfig parse_landing(const ConfigNode& n) {
 }
 
 TransitionConfig parse_transition(const ConfigNode& n, const vehicle::VehicleDescription& v) {
-  reject_unknown_keys(n, {"tilt_schedule_start_airspeed_mps", "tilt_fixed_wing_rad", "tilt_complete_tolerance_rad",
+  n.allow_only({"tilt_schedule_start_airspeed_mps", "tilt_fixed_wing_rad", "tilt_complete_tolerance_rad",
                           "forward_accel_mps2", "decel_mps2", "max_horizontal_accel_mps2", "min_pitch_rad",
                           "max_pitch_rad", "lift_share_gain_per_s", "max_roll_rad", "cross_track_gain_per_s", "max_lateral_speed_mps",
                           "back_transition_end_speed_mps"});
@@ -130,7 +128,7 @@ TransitionConfig parse_transition(const ConfigNode& n, const vehicle::VehicleDes
 }
 
 FixedWingConfig parse_fixed_wing(const ConfigNode& n) {
-  reject_unknown_keys(n, {"altitude_gain_per_s", "airspeed_gain_per_s", "max_climb_rate_mps", "max_sink_rate_mps",
+  n.allow_only({"altitude_gain_per_s", "airspeed_gain_per_s", "max_climb_rate_mps", "max_sink_rate_mps",
                           "max_airspeed_rate_mps2", "energy_rate_gain", "energy_rate_integral_gain_per_s",
                           "energy_rate_integral_limit", "balance_rate_gain_rad", "balance_rate_integral_gain_per_s",
                           "balance_rate_integral_limit_rad", "min_pitch_rad", "max_pitch_rad", "max_bank_rad",
@@ -157,7 +155,7 @@ FixedWingConfig parse_fixed_wing(const ConfigNode& n) {
 }
 
 AeroEstimateConfig parse_aero_estimate(const ConfigNode& n) {
-  reject_unknown_keys(n, {"min_airspeed_mps", "full_airspeed_mps"});
+  n.allow_only({"min_airspeed_mps", "full_airspeed_mps"});
   AeroEstimateConfig c;
   c.min_airspeed_mps = n.get_double_in("min_airspeed_mps", 0.0, 50.0);
   c.full_airspeed_mps = n.get_positive("full_airspeed_mps");
@@ -166,7 +164,7 @@ AeroEstimateConfig parse_aero_estimate(const ConfigNode& n) {
 }
 
 NavigationConfig parse_navigation(const ConfigNode& n) {
-  reject_unknown_keys(n, {"position_time_constant_s", "velocity_time_constant_s", "acceleration_time_constant_s",
+  n.allow_only({"position_time_constant_s", "velocity_time_constant_s", "acceleration_time_constant_s",
                           "airspeed_time_constant_s"});
   NavigationConfig c;
   c.acceleration_time_constant_s = n.get_double_in("acceleration_time_constant_s", 0.0, 5.0);
@@ -179,7 +177,7 @@ NavigationConfig parse_navigation(const ConfigNode& n) {
 }  // namespace
 
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
-  reject_unknown_keys(root, {"dt_s", "quaternion_norm_tolerance", "max_moment_body_nm", "moment_saturation_tolerance_nm", "attitude_multirotor",
+  root.allow_only({"dt_s", "quaternion_norm_tolerance", "max_moment_body_nm", "moment_saturation_tolerance_nm", "attitude_multirotor",
                              "attitude_fixed_wing", "multirotor", "landing", "transition", "fixed_wing",
                              "aero_estimate", "navigation"});
   ControllerConfig c;

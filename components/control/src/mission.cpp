@@ -4,7 +4,6 @@
 #include <cmath>
 #include <string>
 
-#include "config_keys.hpp"
 
 namespace vtol::control {
 
@@ -81,7 +80,7 @@ std::optional<double> optional_positive(const ConfigNode& wp, const std::string&
 }  // namespace
 
 Mission parse_mission(const ConfigNode& mission) {
-  detail::reject_unknown_keys(mission, {"acceptance_radius_m", "cruise_acceptance_radius_m", "waypoints"});
+  mission.allow_only({"acceptance_radius_m", "cruise_acceptance_radius_m", "waypoints"});
   const double default_radius_m = mission.get_positive("acceptance_radius_m");
   const double cruise_radius_m = mission.get_positive("cruise_acceptance_radius_m");
   const ConfigNode list = mission["waypoints"];
@@ -93,7 +92,7 @@ Mission parse_mission(const ConfigNode& mission) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const ConfigNode wp = list.at(i);
     if (!wp.is_map()) wp.fail("expected a map with action and position_ned_m");
-    detail::reject_unknown_keys(wp, {"action", "position_ned_m", "acceptance_radius_m", "hold_s", "speed_mps",
+    wp.allow_only({"action", "position_ned_m", "acceptance_radius_m", "hold_s", "speed_mps",
                                      "airspeed_mps", "yaw_rad"});
     Waypoint w;
     w.action = parse_action(wp);

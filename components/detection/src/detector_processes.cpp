@@ -28,9 +28,7 @@ std::vector<DetectorProcess> load_detector_processes(const ConfigNode& root, con
   for (std::size_t i = 0; i < list.size(); ++i) {
     const ConfigNode entry = list.at(i);
     if (!entry.is_map()) entry.fail("must be {id, pairs}");
-    for (const std::string& key : entry.keys()) {
-      if (key != "id" && key != "pairs") entry.fail(key, "unknown key (allowed: id, pairs)");
-    }
+    entry.allow_only({"id", "pairs"});
     DetectorProcess p;
     p.id = entry.get_string("id");
     if (!valid_id(p.id)) entry.fail("id", "must be 1-31 characters of a-z, 0-9 and _");

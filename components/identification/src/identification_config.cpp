@@ -6,27 +6,16 @@
 
 namespace vtol::identification {
 
-namespace {
-
-// A misspelt key would otherwise be ignored without a word.
-void only_keys(const ConfigNode& node, std::initializer_list<const char*> known) {
-  if (!node.is_map()) node.fail("expected a map");
-  for (const std::string& key : node.keys()) {
-    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) node.fail(key, "unknown key");
-  }
-}
-
-}  // namespace
 
 IdentificationConfig parse_identification_config(const ConfigNode& root) {
-  only_keys(root, {"feedback", "residual"});
+  root.allow_only({"feedback", "residual"});
   IdentificationConfig c;
   c.source_file = root.file();
   const ConfigNode feedback = root["feedback"];
-  only_keys(feedback, {"rotor_loss", "servo_lock"});
+  feedback.allow_only({"rotor_loss", "servo_lock"});
 
   const ConfigNode rl = feedback["rotor_loss"];
-  only_keys(rl, {"min_expected_thrust_n", "max_thrust_ratio", "lost_below_ratio", "persistence_s", "value_update"});
+  rl.allow_only({"min_expected_thrust_n", "max_thrust_ratio", "lost_below_ratio", "persistence_s", "value_update"});
   c.rotor_loss.min_expected_thrust_n = rl.get_positive("min_expected_thrust_n");
   c.rotor_loss.max_thrust_ratio = rl.get_double_in("max_thrust_ratio", 0.01, 0.99);
   c.rotor_loss.lost_below_ratio = rl.get_double_in("lost_below_ratio", 0.0, 0.99);
@@ -35,14 +24,14 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   c.rotor_loss.value_update = rl.get_double_in("value_update", 1e-4, 1.0);
 
   const ConfigNode sl = feedback["servo_lock"];
-  only_keys(sl, {"min_disagreement_rad", "persistence_s", "value_update_rad", "value_time_constant_s"});
+  sl.allow_only({"min_disagreement_rad", "persistence_s", "value_update_rad", "value_time_constant_s"});
   c.servo_lock.min_disagreement_rad = sl.get_positive("min_disagreement_rad");
   c.servo_lock.persistence_s = sl.get_positive("persistence_s");
   c.servo_lock.value_update_rad = sl.get_positive("value_update_rad");
   c.servo_lock.value_time_constant_s = sl.get_positive("value_time_constant_s");
 
   const ConfigNode r = root["residual"];
-  only_keys(r, {"min_airspeed_mps", "aero_fade_start_mps", "aero_fade_full_mps", "window_s", "force_scale_n",
+  r.allow_only({"min_airspeed_mps", "aero_fade_start_mps", "aero_fade_full_mps", "window_s", "force_scale_n",
                 "moment_scale_nm", "baseline_time_constant_s", "baseline_delay_s", "trigger_threshold",
                 "trigger_persistence_s", "fit_window_s", "max_fit_window_s", "min_explained_fraction", "min_confidence",
                 "lock_range_margin_rad", "loss_efficiency_margin", "rearm_hold_s"});

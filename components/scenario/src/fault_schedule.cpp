@@ -12,6 +12,7 @@ namespace vtol::scenario {
 namespace {
 
 ScheduledFault read_entry(const ConfigNode& entry, const vehicle::VehicleDescription& vehicle) {
+  entry.allow_only({"actuator", "kind", "efficiency", "angle_rad", "at_time_s"});
   ScheduledFault f;
   f.actuator_name = entry.get_string("actuator");
   f.actuator = vehicle.actuator_index(f.actuator_name);

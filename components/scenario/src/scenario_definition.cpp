@@ -11,13 +11,6 @@ namespace vtol::scenario {
 
 namespace {
 
-// A misspelt optional key must not pass silently.
-void allow_only(const ConfigNode& node, const std::vector<std::string>& allowed) {
-  for (const std::string& key : node.keys()) {
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) node.fail(key, "unknown key");
-  }
-}
-
 std::string existing_file(const ConfigNode& node, const std::string& key) {
   const std::string path = config_path(node.get_string(key));
   std::error_code ec;
@@ -26,7 +19,7 @@ std::string existing_file(const ConfigNode& node, const std::string& key) {
 }
 
 GroupQualityBounds parse_group_quality(const ConfigNode& n) {
-  allow_only(n, {"max_pre_failure_tv_per_s", "max_post_recovery_tv_per_s", "max_tv_ratio", "max_spread", "max_on_limit_fraction"});
+  n.allow_only({"max_pre_failure_tv_per_s", "max_post_recovery_tv_per_s", "max_tv_ratio", "max_spread", "max_on_limit_fraction"});
   GroupQualityBounds b;
   const auto optional_in = [&](const char* key, double lo, double hi, std::optional<double>& out) {
     if (n.has(key)) out = n.get_double_in(key, lo, hi);
@@ -40,7 +33,7 @@ GroupQualityBounds parse_group_quality(const ConfigNode& n) {
 }
 
 CommandQualityCriteria parse_command_quality(const ConfigNode& n) {
-  allow_only(n, {"pre_failure_start_s", "limit_tolerance_fraction", "rotors", "tilts", "surfaces"});
+  n.allow_only({"pre_failure_start_s", "limit_tolerance_fraction", "rotors", "tilts", "surfaces"});
   CommandQualityCriteria c;
   if (n.has("pre_failure_start_s")) c.pre_failure_start_s = n.get_double_in("pre_failure_start_s", 0.0, 3600.0);
   if (n.has("limit_tolerance_fraction")) c.limit_tolerance_fraction = n.get_double_in("limit_tolerance_fraction", 0.0, 0.1);
@@ -52,7 +45,7 @@ CommandQualityCriteria parse_command_quality(const ConfigNode& n) {
 }
 
 ScenarioCriteria parse_criteria(const ConfigNode& n) {
-  allow_only(n, {"max_attitude_error_deg", "max_altitude_loss_m", "max_cross_track_m", "max_final_position_error_m",
+  n.allow_only({"max_attitude_error_deg", "max_altitude_loss_m", "max_cross_track_m", "max_final_position_error_m",
                  "max_recovery_time_s", "require_mission_complete", "settle_band_fraction", "settle_window_s", "settle_smoothing_s",
                  "settled_attitude_error_deg", "recovery_window_end_s", "settle_min_thrust_fraction", "settle_min_airspeed_mps",
                  "command_quality"});
@@ -77,7 +70,7 @@ ScenarioCriteria parse_criteria(const ConfigNode& n) {
 }
 
 ScenarioFiles parse_files(const ConfigNode& n) {
-  allow_only(n, {"vehicle", "plant", "sensors", "controller", "allocation", "identification"});
+  n.allow_only({"vehicle", "plant", "sensors", "controller", "allocation", "identification"});
   ScenarioFiles f;
   std::string* fields[] = {&f.vehicle, &f.plant, &f.sensors, &f.controller, &f.allocation, &f.identification};
   const char* keys[] = {"vehicle", "plant", "sensors", "controller", "allocation", "identification"};
@@ -112,7 +105,7 @@ void read_sim_start(const ConfigNode& root, const std::string& sim_file, Scenari
 }  // namespace
 
 ScenarioDefinition parse_scenario_definition(const ConfigNode& root) {
-  allow_only(root, {"name", "description", "sim", "duration_s", "files", "mission", "criteria"});
+  root.allow_only({"name", "description", "sim", "duration_s", "files", "mission", "criteria"});
   ScenarioDefinition d;
   d.source_file = root.file();
   d.name = root.get_string("name");

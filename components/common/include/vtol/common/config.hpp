@@ -67,6 +67,11 @@ class ConfigNode {
   double get_positive(const std::string& key) const;  // > 0 and finite
   long get_int_in(const std::string& key, long lo, long hi) const;
 
+  // Schema check: this node is a map whose keys are all in `allowed`; anything else (a
+  // misspelt optional key would otherwise be ignored without a word) is a ConfigError at
+  // that key's line, naming the allowed keys.
+  void allow_only(const std::vector<std::string>& allowed) const;
+
   // A ConfigError located at this node (or its child `key`).
   [[noreturn]] void fail(const std::string& reason) const;
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
