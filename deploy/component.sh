@@ -37,6 +37,9 @@ knowledge=${KNOWLEDGE:-known}
 case "$knowledge" in known|unaware|identified) ;; *) die "KNOWLEDGE must be known, unaware or identified" ;; esac
 mode=${MODE:-lockstep}
 case "$mode" in lockstep|realtime) ;; *) die "MODE must be lockstep or realtime" ;; esac
+# Paced on the wall clock nothing waits for lockstep-only inputs and nothing acknowledges.
+host=()
+[[ "$mode" == realtime ]] && host=(--no-lockstep)
 identifier=${IDENTIFIER:-$([[ "$knowledge" == identified ]] && echo yes || echo no)}
 detection_file=${DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
 
@@ -63,7 +66,7 @@ case "$component" in
     exec "$(exe vtol-topic)" record --all --until-final-step --out "$run_dir/recording"
     ;;
   allocator)
-    flags=()
+    flags=("${host[@]}")
     [[ -n "${SOLVER:-}" ]] && flags+=(--solver "$SOLVER")
     # Lockstep runs are deterministic: no wall-clock solve deadline either.
     [[ "$mode" == lockstep ]] && flags+=(--no-deadline)
@@ -71,18 +74,18 @@ case "$component" in
     ;;
   controller)
     exec "$(exe vtol-controller)" --mission "$scenario_file" --config "$(field controller_file)" --vehicle "$vehicle_file" \
-      --allocation-feedback
+      --allocation-feedback "${host[@]}"
     ;;
   sensing)
-    exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints
+    exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints "${host[@]}"
     ;;
   identifier)
     exec "$(exe vtol-identifier)" --config "$(field identification_file)" --vehicle "$vehicle_file" \
-      --controller "$(field controller_file)"
+      --controller "$(field controller_file)" "${host[@]}"
     ;;
   detector)
     id=${2:?usage: deploy/component.sh detector ID}
-    exec "$(exe vtol-detector)" --config "$detection_file" --process "$id"
+    exec "$(exe vtol-detector)" --config "$detection_file" --process "$id" "${host[@]}"
     ;;
   detector-ids)
     detector_ids
@@ -92,7 +95,7 @@ case "$component" in
     pids=()
     trap 'kill "${pids[@]}" 2>/dev/null || true' INT TERM
     for id in "${ids[@]}"; do
-      "$(exe vtol-detector)" --config "$detection_file" --process "$id" &
+      "$(exe vtol-detector)" --config "$detection_file" --process "$id" "${host[@]}" &
       pids+=($!)
     done
     status=0
@@ -103,7 +106,7 @@ case "$component" in
     mkdir -p "$run_dir"
     told=$knowledge
     [[ "$run_label" == nominal ]] && told=unaware
-    exec "$(exe vtol-scenario)" --scenario "$scenario_file" --knowledge "$told" --summary "$run_dir/summary.json"
+    exec "$(exe vtol-scenario)" --scenario "$scenario_file" --knowledge "$told" --summary "$run_dir/summary.json" "${host[@]}"
     ;;
   plant)
     flags=(--mode "$mode")

@@ -24,10 +24,12 @@ if(VTOL_BUILD_SIM)
   # run that takes every core it can (set after discovery, as the labels are).
   set(serial_script ${CMAKE_CURRENT_BINARY_DIR}/test_main_job_serial.cmake)
   file(WRITE ${serial_script}
-    "list(FIND test_main_job_TESTS MainJob.PacedOnTheWallClockTheStackKeepsFlying realtime_index)\n"
-    "if(realtime_index GREATER -1)\n"
-    "  set_tests_properties(MainJob.PacedOnTheWallClockTheStackKeepsFlying PROPERTIES RUN_SERIAL TRUE)\n"
-    "endif()\n")
+    "foreach(realtime MainJob.PacedOnTheWallClockTheStackKeepsFlying MainJob.AnAllocatorKilledInFlightIsJudgedToThePlantsEnd)\n"
+    "  list(FIND test_main_job_TESTS \${realtime} realtime_index)\n"
+    "  if(realtime_index GREATER -1)\n"
+    "    set_tests_properties(\${realtime} PROPERTIES RUN_SERIAL TRUE)\n"
+    "  endif()\n"
+    "endforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${serial_script})
 
   # Every scenario of config/scenarios/ through run.sh, compared step by step with the

@@ -65,8 +65,11 @@ ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& set
       commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand")),
       fault_writer_(participant, "FaultReport"),
       pipeline_(setup.faults, setup.vehicle) {
-  host_.join(setpoints_, 0, bus::Await::kAlways);
-  host_.join(commands_, 0, bus::Await::kAlways);
+  // Lockstep: step k is judged with the setpoint and command of k. Realtime: with the newest
+  // heard, so a component that dies does not stop the judge: it sees the flight to the
+  // plant's end, a crash included, as the plant flew it (holding the last command).
+  host_.join(setpoints_, 0, bus::Await::kLockstepOnly);
+  host_.join(commands_, 0, bus::Await::kLockstepOnly);
   host_.events<vtol_msg_Alarm>("Alarm", [this](const vtol_msg_Alarm& a) {
     pipeline_.on_alarm(a.pair, a.raised, static_cast<double>(a.header.stamp_ns) * 1e-9);
   });
@@ -104,8 +107,11 @@ void ScenarioNode::on_truth(const vtol_msg_VehicleState& s) {
 }
 
 void ScenarioNode::step(const bus::StepContext& ctx) {
-  const vtol_msg_ActuatorCommand& c = *commands_.at(ctx.step);
-  const vtol_msg_ControlSetpoint& setpoint = *setpoints_.at(ctx.step);
+  const vtol_msg_ActuatorCommand* newest_command = commands_.newest_up_to(ctx.step);
+  const vtol_msg_ControlSetpoint* newest_setpoint = setpoints_.newest_up_to(ctx.step);
+  if (newest_command == nullptr || newest_setpoint == nullptr) return;  // realtime, before the stack's first output
+  const vtol_msg_ActuatorCommand& c = *newest_command;
+  const vtol_msg_ControlSetpoint& setpoint = *newest_setpoint;
   plant::ActuatorValues command = plant::ActuatorValues::Zero();
   for (int i = 0; i < c.count && i < plant::kMaxActuators; ++i) command[i] = c.command[i];
   const plant::VehicleTruth truth = plant::from_message(*truth_.at(ctx.step));

@@ -127,7 +127,13 @@ class StepInput final : public HostInput {
   }
   const Endpoint& endpoint() const override { return reader_; }
   bool holds(uint64_t step) const override { return held_.count(step) > 0; }
-  void forget_before(uint64_t step) override { held_.erase(held_.begin(), held_.lower_bound(step)); }
+  // Keeps the newest sample however old: newest() still has it when its writer fell silent.
+  void forget_before(uint64_t step) override {
+    if (held_.empty()) return;
+    auto until = held_.lower_bound(step);
+    if (until == held_.end()) until = std::prev(until);
+    held_.erase(held_.begin(), until);
+  }
 
   // Host side: steps that arrived since the last call, and the held steps in order.
   std::vector<uint64_t> take_arrived() {
