@@ -140,13 +140,8 @@ bus::ComponentHealth ScenarioNode::health() const {
 int ScenarioNode::finish() {
   const ScenarioSummary s = judge_.summary();
   if (!options_.summary_file.empty()) {
-    std::vector<std::pair<std::string, std::string>> fields = pipeline_.json_fields();
-    // Told the failure or told nothing with no identifier flying: there was no identification to judge.
-    if (options_.knowledge == Knowledge::kKnown || options_.knowledge == Knowledge::kUnaware) {
-      for (auto& f : fields) {
-        if (f.first == "identified_correctly") f.second = "null";
-      }
-    }
+    const bool identifying = options_.knowledge != Knowledge::kKnown && options_.knowledge != Knowledge::kUnaware;
+    const std::vector<std::pair<std::string, std::string>> fields = pipeline_.json_fields(identifying);
     std::ofstream out(options_.summary_file);
     out << to_json(s, setup_.definition.name, to_string(options_.knowledge), fields) << '\n';
     if (!out) throw std::runtime_error("cannot write " + options_.summary_file);

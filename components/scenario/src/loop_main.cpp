@@ -1,9 +1,14 @@
 // vtol-scenario-loop: flies one scenario in-process (ClosedLoop, no DDS) and writes what the
-// multi-process run writes for the judge: summary.json, and with --trace a CSV trace.
+// multi-process run writes for the judge: summary.json (with the identifier's reports, as
+// the scenario process records them; no detectors fly here, so no alarms), and with
+// --trace a CSV trace.
 //
-//   vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--out DIR] [--trace]
+//   vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--sensors FILE]
+//                      [--out DIR] [--trace]
 //
-// SCENARIO is a name under config/scenarios/ or a path. Exit code 0 exactly when passed.
+// SCENARIO is a name under config/scenarios/ or a path. --sensors replaces the scenario's
+// `files.sensors`, as deploy/run.sh --sensors does for the processes. Exit code 0 exactly
+// when passed.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,21 +16,64 @@
 
 #include "vtol/common/cli.hpp"
 #include "vtol/scenario/closed_loop.hpp"
+#include "vtol/scenario/pipeline_record.hpp"
 #include "vtol/scenario/trace_csv.hpp"
+
+namespace {
+
+// The identifier's complete fault set as a FaultReport entry, stamped with the time of the
+// sample it was computed from (as vtol-identifier stamps its FaultReport).
+vtol::scenario::ReportEntry report_of(const vtol::identification::IdentifiedFaultSet& found, double time_s) {
+  vtol::scenario::ReportEntry entry;
+  entry.time_s = time_s;
+  entry.source = "identifier";
+  for (int i = 0; i < found.count; ++i) {
+    const vtol::identification::IdentifiedFault& f = found.faults[static_cast<std::size_t>(i)];
+    if (f.kind == vtol::identification::FaultKind::kNone) continue;
+    entry.faults.push_back({f.actuator,
+                            f.kind == vtol::identification::FaultKind::kLock ? vtol::plant::FaultKind::kLock
+                                                                               : vtol::plant::FaultKind::kLoss,
+                            f.value});
+  }
+  return entry;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   return vtol::run_main("vtol-scenario-loop", [&] {
     using namespace vtol::scenario;
-    const vtol::CommandLine args(argc, argv, {"knowledge", "out"}, {"trace"});
-    if (args.positional().size() != 1) throw vtol::UsageError("usage: vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--out DIR] [--trace]");
+    const vtol::CommandLine args(argc, argv, {"knowledge", "sensors", "out"}, {"trace"});
+    if (args.positional().size() != 1) {
+      throw vtol::UsageError(
+          "usage: vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--sensors FILE] [--out DIR] [--trace]");
+    }
     const std::string& name = args.positional().front();
     const std::string file = std::filesystem::exists(name) ? name : scenario_file_for(name);
     const FaultKnowledge knowledge = parse_knowledge(args.get("knowledge", "known"));
 
-    const ScenarioSetup setup = load_scenario_setup(file);
+    ScenarioDefinition definition = load_scenario_definition(file);
+    if (args.has("sensors")) {
+      definition.files.sensors = args.get("sensors");
+      if (!std::filesystem::is_regular_file(definition.files.sensors)) {
+        throw vtol::UsageError("--sensors: no file '" + definition.files.sensors + "'");
+      }
+    }
+    const ScenarioSetup setup = load_scenario_setup(definition);
     ClosedLoop loop(setup, {knowledge, args.has("trace"), true});
+    PipelineRecord pipeline(setup.faults, setup.vehicle);
+    unsigned reported_revision = 0;
     const auto start = std::chrono::steady_clock::now();
-    const ClosedLoopResult result = loop.run();
+    for (bool running = true; running;) {
+      const double sample_time_s = loop.time_s();
+      running = loop.step();
+      const vtol::identification::FaultIdentifier* id = loop.identifier();
+      if (id && id->faults().revision != reported_revision) {
+        reported_revision = id->faults().revision;
+        pipeline.on_report(report_of(id->faults(), sample_time_s), false);
+      }
+    }
+    const ClosedLoopResult result = loop.result();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     const std::string mode = setup.faults.empty() ? "nominal" : to_string(knowledge);
@@ -33,7 +81,8 @@ int main(int argc, char** argv) {
     if (args.has("out")) {
       const std::filesystem::path dir(args.get("out"));
       std::filesystem::create_directories(dir);
-      std::ofstream(dir / "summary.json") << to_json(s, setup.definition.name, mode);
+      const bool identifying = knowledge == FaultKnowledge::kIdentified;
+      std::ofstream(dir / "summary.json") << to_json(s, setup.definition.name, mode, pipeline.json_fields(identifying));
       if (args.has("trace")) {
         std::ofstream csv(dir / "trace.csv");
         write_trace_csv(csv, loop.trace(), setup.vehicle);

@@ -104,7 +104,7 @@ bool PipelineRecord::identified_correctly() const {
   return false_reports() == 0;
 }
 
-std::vector<std::pair<std::string, std::string>> PipelineRecord::json_fields() const {
+std::vector<std::pair<std::string, std::string>> PipelineRecord::json_fields(bool judge_identification) const {
   std::vector<std::pair<std::string, std::string>> out;
   const auto name_of = [&](int actuator) {
     return actuator >= 0 && actuator < vehicle_.actuator_count() ? vehicle_.actuators[static_cast<std::size_t>(actuator)].name
@@ -140,7 +140,7 @@ std::vector<std::pair<std::string, std::string>> PipelineRecord::json_fields() c
   }
   out.emplace_back("reports", reports + "]");
   out.emplace_back("false_reports", std::to_string(false_reports()));
-  out.emplace_back("identified_correctly", identified_correctly() ? "true" : "false");
+  out.emplace_back("identified_correctly", !judge_identification ? "null" : identified_correctly() ? "true" : "false");
   return out;
 }
 

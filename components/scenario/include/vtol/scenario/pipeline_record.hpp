@@ -59,8 +59,10 @@ class PipelineRecord {
   int false_reports() const;         // identifier entries naming what was not injected
   bool identified_correctly() const; // every injected failure named right, nothing else
 
-  // The summary.json fields (key, JSON value) of this record, in a fixed order.
-  std::vector<std::pair<std::string, std::string>> json_fields() const;
+  // The summary.json fields (key, JSON value) of this record, in a fixed order. Without
+  // `judge_identification` (a run told the failure, or told nothing with no identifier
+  // flying) identified_correctly is null: there was no identification to judge.
+  std::vector<std::pair<std::string, std::string>> json_fields(bool judge_identification = true) const;
 
  private:
   bool matches(const ReportedFault& f, const ScheduledFault& s) const;
