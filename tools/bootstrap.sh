@@ -16,6 +16,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib # plots and reports
+  python3-yaml parallel                    # tools/matrix.sh: case files, runs as GNU parallel jobs
   iproute2                                 # network namespaces for HIL partition tests
   docker-compose                           # the compose file is checked by a test (no engine needed)
 )
