@@ -45,6 +45,14 @@ if(VTOL_BUILD_SIM)
     LABELS scenario integration
     TIMEOUT 120)
   add_dependencies(test_deploy_files vtol-scenario vtol-detector)
+
+  # tools/matrix.sh on two of its cases (two hover runs of the in-process loop, ~20 s).
+  vtol_gtest(test_matrix_tool
+    SOURCES test_matrix_tool.cpp
+    DEPS vtol_test_support
+    LABELS scenario integration
+    TIMEOUT 120)
+  add_dependencies(test_matrix_tool vtol-scenario-loop)
 endif()
 
 vtol_gtest(test_identifier_node
