@@ -223,6 +223,14 @@ def named(summary):
     return "; ".join(f"{r['actuator']} {r['kind']} {r['value']:.3f}" for r in reports if r["time_s"] == last_t)
 
 
+def failed_criteria(summary):
+    """The criteria a run failed, short: a crash fails them all, so it says only when."""
+    if summary["crashed"]:
+        return f"crashed at {summary['crash_time_s']:.1f} s"
+    names = [c["criterion"] for c in summary.get("criteria", []) if not c["passed"]]
+    return " ".join(n.replace("command_quality.", "cq.").replace("max_", "") for n in names)
+
+
 def row_of(job):
     row = {k: job[k] for k in ("case", "actuator", "group", "kind", "value", "phase", "mode", "seed_index", "base",
                                 "onset_s", "wind")}
@@ -245,7 +253,7 @@ def row_of(job):
                named_ever=sorted({r["actuator"] for r in s.get("reports") or [] if r.get("source") == "identifier"}),
                identified_correctly=s.get("identified_correctly"),
                false_reports=s.get("false_reports"),
-               failed_criteria=" ".join(c["criterion"] for c in s.get("criteria", []) if not c["passed"]))
+               failed_criteria=failed_criteria(s))
     return row
 
 
@@ -262,6 +270,7 @@ def fmt(v, digits=2):
 COLUMNS = ("actuator", "kind", "value", "phase", "mode", "seed_index", "passed", "crashed", "max_attitude_error_deg",
            "recovery_time_s", "first_alarm_s", "identification_delay_s", "named", "identified_correctly",
            "failed_criteria")
+NUMBERS = ("value", "max_attitude_error_deg", "recovery_time_s", "first_alarm_s", "identification_delay_s")
 HEADERS = ("actuator", "kind", "value", "phase", "mode", "seed", "pass", "crash", "max att. err. (deg)",
            "recovery (s)", "first alarm (s)", "identified after (s)", "named (last report)", "named right",
            "failed criteria")
@@ -315,13 +324,53 @@ def summary_lines(rows):
     return lines
 
 
+def verdict_cell(r):
+    if r is None:
+        return ""
+    if r["passed"] == "error":
+        return "error"
+    word = "pass" if r["passed"] else "**crash**" if r["crashed"] else "fail"
+    return f"{word} {r['max_attitude_error_deg']:.1f}"
+
+
+def named_cell(r):
+    if r is None or not r["named"]:
+        return "-" if r is None else "nothing"
+    delay = r["identification_delay_s"]
+    right = "" if r["identified_correctly"] else " (value off)" if delay is not None else " (wrong)"
+    return f"{r['named'].split('; ')[0].split(' ', 1)[1]}, {'-' if delay is None else f'{1000 * delay:.0f} ms'}{right}"
+
+
+def case_table(rows):
+    """One line per case and seed, one verdict cell per mode (pass/fail/crash and the max
+    attitude error in deg), and what each identified mode named, how long after the onset."""
+    modes = [m for m in ALL_MODES if any(r["mode"] == m for r in rows)]
+    ident = [m for m in ("identified", "identified_nofb") if m in modes]
+    by = {(r["case"], r["seed_index"], r["mode"]): r for r in rows}
+    lines = ["| phase | actuator | failure | " + " | ".join(modes) + "".join(f" | {m}: named, after" for m in ident) + " |",
+             "|---|---|---|" + "---|" * (len(modes) + len(ident))]
+    seen = []
+    for r in rows:
+        if (r["case"], r["seed_index"]) in seen:
+            continue
+        seen.append((r["case"], r["seed_index"]))
+        cells = [r["phase"], r["actuator"], f"{r['kind']} {r['value']:g}" + (f" (seed {r['seed_index']})" if r["seed_index"] else "")]
+        cells += [verdict_cell(by.get((r["case"], r["seed_index"], m))) for m in modes]
+        cells += [named_cell(by.get((r["case"], r["seed_index"], m))) for m in ident]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
 def write_markdown(path, rows, title):
     with open(path, "w") as f:
         f.write(f"# {title}\n\n")
         f.write("\n".join(summary_lines(rows)) + "\n\n")
+        f.write("By case (verdict and max attitude error, deg):\n\n" + "\n".join(case_table(rows)) + "\n\n")
+        f.write("Every run:\n\n")
         f.write("| " + " | ".join(HEADERS) + " |\n|" + "---|" * len(HEADERS) + "\n")
         for r in rows:
-            cells = [fmt(r.get(c), 3 if c in ("value", "identification_delay_s") else 2) for c in COLUMNS]
+            cells = [fmt(float(r[c]) if c in NUMBERS and isinstance(r.get(c), int) else r.get(c),
+                         3 if c in ("value", "identification_delay_s") else 2) for c in COLUMNS]
             f.write("| " + " | ".join(cells) + " |\n")
 
 
