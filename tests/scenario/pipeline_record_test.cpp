@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "scenario_test_support.hpp"
 #include "vtol/scenario/pipeline_record.hpp"
@@ -73,6 +75,18 @@ TEST(PipelineRecord, IdentifiedCorrectlyOnlyWithTheRightActuatorKindAndValueAndN
     EXPECT_FALSE(r.identified_correctly());
     EXPECT_EQ(field(r, "reports"),
               "[{\"actuator\": \"aileron_left\", \"kind\": \"lock\", \"value\": 0.262, \"time_s\": 9.996, \"source\": \"scenario\"}]");
+  }
+  {
+    // A run told the failure (or told nothing, with no identifier) has no identification to
+    // judge: identified_correctly is null, the reports are written all the same.
+    PipelineRecord r(aileron_locked_at_10s(), tiltrotor());
+    r.on_report(report(10.4, {{left, plant::FaultKind::kLock, 0.262}}), false);
+    std::map<std::string, std::string> judged, unjudged;
+    for (const auto& [k, v] : r.json_fields(true)) judged[k] = v;
+    for (const auto& [k, v] : r.json_fields(false)) unjudged[k] = v;
+    EXPECT_EQ(judged["identified_correctly"], "true");
+    EXPECT_EQ(unjudged["identified_correctly"], "null");
+    EXPECT_EQ(unjudged["reports"], judged["reports"]);
   }
   PipelineRecord healthy({}, tiltrotor());
   EXPECT_TRUE(healthy.identified_correctly());
