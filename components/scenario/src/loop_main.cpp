@@ -29,11 +29,7 @@ vtol::scenario::ReportEntry report_of(const vtol::identification::IdentifiedFaul
   entry.source = "identifier";
   for (int i = 0; i < found.count; ++i) {
     const vtol::identification::IdentifiedFault& f = found.faults[static_cast<std::size_t>(i)];
-    if (f.kind == vtol::identification::FaultKind::kNone) continue;
-    entry.faults.push_back({f.actuator,
-                            f.kind == vtol::identification::FaultKind::kLock ? vtol::plant::FaultKind::kLock
-                                                                               : vtol::plant::FaultKind::kLoss,
-                            f.value});
+    if (f.kind != vtol::FaultKind::kNone) entry.faults.push_back({f.actuator, f.kind, f.value});
   }
   return entry;
 }
