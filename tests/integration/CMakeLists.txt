@@ -46,12 +46,13 @@ if(VTOL_BUILD_SIM)
     TIMEOUT 120)
   add_dependencies(test_deploy_files vtol-scenario vtol-detector)
 
-  # tools/matrix.sh on two of its cases (two hover runs of the in-process loop, ~20 s).
+  # tools/matrix.sh on two of its cases (two hover runs of the in-process loop): ~10-25 s, the
+  # timeout for a machine loaded several times over.
   vtol_gtest(test_matrix_tool
     SOURCES test_matrix_tool.cpp
     DEPS vtol_test_support
     LABELS scenario integration
-    TIMEOUT 120)
+    TIMEOUT 300)
   add_dependencies(test_matrix_tool vtol-scenario-loop)
 endif()
 
