@@ -24,7 +24,8 @@
 #                     host). Every host needs this checkout, built, at the same path; the
 #                     case files go out with --basefile and each run's directory comes back.
 # BUILD_DIR (default build/, relative to the repository) is the build tree whose
-# bin/vtol-scenario-loop flies the runs.
+# bin/vtol-scenario-loop flies the runs; each run is started with nice -n MATRIX_NICE
+# (default 10: a campaign shares the machine).
 #
 # A run that fails its bounds is a result, not an error; the script exits 0 once the report
 # is written, 1 if a run left no summary.json, 2 on a usage error.
