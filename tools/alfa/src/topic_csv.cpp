@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <istream>
 #include <numeric>
 
 #include "vtol/common/errors.hpp"
@@ -52,6 +53,10 @@ bool parse_int64(const std::string& text, std::int64_t& out) {
 TopicSeries read_topic_csv(const std::string& path, const std::vector<std::string>& columns) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open file");
+  return read_topic_csv(in, path, columns);
+}
+
+TopicSeries read_topic_csv(std::istream& in, const std::string& path, const std::vector<std::string>& columns) {
   TopicSeries series;
   series.file = path;
   series.columns = columns;

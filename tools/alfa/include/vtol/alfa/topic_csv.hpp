@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct TopicSeries {
 };
 
 TopicSeries read_topic_csv(const std::string& path, const std::vector<std::string>& columns);
+// The same from an open stream; `path` names it in errors.
+TopicSeries read_topic_csv(std::istream& in, const std::string& path, const std::vector<std::string>& columns);
 
 // Splits one CSV line at commas (the exports contain no quoted fields).
 void split_csv_line(const std::string& line, std::vector<std::string>& fields);
