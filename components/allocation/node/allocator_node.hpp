@@ -27,11 +27,6 @@ class AllocatorNode final : public bus::StepComponent {
                 const AllocationConfig& config, SolverKind solver, bus::HostOptions options);
   int run() { return host_.run(*this); }
 
-  // Edge conversions and checks (public for tests).
-  static std::optional<FaultSet> to_fault_set(const vtol_msg_FaultReport& report, std::string& reason);
-  static ActuatorFeedback feedback_of(const vtol_msg_SensorData& sensors);
-  static MeasuredAir air_of(const vtol_msg_SensorData& sensors);
-
   void step(const bus::StepContext& ctx) override;
   void resend(const bus::StepContext& ctx) override { publish(ctx.step, ctx.stamp_ns); }
   bus::ComponentHealth health() const override;
