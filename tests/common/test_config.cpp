@@ -54,6 +54,17 @@ TEST(Config, MissingFieldAndRangeAreNamed) {
   EXPECT_NE(range.find("must be > 0"), std::string::npos) << range;
 }
 
+// Found by tests/fuzz/fuzz_config_yaml: a list as a key escaped keys() as a yaml-cpp
+// bad-conversion exception, which names neither the file nor the field.
+TEST(Config, AKeyThatIsNotANameIsAConfigErrorWithFileLineAndField) {
+  const ConfigNode root = ConfigNode::parse("mission:\n  name: a\n  ? [x, y]\n  : 1\n", "mission.yaml");
+  const std::string msg = error_of([&] { root["mission"].keys(); });
+  EXPECT_NE(msg.find("mission.yaml:3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("field 'mission'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("plain name"), std::string::npos) << msg;
+  EXPECT_EQ(ConfigNode::parse("{a: 1, 2: b}").keys(), (std::vector<std::string>{"a", "2"}));
+}
+
 TEST(Qos, UnknownProfileOfATopicIsAnError) {
   const ConfigNode n = ConfigNode::parse(
       "profiles:\n  p: {reliability: reliable}\ntopics:\n  T: {type: SimStep, profile: q}\n", "qos.yaml");

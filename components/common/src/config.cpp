@@ -53,7 +53,15 @@ ConfigNode ConfigNode::at(std::size_t index) const {
 std::vector<std::string> ConfigNode::keys() const {
   if (!node_.IsMap()) fail("expected a map");
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    // YAML allows a list or a map as a key (`? [a, b]`); no schema of ours has one, and
+    // converting it would escape as a yaml-cpp exception naming neither file nor field.
+    if (!kv.first.IsScalar()) {
+      const YAML::Mark mark = kv.first.Mark();
+      throw ConfigError(file_, mark.is_null() ? line() : mark.line + 1, path_, "a key must be a plain name, not a list or a map");
+    }
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 
