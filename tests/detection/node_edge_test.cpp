@@ -1,5 +1,5 @@
 // The detector node's edge, without a bus: SignalFrame topic <-> core frame conversion and its
-// checks, pair subsets for one-process-per-pair hosting, and the flag list parser.
+// checks, the thinning of a fast source, pair subsets for one-process-per-pair hosting, and the flag list parser.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 
 #include "vtol/detection/detection_config.hpp"
 #include "vtol/detection/detector_processes.hpp"
+#include "vtol/detection/frame_decimator.hpp"
 #include "vtol/detection/name_list.hpp"
 #include "vtol/common/signal_frame_message.hpp"
 
@@ -168,6 +169,39 @@ TEST(NameList, SplitsTrimsAndRefusesEmptyItems) {
   EXPECT_THROW(split_names(""), std::invalid_argument);
   EXPECT_THROW(split_names("a,,b"), std::invalid_argument);
   EXPECT_THROW(split_names("a,"), std::invalid_argument);
+}
+
+
+TEST(FrameDecimator, AFastSourceIsThinnedToTheConfiguredRateAndALogAtTheRateIsNot) {
+  constexpr std::int64_t kPeriod = 20'000'000;  // 50 Hz
+  FrameDecimator fast(kPeriod);
+  int used = 0;
+  for (std::int64_t k = 0; k < 250; ++k) {  // 1 s at 250 Hz
+    const std::int64_t stamp = k * 4'000'000;
+    if (!fast.skip(stamp)) {
+      fast.used(stamp);
+      ++used;
+    }
+  }
+  EXPECT_EQ(used, 50);
+  FrameDecimator log(kPeriod);
+  for (std::int64_t k = 0; k < 50; ++k) {  // a flight log at about the rate, jittered
+    const std::int64_t stamp = k * kPeriod + (k % 2 ? 3'000'000 : -3'000'000);
+    EXPECT_FALSE(log.skip(stamp)) << k;
+    log.used(stamp);
+  }
+}
+
+// Found by review for tests/fuzz/fuzz_topic_signal_frame: a frame stamped near INT64_MIN,
+// then one stamped far ahead, made the spacing's signed subtraction overflow (undefined
+// behaviour). The spacing is the exact difference whenever it fits and a huge one
+// otherwise: such a frame is used, not skipped.
+TEST(FrameDecimator, StampsAtTheEndsOfTheRangeDoNotOverflow) {
+  FrameDecimator d(20'000'000);
+  d.used(std::numeric_limits<std::int64_t>::min());
+  EXPECT_FALSE(d.skip(std::numeric_limits<std::int64_t>::max()));
+  d.used(std::numeric_limits<std::int64_t>::max());
+  EXPECT_FALSE(d.skip(std::numeric_limits<std::int64_t>::max()));  // not after: the bank's to reject
 }
 
 }  // namespace

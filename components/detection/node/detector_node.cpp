@@ -19,7 +19,7 @@ void copy_text(char (&dst)[N], const std::string& src) {
 DetectorNode::DetectorNode(bus::Participant& participant, const DetectorBankConfig& bank, bus::HostOptions options,
                            std::int64_t frame_period_ns)
     : host_(participant, std::move(options)),
-      frame_period_ns_(frame_period_ns),
+      decimator_(frame_period_ns),
       bank_(bank),
       frames_(host_.trigger<vtol_msg_SignalFrame>("SignalFrame", [this](const vtol_msg_SignalFrame&) {
         ++counters_.frames;
@@ -102,18 +102,6 @@ void DetectorNode::resend(const bus::StepContext& ctx) {
   for (std::size_t i = 0; i < alarm_count_; ++i) alarm_writer_.write(alarms_[i]);
 }
 
-bool DetectorNode::skip_for_rate(std::int64_t stamp_ns) {
-  if (frame_period_ns_ <= 0 || !used_any_ || stamp_ns <= last_input_stamp_ns_) return false;
-  // The input's frame spacing, averaged: only a source clearly faster than the configured
-  // rate is thinned (jittered frames at about that rate, as in a flight log, are all used).
-  const double spacing_ns = static_cast<double>(stamp_ns - last_input_stamp_ns_);
-  input_spacing_ns_ = input_spacing_ns_ > 0.0 ? 0.9 * input_spacing_ns_ + 0.1 * spacing_ns : spacing_ns;
-  last_input_stamp_ns_ = stamp_ns;
-  const double period_ns = static_cast<double>(frame_period_ns_);
-  if (input_spacing_ns_ > 0.6 * period_ns) return false;
-  return static_cast<double>(stamp_ns - last_used_stamp_ns_) < period_ns - 0.5 * input_spacing_ns_;
-}
-
 void DetectorNode::step(const bus::StepContext& ctx) {
   const vtol_msg_SignalFrame& message = *frames_.at(ctx.step);
   const std::uint64_t step = ctx.step;
@@ -132,7 +120,7 @@ void DetectorNode::step(const bus::StepContext& ctx) {
     reject(frame_check_name(check), step);
     return;
   }
-  if (skip_for_rate(message.header.stamp_ns)) {
+  if (decimator_.skip(message.header.stamp_ns)) {
     // Faster than the configured rate: the models are fitted per sample at that rate (ARX
     // orders, forgetting factor), so good frames between its ticks are acknowledged, not used.
     ++counters_.decimated;
@@ -145,9 +133,7 @@ void DetectorNode::step(const bus::StepContext& ctx) {
     return;
   }
   ++counters_.accepted;
-  used_any_ = true;
-  last_used_stamp_ns_ = message.header.stamp_ns;
-  last_input_stamp_ns_ = message.header.stamp_ns;
+  decimator_.used(message.header.stamp_ns);
   publish_outputs(result, step);
 }
 

@@ -19,6 +19,7 @@
 
 #include "vtol/common/component_host.hpp"
 #include "vtol/detection/detector_bank.hpp"
+#include "vtol/detection/frame_decimator.hpp"
 
 namespace vtol::detection {
 
@@ -55,12 +56,11 @@ class DetectorNode final : public bus::StepComponent {
   std::string summary() const;
 
  private:
-  bool skip_for_rate(std::int64_t stamp_ns);  // a good frame between the configured rate's ticks
   void publish_outputs(const FrameResult& result, std::uint64_t step);
   void reject(const char* reason, std::uint64_t step);
 
   bus::ComponentHost host_;
-  std::int64_t frame_period_ns_;
+  FrameDecimator decimator_;  // the configuration's frame rate
   DetectorBank bank_;
   bus::StepInput<vtol_msg_SignalFrame>& frames_;
   bus::Writer<vtol_msg_PairResidual> residual_writer_;
@@ -71,10 +71,6 @@ class DetectorNode final : public bus::StepComponent {
   std::vector<vtol_msg_Alarm> alarms_;
   std::size_t alarm_count_ = 0;
   bool handled_any_ = false;
-  bool used_any_ = false;
-  std::int64_t last_used_stamp_ns_ = 0;   // frame last stepped through the bank
-  std::int64_t last_input_stamp_ns_ = 0;  // frame last seen, stepped or skipped
-  double input_spacing_ns_ = 0.0;         // average spacing of the input's frames
   std::uint64_t last_step_ = 0;
   std::int64_t last_stamp_ns_ = 0;
   DetectorNodeCounters counters_;
