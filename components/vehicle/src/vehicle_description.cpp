@@ -40,6 +40,11 @@ RotorDescription parse_rotor(const ConfigNode& n, const ConfigNode& defaults) {
   r.thrust_coefficient_n_per_radps2 = field("thrust_coefficient_n_per_radps2").get_positive("thrust_coefficient_n_per_radps2");
   r.max_speed_radps = field("max_speed_radps").get_positive("max_speed_radps");
   r.max_thrust_n = r.thrust_coefficient_n_per_radps2 * r.max_speed_radps * r.max_speed_radps;
+  // Each factor finite and positive, the product may still overflow: an infinite actuator
+  // limit would reach every consumer of the actuator table.
+  if (!std::isfinite(r.max_thrust_n)) {
+    field("max_speed_radps").fail("max_speed_radps", "maximum thrust (thrust_coefficient_n_per_radps2 x max_speed_radps^2) is not finite");
+  }
   r.drag_torque_coefficient_m = field("drag_torque_coefficient_m").get_double_in("drag_torque_coefficient_m", 0.0, 1.0);
   r.time_constant_up_s = field("time_constant_up_s").get_positive("time_constant_up_s");
   r.time_constant_down_s = field("time_constant_down_s").get_positive("time_constant_down_s");
