@@ -200,6 +200,35 @@ TEST(SensorModel, NonFiniteTruthIsRejectedAndCounted) {
   bad_actuators.rotor_speed_radps[1] = std::numeric_limits<double>::infinity();
   sensors.update(steady_truth(0.008, 2), bad_actuators);
   EXPECT_EQ(sensors.rejected_inputs(), 2u);
+  // Found by tests/fuzz/fuzz_topic_vehicle_state: the check left out the Euler angles, the
+  // field the attitude sensor reads, so a NaN angle became a NaN attitude in SensorData.
+  plant::VehicleTruth bad_attitude = steady_truth(0.012, 3);
+  bad_attitude.euler_rpy_rad.y() = std::numeric_limits<double>::quiet_NaN();
+  const SensorSample& kept = sensors.update(bad_attitude, spinning_rotors());
+  EXPECT_EQ(sensors.rejected_inputs(), 3u);
+  EXPECT_TRUE(kept.euler_rpy_rad.allFinite());
+  EXPECT_TRUE(kept.attitude_body_to_ned.coeffs().allFinite());
+}
+
+// Found by tests/fuzz/fuzz_topic_vehicle_state: a VehicleState stamped 1e9 s ahead made
+// every sensor channel add one period per missed sample (2.5e11 additions at 250 Hz), and
+// sensing hung. A stamp far ahead is measured at once, and the sensors go on sampling when
+// the plant's time returns.
+TEST(SensorModel, AStampFarAheadNeitherHangsNorStopsTheSensors) {
+  SensorModel sensors(default_config(), tiltrotor());
+  sensors.update(steady_truth(0.0, 0), spinning_rotors());
+  for (const double far_s : {1e9, 1e18, 1e300}) {
+    const SensorSample far = sensors.update(steady_truth(far_s, 1), spinning_rotors());
+    EXPECT_EQ(far.time_s, far_s);
+    EXPECT_TRUE(far.gyro_body_radps.allFinite());
+  }
+  SensorSample previous = sensors.update(steady_truth(0.004, 2), spinning_rotors());
+  for (int k = 3; k < 10; ++k) {
+    const SensorSample& s = sensors.update(steady_truth(k / 250.0, k), spinning_rotors());
+    EXPECT_NE(s.gyro_body_radps, previous.gyro_body_radps) << k;  // IMU at 250 Hz: a new sample every step
+    previous = s;
+  }
+  EXPECT_EQ(sensors.rejected_inputs(), 0u);
 }
 
 TEST(SensorConfigFile, BadFileNamesTheField) {

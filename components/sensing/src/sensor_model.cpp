@@ -8,8 +8,9 @@ namespace {
 
 enum ChannelId { kImu = 1, kAttitude, kAirspeed, kGnss, kFeedback };
 
+// Every field a sensor measures (the attitude sensor reads the Euler angles).
 bool finite(const plant::VehicleTruth& t) {
-  return t.position_ned_m.allFinite() && t.velocity_ned_mps.allFinite() && t.attitude_body_to_ned.coeffs().allFinite() &&
+  return t.position_ned_m.allFinite() && t.euler_rpy_rad.allFinite() && t.velocity_ned_mps.allFinite() && t.attitude_body_to_ned.coeffs().allFinite() &&
          t.angular_velocity_body_radps.allFinite() && t.specific_force_body_mps2.allFinite() && std::isfinite(t.airspeed_mps) &&
          std::isfinite(t.time_s);
 }
@@ -29,8 +30,22 @@ SensorModel::Channel::Channel(std::uint64_t seed, int channel_id, double rate_hz
 bool SensorModel::Channel::due(double time_s) {
   // A small tolerance so that t = k / rate computed by the plant counts as on time.
   constexpr double kTolerance_s = 1e-9;
-  if (time_s + kTolerance_s < next_time_s_) return false;
-  while (next_time_s_ <= time_s + kTolerance_s) next_time_s_ += period_s_;
+  // Missed samples are skipped one period at a time, but only this many: a stamp far ahead
+  // (a corrupted sample, 1e9 s is 2.5e11 periods at 250 Hz; past 2^53 periods an addition
+  // no longer moves the schedule at all) restarts the schedule from that time instead.
+  constexpr int kMaxCatchUpPeriods = 1000;
+  const double t = time_s + kTolerance_s;
+  // Time back before this channel's last sample (a new run, or the return from such a
+  // stamp): the schedule starts again from now rather than waiting for the old time.
+  if (t < next_time_s_ - period_s_) next_time_s_ = time_s;
+  if (t < next_time_s_) return false;
+  for (int skipped = 0; next_time_s_ <= t; ++skipped) {
+    if (skipped == kMaxCatchUpPeriods) {
+      next_time_s_ = time_s + period_s_;
+      break;
+    }
+    next_time_s_ += period_s_;
+  }
   return true;
 }
 
