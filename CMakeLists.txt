@@ -19,6 +19,33 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(VTOL_BUILD_SIM "Build the DART plant (sim/)" ON)
 option(VTOL_BUILD_BENCH "Build the Google Benchmark suites" ON)
+# A separate build of the libFuzzer targets (tests/fuzz/): clang only, every library
+# instrumented with -fsanitize=fuzzer-no-link,address,undefined; the plant, benchmarks and
+# gtest suites are left out. tools/test.sh makes it in build-fuzz/ (docs/DEPLOYMENT.md).
+option(VTOL_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(VTOL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VTOL_FUZZ needs clang: configure with -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "
+                        "(tools/bootstrap.sh installs it)")
+  endif()
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS -fsanitize=fuzzer,address,undefined)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer,address,undefined)
+  check_cxx_source_compiles(
+    "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }"
+    VTOL_HAVE_LIBFUZZER)
+  unset(CMAKE_REQUIRED_FLAGS)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(NOT VTOL_HAVE_LIBFUZZER)
+    message(FATAL_ERROR "clang cannot link -fsanitize=fuzzer,address,undefined: the libFuzzer runtime "
+                        "(Debian package libclang-rt-dev) is missing; tools/bootstrap.sh installs it")
+  endif()
+  set(VTOL_BUILD_SIM OFF CACHE BOOL "" FORCE)
+  set(VTOL_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(CycloneDDS REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,4 +74,8 @@ if(VTOL_BUILD_SIM)
   add_subdirectory(sim)
 endif()
 add_subdirectory(tools)
-add_subdirectory(tests)
+if(VTOL_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(tests)
+endif()

@@ -15,6 +15,7 @@ packages=(
   libdart-dev libdart-external-ikfast-dev  # DART 6 and the headers dart.hpp needs
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-dev                    # the fuzz targets: clang and its libFuzzer/ASan/UBSan runtimes
   python3 python3-numpy python3-matplotlib # plots and reports
   iproute2                                 # network namespaces for HIL partition tests
   docker-compose                           # the compose file is checked by a test (no engine needed)

@@ -1,0 +1,89 @@
+# Control allocation: the per-step problem (Eq. 1-2 of the allocation paper, Mousaei et
+# al., IROS 2022) and the solver that solves it. Read by components/allocation
+# (load_allocation_config); every field is required.
+#
+# Actuators are normalised by their range (thrust / max thrust, angle / angle range) and
+# the wrench by the vehicle (forces by the weight, moments by weight x largest rotor arm),
+# so the weights below are dimensionless and need no change when the vehicle's numbers do.
+
+solver: ipopt                  # ipopt | ipopt_default | ipopt_nlp | active_set | pinv | least_norm
+
+control_period_s: 0.004        # rate limits act over one control step (250 Hz)
+solve_budget_us: 2000          # deadline of one solve: over it, the best feasible point found is used
+
+cost:
+  trim_weight:                 # R of Eq. 1: distance from the trim
+    rotor_thrust: 1.0
+    tilt: 1.0
+    surface: 0.5
+  change_weight:               # penalty on the change from the previous command
+    rotor_thrust: 0.1
+    tilt: 0.1
+    surface: 0.1
+
+tracking:
+  penalty: 1.0e5               # wrench error weight against the cost: a reachable wrench is met to ~1e-5
+  axis_priority: [1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0]   # Fx Fy Fz Mx My Mz: attitude before thrust
+  saturation_tolerance: 1.0e-4 # normalised wrench error above which the outcome is "saturated"
+
+trim:
+  surface_rad: 0.0             # neutral surfaces
+  thrust_weight_fraction:      # collective thrust trim by flight phase, fraction of the weight
+    ground: 0.0
+    multirotor: 1.0
+    transition_to_fw: 0.6
+    fixed_wing: 0.1
+    transition_to_mc: 0.6
+    landing: 1.0
+
+faults:
+  lost_rotor_tilt_rad: 0.0     # a lost motor's tilt is driven here, as in the paper
+
+weak_actuators:                # hold their trim (extra trim weight hold x s^2, s the shortfall below the threshold); a
+  surface_authority: 0.05      # saturated axis drove them bang-bang to a stop. A surface below this authority (largest
+  surface_hold_weight: 1.0e6   # wrench of its column over its range, fraction of the wrench scale: ~5 m/s of airspeed);
+  idle_thrust_fraction: 0.05   # the tilt of a rotor below this fraction of the phase's rotor thrust trim (the partner of
+  idle_tilt_hold_weight:       # a lost motor in hover: its wandering set the settling time), rotor-borne only: wing-borne
+    ground: 0.0                # an idle rotor's tilt is how it comes back (a locked elevator's pitch trim; held, the
+    multirotor: 1.0e4          # vehicle was lost in 3 of 5 seeds)
+    transition_to_fw: 0.0
+    fixed_wing: 0.0
+    transition_to_mc: 0.0
+    landing: 1.0e4
+
+relinearisation:               # sequential QP: linearise again about the solution's rotor thrusts when they land far
+  max_passes: 1                # from the measured ones the problem was linearised about (one pass removes the
+  threshold: 0.005             # three-rotor limit cycle); fraction of the thrust range (0.01 lets part of it back)
+
+active_bound_tolerance: 1.0e-6 # fraction of an actuator's range within which a limit counts as active
+active_set_max_iterations: 100 # working-set changes of the active-set reference
+
+ipopt:                         # the tuned linearised solver ("ipopt"); see docs/BENCHMARKS.md
+  linear_solver: dense_ldl     # dense_ldl (our LDL^T behind the MA27 interface) | mumps
+  tol: 1.0e-8
+  max_iter: 60
+  warm_start: true             # from the previous primal and dual solution
+  mehrotra: false              # predictor-corrector: fewer iterations, but it can cycle (measured)
+  mu_strategy: monotone
+  mu_init: 1.0e-7              # a warm start is already close to the central path
+  warm_start_bound_push: 1.0e-3
+  warm_start_mult_bound_push: 1.0e-3
+  options:                     # further Ipopt options, by name
+    min_refinement_steps: 0    # the dense factorisation is exact enough; Ipopt still refines on need
+    fast_step_computation: "yes"  # no residual check of each KKT solve: the dense LDL^T is exact (3.6 % fewer instructions)
+    kappa_d: 0.0               # no linear damping: no variable has a one-sided bound (2.3 %)
+    accept_every_trial_step: "yes"  # convex QP: the fraction-to-boundary step needs no filter line search
+    acceptable_iter: 0         # only the tolerance above ends a solve, no "acceptable" early stop
+
+ipopt_nlp:                     # the exact nonlinear formulation ("ipopt_nlp")
+  linear_solver: dense_ldl
+  tol: 1.0e-8
+  max_iter: 60
+  warm_start: true
+  mehrotra: false              # not for a nonconvex problem
+  mu_strategy: monotone
+  mu_init: 1.0e-7
+  warm_start_bound_push: 1.0e-3
+  warm_start_mult_bound_push: 1.0e-3
+  options:
+    min_refinement_steps: 0

@@ -1,0 +1,44 @@
+# Sensor suite of the simulated tiltrotor (components/sensing). Noise figures are standard
+# deviations per sample at the sensor's own rate; bias random walk is the increment per
+# sample. Figures are those of a typical small-UAV autopilot (MEMS IMU, u-blox class GNSS,
+# differential-pressure pitot), rounded.
+seed: 42
+
+imu:
+  rate_hz: 250.0                      # one sample per control step
+  accel_noise_std_mps2: 0.05          # MEMS accelerometer, ~5 mg white noise at 250 Hz
+  accel_bias_initial_std_mps2: 0.02   # turn-on bias after calibration, per axis
+  accel_bias_walk_std_mps2: 2.0e-5
+  gyro_noise_std_radps: 0.003         # ~0.17 deg/s white noise at 250 Hz
+  gyro_bias_initial_std_radps: 0.002
+  gyro_bias_walk_std_radps: 1.0e-6
+
+attitude:                             # the estimator's output, not a raw sensor
+  rate_hz: 250.0
+  roll_pitch_noise_std_rad: 0.002     # ~0.1 deg
+  yaw_noise_std_rad: 0.005            # ~0.3 deg, magnetometer-aided heading
+
+airspeed:
+  enabled: true
+  rate_hz: 50.0
+  noise_std_mps: 0.3
+
+gnss:
+  enabled: true
+  rate_hz: 10.0
+  horizontal_noise_std_m: 0.5
+  vertical_noise_std_m: 0.8
+  velocity_noise_std_mps: 0.05
+
+# Feedback many vehicles lack: each kind may be switched off (see no_actuator_feedback.yaml).
+actuator_feedback:
+  rate_hz: 250.0
+  rotor_speed:                        # ESC telemetry, turned into a thrust estimate
+    enabled: true
+    noise_std: 5.0                    # rad/s (~50 rpm)
+  tilt_position:                      # tilt servo potentiometer
+    enabled: true
+    noise_std: 0.005                  # rad
+  surface_position:                   # most surface servos report nothing
+    enabled: false
+    noise_std: 0.005                  # rad
