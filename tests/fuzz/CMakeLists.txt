@@ -63,8 +63,7 @@ set(sensing_edge ${sensing_node_dir}/sensing_messages.cpp ${sensing_node_dir}/tr
 vtol_fuzz_target(fuzz_topic_fault_report DEPS vtol_allocation_messages)
 vtol_fuzz_target(fuzz_topic_control_setpoint SOURCES ${sensing_edge} INCLUDES ${sensing_node_dir} DEPS vtol_sensing vtol_idl)
 vtol_fuzz_target(fuzz_topic_signal_frame
-  SOURCES ${VTOL_SOURCE_DIR}/components/detection/node/signal_frame_message.cpp
-  INCLUDES ${VTOL_SOURCE_DIR}/components/detection/node
+  SOURCES ${VTOL_SOURCE_DIR}/components/common/src/signal_frame_message.cpp
   DEPS vtol_detection_config vtol_idl)
 vtol_fuzz_target(fuzz_topic_wrench_setpoint DEPS vtol_allocation_messages)
 vtol_fuzz_target(fuzz_topic_sensor_data DEPS vtol_allocation_messages)
@@ -72,8 +71,8 @@ vtol_fuzz_target(fuzz_topic_vehicle_state SOURCES ${sensing_edge} INCLUDES ${sen
 vtol_fuzz_target(fuzz_topic_actuator_state SOURCES ${sensing_edge} INCLUDES ${sensing_node_dir} DEPS vtol_sensing vtol_idl)
 # The plant's edge and fault check are DART-free: compiled here without the plant.
 vtol_fuzz_target(fuzz_topic_fault_injection
-  SOURCES ${VTOL_SOURCE_DIR}/sim/src/plant_messages.cpp ${VTOL_SOURCE_DIR}/sim/src/scenario.cpp
-  INCLUDES ${VTOL_SOURCE_DIR}/sim/include ${VTOL_SOURCE_DIR}/sim/src
+  SOURCES ${VTOL_SOURCE_DIR}/sim/node/plant_messages.cpp ${VTOL_SOURCE_DIR}/sim/src/scenario.cpp
+  INCLUDES ${VTOL_SOURCE_DIR}/sim/include ${VTOL_SOURCE_DIR}/sim/node
   DEPS vtol_vehicle vtol_plant_truth vtol_idl)
 
 # The topic seeds' writer (not a fuzz target, not a test; see make_seeds.cpp).

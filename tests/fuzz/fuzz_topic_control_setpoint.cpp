@@ -18,9 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!setpoint) return 0;
   SensorSample sample;
   sample.attitude_body_to_ned = Eigen::Quaterniond::Identity();
-  const SignalFrame frame = pair_signals(*setpoint, sample);
-  for (int i = 0; i < frame.count; ++i) {
-    const SignalPair& p = frame.pairs[i];
+  const vtol::SignalFrame frame = pair_signals(*setpoint, sample);
+  for (const vtol::SignalSample& p : frame.signals) {
     if (p.valid && !(std::isfinite(p.commanded) && std::isfinite(p.measured))) std::abort();
   }
   return 0;

@@ -1,5 +1,5 @@
 // Fuzz target: a sequence of SignalFrame samples at the detector node's edge, handled as
-// DetectorNode::handle_frame does: converted and checked (detection::from_message),
+// DetectorNode::handle_frame does: converted and checked (vtol::from_message),
 // thinned to the configured frame rate (FrameDecimator), stepped through the detector bank
 // of config/detection/tiltrotor.yaml.
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "vtol/detection/detection_config.hpp"
 #include "vtol/detection/detector_bank.hpp"
 #include "vtol/detection/frame_decimator.hpp"
-#include "signal_frame_message.hpp"
+#include "vtol/common/signal_frame_message.hpp"
 
 namespace {
 const vtol::detection::DetectorSetup& setup() {
@@ -23,13 +23,14 @@ const vtol::detection::DetectorSetup& setup() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace vtol::detection;
+  using vtol::FrameCheck;
   DetectorBank bank(setup().bank);
   FrameDecimator decimator(static_cast<std::int64_t>(std::llround(1e9 / setup().frame_rate_hz)));
-  SignalFrame frame;
+  vtol::SignalFrame frame;
   vtol::fuzz::for_each_sample(data, size, [&](const std::uint8_t* bytes, std::size_t n) {
     vtol_msg_SignalFrame message;
     if (!vtol::fuzz::sample_from_cdr(bytes, n, vtol_msg_SignalFrame_desc, message)) return;
-    if (from_message(message, frame) != FrameCheck::ok || decimator.skip(message.header.stamp_ns)) return;
+    if (vtol::from_message(message, frame) != FrameCheck::ok || decimator.skip(message.header.stamp_ns)) return;
     if (bank.step(frame).accepted) decimator.used(message.header.stamp_ns);
   });
   return 0;
