@@ -1,10 +1,7 @@
 #include "allocator_node.hpp"
 
+#include "allocator_messages.hpp"
 #include "sensing_messages.hpp"
-
-#include <cmath>
-#include <cstring>
-
 
 namespace vtol::allocation {
 
@@ -24,28 +21,6 @@ AllocatorNode::AllocatorNode(bus::Participant& participant, const vehicle::Vehic
   host_.join(sensors_, 0, bus::Await::kAlways);
   host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { waiting_reports_.push_back(r); });
   host_.log().info(std::string("solver ") + solver_name(allocator_.allocator().solver_kind()));
-}
-
-std::optional<FaultSet> AllocatorNode::to_fault_set(const vtol_msg_FaultReport& report, std::string& reason) {
-  if (report.count < 0 || report.count > vtol_msg_MAX_FAULTS) {
-    reason = "fault count " + std::to_string(report.count) + " outside 0.." + std::to_string(vtol_msg_MAX_FAULTS);
-    return std::nullopt;
-  }
-  FaultSet set;
-  for (int i = 0; i < report.count; ++i) {
-    const vtol_msg_ActuatorFault& f = report.faults[i];
-    if (f.kind != vtol_msg_FAULT_NONE && f.kind != vtol_msg_FAULT_LOSS && f.kind != vtol_msg_FAULT_LOCK) {
-      reason = "fault " + std::to_string(i) + " has unknown kind " + std::to_string(static_cast<int>(f.kind));
-      return std::nullopt;
-    }
-    if (!std::isfinite(f.value)) {
-      reason = "fault " + std::to_string(i) + " has a non-finite value";
-      return std::nullopt;
-    }
-    if (f.kind == vtol_msg_FAULT_NONE) continue;
-    set.add({f.actuator, static_cast<FaultKind>(f.kind), f.value});
-  }
-  return set;
 }
 
 void AllocatorNode::on_fault_report(const vtol_msg_FaultReport& report) {
@@ -117,11 +92,8 @@ bus::ComponentHealth AllocatorNode::health() const {
 
 void AllocatorNode::step(const bus::StepContext& ctx) {
   apply_reports_before(ctx.step);
-  const vtol_msg_WrenchSetpoint& w = *wrench_.at(ctx.step);
-  Wrench desired_body;
-  desired_body << w.force_body_n[0], w.force_body_n[1], w.force_body_n[2], w.moment_body_nm[0], w.moment_body_nm[1],
-      w.moment_body_nm[2];
-  allocator_.step(desired_body, static_cast<FlightPhase>(w.phase), w.tilt_trim_rad, sensing::from_message(*sensors_.at(ctx.step)),
+  const AllocationRequest request = request_of(*wrench_.at(ctx.step));
+  allocator_.step(request.desired_wrench_body, request.phase, request.tilt_trim_rad, sensing::from_message(*sensors_.at(ctx.step)),
                   faults_);
   publish(ctx.step, ctx.stamp_ns);
 }
