@@ -23,3 +23,8 @@ vtol_gtest(test_common_component_host
   SOURCES test_component_host.cpp
   DEPS vtol_common_dds vtol_test_support
   LABELS common)
+
+vtol_gtest(test_common_control_setpoint_message
+  SOURCES test_control_setpoint_message.cpp
+  DEPS vtol_common_dds
+  LABELS common)

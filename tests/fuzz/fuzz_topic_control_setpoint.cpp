@@ -1,4 +1,4 @@
-// Fuzz target: ControlSetpoint samples at the sensing node's edge (sensing::from_message),
+// Fuzz target: ControlSetpoint samples through the topic's one codec (vtol::from_message),
 // and an accepted setpoint paired with a nominal sensor sample into the SignalFrame the
 // detectors receive (pair_signals), which must then be finite wherever it is valid.
 #include <cmath>
@@ -7,14 +7,14 @@
 #include <cstdlib>
 
 #include "fuzz_support.hpp"
-#include "sensing_messages.hpp"
+#include "vtol/common/control_setpoint_message.hpp"
 #include "vtol/sensing/signal_pairing.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace vtol::sensing;
   vtol_msg_ControlSetpoint message;
   if (!vtol::fuzz::sample_from_cdr(data, size, vtol_msg_ControlSetpoint_desc, message)) return 0;
-  const std::optional<CommandedSetpoint> setpoint = from_message(message);
+  const std::optional<ControlSetpoint> setpoint = vtol::from_message(message);
   if (!setpoint) return 0;
   SensorSample sample;
   sample.attitude_body_to_ned = Eigen::Quaterniond::Identity();

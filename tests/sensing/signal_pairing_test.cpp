@@ -10,8 +10,8 @@
 namespace vtol::sensing {
 namespace {
 
-CommandedSetpoint distinct_setpoint() {
-  CommandedSetpoint sp;
+ControlSetpoint distinct_setpoint() {
+  ControlSetpoint sp;
   sp.phase = FlightPhase::kFixedWing;
   sp.euler_rpy_rad = Eigen::Vector3d(0.11, 0.12, 0.13);
   sp.velocity_ned_mps = Eigen::Vector3d(17.1, 1.2, -0.3);
@@ -41,7 +41,7 @@ const SignalSample& pair_named(const SignalFrame& f, const std::string& name) {
 }
 
 TEST(SignalPairing, PairsCarryTheRightSignals) {
-  const CommandedSetpoint sp = distinct_setpoint();
+  const ControlSetpoint sp = distinct_setpoint();
   const SensorSample s = distinct_sample();
   const SignalFrame f = pair_signals(sp, s);
   ASSERT_EQ(f.signals.size(), 10u);
@@ -66,7 +66,7 @@ TEST(SignalPairing, PairsCarryTheRightSignals) {
 }
 
 TEST(SignalPairing, MeasuredYawIsUnwrappedNextToTheCommand) {
-  CommandedSetpoint sp = distinct_setpoint();
+  ControlSetpoint sp = distinct_setpoint();
   SensorSample s = distinct_sample();
   sp.euler_rpy_rad.z() = 3.1;
   s.euler_rpy_rad.z() = -3.1;  // 0.083 rad away across the +-pi seam
@@ -75,7 +75,7 @@ TEST(SignalPairing, MeasuredYawIsUnwrappedNextToTheCommand) {
 }
 
 TEST(SignalPairing, AirspeedPairOnlyWhereAirspeedIsCommandedAndMeasured) {
-  CommandedSetpoint sp = distinct_setpoint();
+  ControlSetpoint sp = distinct_setpoint();
   SensorSample s = distinct_sample();
   for (FlightPhase phase : {FlightPhase::kGround, FlightPhase::kMultirotor, FlightPhase::kLanding}) {
     sp.phase = phase;
@@ -98,7 +98,7 @@ TEST(SignalPairing, VelocityPairsNeedGnss) {
 }
 
 TEST(SignalPairing, NonFiniteValuesMakeThePairInvalidNotNan) {
-  CommandedSetpoint sp = distinct_setpoint();
+  ControlSetpoint sp = distinct_setpoint();
   sp.body_rate_radps.y() = std::numeric_limits<double>::quiet_NaN();
   SensorSample s = distinct_sample();
   s.euler_rpy_rad.x() = std::numeric_limits<double>::infinity();

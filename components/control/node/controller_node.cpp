@@ -1,6 +1,8 @@
 #include "controller_node.hpp"
 
 #include "sensing_messages.hpp"
+#include "vtol/common/control_setpoint_message.hpp"
+#include "vtol/common/message_arrays.hpp"
 #include "vtol/control/sensor_estimate.hpp"
 
 #include <cstring>
@@ -9,28 +11,11 @@
 namespace vtol::control {
 
 
-namespace {
-template <typename V, int N>
-void copy(const V& v, double (&a)[N]) {
-  for (int i = 0; i < N; ++i) a[i] = v[i];
-}
-}  // namespace
-
 void to_message(const WrenchSetpoint& w, vtol_msg_WrenchSetpoint& out) {
   out.phase = static_cast<vtol_msg_FlightPhase>(w.phase);
-  copy(w.force_body_n, out.force_body_n);
-  copy(w.moment_body_nm, out.moment_body_nm);
+  detail::put3(w.force_body_n, out.force_body_n);
+  detail::put3(w.moment_body_nm, out.moment_body_nm);
   out.tilt_trim_rad = w.tilt_trim_rad;
-}
-
-void to_message(const ControlSetpoint& c, vtol_msg_ControlSetpoint& out) {
-  out.phase = static_cast<vtol_msg_FlightPhase>(c.phase);
-  copy(c.position_ned_m, out.position_ned_m);
-  copy(c.velocity_ned_mps, out.velocity_ned_mps);
-  copy(c.euler_rpy_rad, out.euler_rpy_rad);
-  copy(c.body_rate_radps, out.body_rate_radps);
-  out.airspeed_mps = c.airspeed_mps;
-  out.altitude_m = c.altitude_m;
 }
 
 ControllerNode::ControllerNode(bus::Participant& participant, std::unique_ptr<FlightController> controller,
@@ -75,7 +60,7 @@ void ControllerNode::publish(uint64_t step, int64_t stamp_ns) {
   to_message(out.wrench, w);
   vtol_msg_ControlSetpoint c{};
   bus::stamp(c, step, stamp_ns, id);
-  to_message(out.setpoint, c);
+  vtol::to_message(out.setpoint, c);
   wrench_writer_.write(w);
   setpoint_writer_.write(c);
 }

@@ -50,6 +50,5 @@ class ControllerNode final : public bus::StepComponent {
 
 // Edge conversions (public for tests); SensorData comes in through sensing's codec.
 void to_message(const WrenchSetpoint& w, vtol_msg_WrenchSetpoint& out);
-void to_message(const ControlSetpoint& c, vtol_msg_ControlSetpoint& out);
 
 }  // namespace vtol::control

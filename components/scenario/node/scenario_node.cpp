@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "truth_messages.hpp"
+#include "vtol/common/control_setpoint_message.hpp"
 #include "vtol/control/controller_config.hpp"
 
 namespace vtol::scenario {
@@ -18,27 +19,6 @@ const char* to_string(Knowledge k) {
     case Knowledge::kIdentified: return "identified";
   }
   return "?";
-}
-
-namespace {
-template <int N>
-Eigen::Matrix<double, N, 1> vec(const double (&a)[N]) {
-  Eigen::Matrix<double, N, 1> v;
-  for (int i = 0; i < N; ++i) v[i] = a[i];
-  return v;
-}
-}  // namespace
-
-control::ControlSetpoint to_setpoint(const vtol_msg_ControlSetpoint& s) {
-  control::ControlSetpoint c;
-  c.phase = static_cast<FlightPhase>(s.phase);
-  c.position_ned_m = vec(s.position_ned_m);
-  c.velocity_ned_mps = vec(s.velocity_ned_mps);
-  c.euler_rpy_rad = vec(s.euler_rpy_rad);
-  c.body_rate_radps = vec(s.body_rate_radps);
-  c.airspeed_mps = s.airspeed_mps;
-  c.altitude_m = s.altitude_m;
-  return c;
 }
 
 ScenarioRun load_scenario_run(const std::string& scenario_file) {
@@ -111,15 +91,24 @@ void ScenarioNode::step(const bus::StepContext& ctx) {
   const vtol_msg_ControlSetpoint* newest_setpoint = setpoints_.newest_up_to(ctx.step);
   if (newest_command == nullptr || newest_setpoint == nullptr) return;  // realtime, before the stack's first output
   const vtol_msg_ActuatorCommand& c = *newest_command;
-  const vtol_msg_ControlSetpoint& setpoint = *newest_setpoint;
+  // A setpoint no core may see is counted and the last good one judged against instead.
+  if (std::optional<ControlSetpoint> decoded = vtol::from_message(*newest_setpoint)) {
+    setpoint_ = *decoded;
+  } else {
+    ++rejected_setpoints_;
+    host_.log().warn("ControlSetpoint of step " + std::to_string(newest_setpoint->header.step) +
+                     " rejected: non-finite value, attitude outside its range or unknown phase");
+    if (!setpoint_) return;
+  }
+  const ControlSetpoint& setpoint = *setpoint_;
   plant::ActuatorValues command = plant::ActuatorValues::Zero();
   for (int i = 0; i < c.count && i < plant::kMaxActuators; ++i) command[i] = c.command[i];
   const plant::VehicleTruth truth = plant::from_message(*truth_.at(ctx.step));
-  judge_.update(truth.time_s, truth, to_setpoint(setpoint), command);
+  judge_.update(truth.time_s, truth, setpoint, command);
   if (truth.time_s - last_progress_s_ >= options_.progress_period_s) {
     last_progress_s_ = truth.time_s;
     std::printf("t %6.1f s  phase %-22s  height %6.1f m  speed %5.1f m/s  attitude error %5.1f deg%s\n", truth.time_s,
-                control::to_string(static_cast<FlightPhase>(setpoint.phase)), -truth.position_ned_m.z(),
+                control::to_string(setpoint.phase), -truth.position_ned_m.z(),
                 truth.velocity_ned_mps.norm(), judge_.last_attitude_error_deg(), truth.crashed ? "  CRASHED" : "");
     std::fflush(stdout);
   }
@@ -139,6 +128,7 @@ void ScenarioNode::on_report(const vtol_msg_FaultReport& r) {
 
 bus::ComponentHealth ScenarioNode::health() const {
   bus::ComponentHealth h;
+  h.rejected_samples = rejected_setpoints_;
   h.message = std::to_string(judge_.samples()) + " steps judged, " + std::to_string(faults_told_) + " fault(s) told";
   return h;
 }

@@ -8,6 +8,7 @@
 // summary.json.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "vtol/common/component_host.hpp"
@@ -64,12 +65,11 @@ class ScenarioNode final : public bus::StepComponent {
   bus::Writer<vtol_msg_FaultReport> fault_writer_;
   PipelineRecord pipeline_;
 
+  std::optional<ControlSetpoint> setpoint_;   // the last good one
+  uint64_t rejected_setpoints_ = 0;
   int faults_told_ = 0;
   uint64_t report_id_ = 0;
   double last_progress_s_ = -1e9;
 };
-
-// Edge conversion (public for tests); the plant truth uses plant::from_message.
-control::ControlSetpoint to_setpoint(const vtol_msg_ControlSetpoint& s);
 
 }  // namespace vtol::scenario

@@ -2,8 +2,7 @@
 
 #include <cstdio>
 
-#include "message_arrays.hpp"
-#include "vtol/common/euler_range.hpp"
+#include "vtol/common/message_arrays.hpp"
 #include "vtol/sensing/signal_pairing.hpp"
 
 namespace vtol::sensing {
@@ -51,21 +50,5 @@ SensorSample from_message(const vtol_msg_SensorData& m) {
   return s;
 }
 
-std::optional<CommandedSetpoint> from_message(const vtol_msg_ControlSetpoint& m) {
-  if (m.phase < vtol_msg_PHASE_GROUND || m.phase > vtol_msg_PHASE_LANDING) return std::nullopt;
-  CommandedSetpoint sp;
-  // FlightPhase follows the IDL enumeration's order.
-  sp.phase = static_cast<FlightPhase>(static_cast<int>(m.phase) - static_cast<int>(vtol_msg_PHASE_GROUND));
-  sp.position_ned_m = get3(m.position_ned_m);
-  sp.velocity_ned_mps = get3(m.velocity_ned_mps);
-  sp.euler_rpy_rad = get3(m.euler_rpy_rad);
-  sp.body_rate_radps = get3(m.body_rate_radps);
-  sp.airspeed_mps = m.airspeed_mps;
-  sp.altitude_m = m.altitude_m;
-  const bool finite = sp.velocity_ned_mps.allFinite() && sp.euler_rpy_rad.allFinite() && sp.body_rate_radps.allFinite() &&
-                      std::isfinite(sp.airspeed_mps);
-  if (!finite || !euler_rpy_in_range(sp.euler_rpy_rad)) return std::nullopt;
-  return sp;
-}
 
 }  // namespace vtol::sensing

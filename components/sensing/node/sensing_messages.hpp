@@ -1,11 +1,8 @@
-// Edge conversions of the sensing node: the sensor sample of the core into its topic
-// (idl/sensing.idl; the signal frame has its one codec in vtol/common/signal_frame_message.hpp), and the controller's ControlSetpoint
-// (idl/control.idl) into the core's CommandedSetpoint. Headers are the node's.
+// Edge conversions of the SensorData topic (idl/sensing.idl) and the core's sensor sample.
+// The signal frame and the controller's setpoint have their one codec each in
+// vtol/common/ (signal_frame_message.hpp, control_setpoint_message.hpp).
 #pragma once
 
-#include <optional>
-
-#include "control.h"
 #include "sensing.h"
 #include "vtol/sensing/sensor_types.hpp"
 
@@ -15,9 +12,5 @@ void to_message(const SensorSample& sample, vtol_msg_SensorData& out);
 // SensorData back into the core's sample (controller, allocator and identifier nodes). A
 // count outside the topic's bound marks no feedback valid rather than reading past the arrays.
 SensorSample from_message(const vtol_msg_SensorData& message);
-
-// The setpoint, or nothing when a field the pairs use is not finite or the phase is not
-// one of FlightPhase.
-std::optional<CommandedSetpoint> from_message(const vtol_msg_ControlSetpoint& message);
 
 }  // namespace vtol::sensing

@@ -5,6 +5,7 @@
 
 #include "sensing_messages.hpp"
 #include "truth_messages.hpp"
+#include "vtol/common/control_setpoint_message.hpp"
 #include "vtol/common/signal_frame_message.hpp"
 
 namespace vtol::sensing {
@@ -25,7 +26,7 @@ SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& conf
 }
 
 bool SensingNode::on_setpoint(const vtol_msg_ControlSetpoint& s) {
-  if (auto sp = from_message(s)) {
+  if (auto sp = vtol::from_message(s)) {
     commanded_ = sp;
   } else {
     ++rejected_setpoints_;

@@ -50,7 +50,7 @@ class SensingNode final : public bus::StepComponent {
   bool have_output_ = false;                // false until a first good truth
   vtol_msg_SensorData last_data_{};
   vtol_msg_SignalFrame last_frame_{};
-  std::optional<CommandedSetpoint> commanded_;
+  std::optional<ControlSetpoint> commanded_;
   std::uint64_t rejected_setpoints_ = 0;
   std::uint64_t truth_rejected_logged_ = 0;
 };

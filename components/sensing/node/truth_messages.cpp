@@ -1,6 +1,6 @@
 #include "truth_messages.hpp"
 
-#include "message_arrays.hpp"
+#include "vtol/common/message_arrays.hpp"
 
 namespace vtol::plant {
 

@@ -19,7 +19,7 @@ bool commands_airspeed(FlightPhase phase) {
 
 static std::int64_t stamp_of(const SensorSample& s) { return static_cast<std::int64_t>(std::llround(s.time_s * 1e9)); }
 
-SignalFrame pair_signals(const CommandedSetpoint& sp, const SensorSample& s) {
+SignalFrame pair_signals(const ControlSetpoint& sp, const SensorSample& s) {
   SignalFrame frame;
   frame.stamp_ns = stamp_of(s);
   const double yaw_measured = sp.euler_rpy_rad.z() + std::remainder(s.euler_rpy_rad.z() - sp.euler_rpy_rad.z(), 2.0 * M_PI);

@@ -48,6 +48,7 @@
 
 #include <Eigen/Core>
 
+#include "vtol/common/control_setpoint.hpp"
 #include "vtol/common/flight_phase.hpp"
 
 namespace vtol::control {
@@ -77,17 +78,8 @@ struct WrenchSetpoint {
   double tilt_trim_rad = 0.0;    // scheduled collective tilt, 0 = thrust up
 };
 
-// Mirror of ControlSetpoint: the commanded motion of this step.
-struct ControlSetpoint {
-  FlightPhase phase = FlightPhase::kGround;
-  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();    // position setpoint (multirotor)
-                                                               // or active waypoint (fixed wing)
-  Eigen::Vector3d velocity_ned_mps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d euler_rpy_rad = Eigen::Vector3d::Zero();
-  Eigen::Vector3d body_rate_radps = Eigen::Vector3d::Zero();
-  double airspeed_mps = 0.0;     // 0 in multirotor phases
-  double altitude_m = 0.0;       // height above the origin, up positive
-};
+// The commanded motion of this step, shared with sensing and the judge.
+using vtol::ControlSetpoint;
 
 struct ControllerOutput {
   WrenchSetpoint wrench;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 
+#include "vtol/common/control_setpoint.hpp"
 #include "vtol/common/flight_phase.hpp"
 #include "vtol/plant/truth.hpp"
 
@@ -37,15 +38,7 @@ struct SensorSample {
 
 using vtol::FlightPhase;
 
-// As ControlSetpoint: what the controller commands.
-struct CommandedSetpoint {
-  FlightPhase phase = FlightPhase::kGround;
-  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity_ned_mps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d euler_rpy_rad = Eigen::Vector3d::Zero();
-  Eigen::Vector3d body_rate_radps = Eigen::Vector3d::Zero();
-  double airspeed_mps = 0.0;            // 0 in multirotor phases
-  double altitude_m = 0.0;
-};
+// What the controller commands, as the ControlSetpoint topic carries it.
+using vtol::ControlSetpoint;
 
 }  // namespace vtol::sensing

@@ -22,7 +22,7 @@ constexpr int kSignalPairCount = 10;
 // Names in frame order.
 extern const char* const kSignalPairNames[kSignalPairCount];
 
-SignalFrame pair_signals(const CommandedSetpoint& setpoint, const SensorSample& sample);
+SignalFrame pair_signals(const ControlSetpoint& setpoint, const SensorSample& sample);
 
 // A frame for a step without any commanded motion yet: every pair named, none valid
 // (a commanded value equal to the measurement would look like perfect tracking).

@@ -1,5 +1,5 @@
 // Fixed IDL arrays to and from Eigen: double[3] vectors and double[4] w, x, y, z
-// quaternions, for the message conversions of this component.
+// quaternions, for the message conversions of every node (no DDS or IDL type here).
 #pragma once
 
 #include <Eigen/Core>
