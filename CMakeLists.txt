@@ -70,9 +70,7 @@ set(VTOL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(idl)
 add_subdirectory(components)
-if(VTOL_BUILD_SIM)
-  add_subdirectory(sim)
-endif()
+add_subdirectory(sim)  # the plant itself only with VTOL_BUILD_SIM
 add_subdirectory(tools)
 if(VTOL_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -1,8 +1,18 @@
 # DART-backed plant. DART is linked here and nowhere else.
 #
+# vtol_sim_scenario: the reader of a simulation scenario (config/sim/*.yaml: initial
+#   condition, wind, faults). DART-free and built with or without the plant, so the plant,
+#   the judge (what a "known" run tells) and the fuzz build read one file one way.
 # vtol_sim: the plant core (DART world, actuator dynamics, aerodynamics, wind, failures,
-# trim) and its config readers. No DDS: the plant node binds it to topics separately.
+#   trim) and its config reader. No DDS: the plant node binds it to topics separately.
 # vtol_sim_node: the core bound to topics, the lockstep clock; vtol-plant its tiny main.
+vtol_library(vtol_sim_scenario
+  SOURCES src/scenario.cpp
+  DEPS vtol_vehicle vtol_common_config vtol_plant_truth Eigen3::Eigen)
+
+if(NOT VTOL_BUILD_SIM)
+  return()
+endif()
 find_package(DART 6 REQUIRED CONFIG)
 
 vtol_library(vtol_sim
@@ -12,11 +22,10 @@ vtol_library(vtol_sim
     src/dart_airframe.cpp
     src/min_norm_solver.cpp
     src/plant_config.cpp
-    src/scenario.cpp
     src/tiltrotor_plant.cpp
     src/trim.cpp
     src/wind.cpp
-  DEPS vtol_vehicle vtol_common_config vtol_plant_truth Eigen3::Eigen)
+  DEPS vtol_sim_scenario vtol_vehicle vtol_common_config vtol_plant_truth Eigen3::Eigen)
 # DART's headers stay private: the public headers do not include them.
 target_link_libraries(vtol_sim PRIVATE dart)
 

@@ -37,11 +37,8 @@ endfunction()
 # Config and data files.
 vtol_fuzz_target(fuzz_config_yaml DEPS vtol_common_config)
 vtol_fuzz_target(fuzz_vehicle_description DEPS vtol_vehicle)
-# The plant's scenario reader is DART-free: compiled here without the plant (sim/ needs DART).
-vtol_fuzz_target(fuzz_sim_scenario
-  SOURCES ${VTOL_SOURCE_DIR}/sim/src/scenario.cpp
-  INCLUDES ${VTOL_SOURCE_DIR}/sim/include
-  DEPS vtol_vehicle vtol_plant_truth)
+# The plant's scenario reader is DART-free (vtol_sim_scenario, built without the plant).
+vtol_fuzz_target(fuzz_sim_scenario DEPS vtol_sim_scenario)
 # The scenario reader and the mission parser alone: vtol_scenario would bring the whole
 # flight controller (vtol_control) into the fuzz build for one function.
 vtol_fuzz_target(fuzz_scenario_definition
@@ -61,7 +58,9 @@ vtol_fuzz_target(fuzz_alfa_csv
 set(sensing_node_dir ${VTOL_SOURCE_DIR}/components/sensing/node)
 set(sensing_edge ${sensing_node_dir}/sensing_messages.cpp ${sensing_node_dir}/truth_messages.cpp)
 vtol_fuzz_target(fuzz_topic_fault_report DEPS vtol_allocation_messages)
-vtol_fuzz_target(fuzz_topic_control_setpoint SOURCES ${sensing_edge} INCLUDES ${sensing_node_dir} DEPS vtol_sensing vtol_idl)
+vtol_fuzz_target(fuzz_topic_control_setpoint
+  SOURCES ${VTOL_SOURCE_DIR}/components/common/src/control_setpoint_message.cpp
+  DEPS vtol_sensing vtol_idl)
 vtol_fuzz_target(fuzz_topic_signal_frame
   SOURCES ${VTOL_SOURCE_DIR}/components/common/src/signal_frame_message.cpp
   DEPS vtol_detection_config vtol_idl)
@@ -71,9 +70,9 @@ vtol_fuzz_target(fuzz_topic_vehicle_state SOURCES ${sensing_edge} INCLUDES ${sen
 vtol_fuzz_target(fuzz_topic_actuator_state SOURCES ${sensing_edge} INCLUDES ${sensing_node_dir} DEPS vtol_sensing vtol_idl)
 # The plant's edge and fault check are DART-free: compiled here without the plant.
 vtol_fuzz_target(fuzz_topic_fault_injection
-  SOURCES ${VTOL_SOURCE_DIR}/sim/node/plant_messages.cpp ${VTOL_SOURCE_DIR}/sim/src/scenario.cpp
-  INCLUDES ${VTOL_SOURCE_DIR}/sim/include ${VTOL_SOURCE_DIR}/sim/node
-  DEPS vtol_vehicle vtol_plant_truth vtol_idl)
+  SOURCES ${VTOL_SOURCE_DIR}/sim/node/plant_messages.cpp
+  INCLUDES ${VTOL_SOURCE_DIR}/sim/node
+  DEPS vtol_sim_scenario vtol_idl)
 
 # The topic seeds' writer (not a fuzz target, not a test; see make_seeds.cpp).
 add_executable(vtol-fuzz-make-seeds make_seeds.cpp)

@@ -2,51 +2,22 @@
 #include "vtol/scenario/fault_schedule.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
-
-#include "vtol/common/config.hpp"
 
 namespace vtol::scenario {
 
-namespace {
-
-ScheduledFault read_entry(const ConfigNode& entry, const vehicle::VehicleDescription& vehicle) {
-  entry.allow_only({"actuator", "kind", "efficiency", "angle_rad", "at_time_s"});
-  ScheduledFault f;
-  f.actuator_name = entry.get_string("actuator");
-  f.actuator = vehicle.actuator_index(f.actuator_name);
-  if (f.actuator < 0) entry.fail("actuator", "'" + f.actuator_name + "' is no actuator of vehicle '" + vehicle.name + "'");
-  const vehicle::ActuatorInfo& info = vehicle.actuators[f.actuator];
-  const bool rotor = info.kind == vehicle::ActuatorKind::kRotorThrust;
-  const std::string kind = entry.get_string("kind");
-  if (kind == "loss") {
-    if (!rotor) entry.fail("kind", "only a rotor can lose efficiency (" + f.actuator_name + " is a servo)");
-    f.kind = plant::FaultKind::kLoss;
-    f.value = entry.get_double_in("efficiency", 0.0, 1.0);
-  } else if (kind == "lock") {
-    if (rotor) entry.fail("kind", "a rotor cannot lock (" + f.actuator_name + ")");
-    f.kind = plant::FaultKind::kLock;
-    f.value = entry.get_double_in("angle_rad", info.min, info.max);
-  } else {
-    entry.fail("kind", "must be loss or lock, got '" + kind + "'");
-  }
-  f.at_time_s = entry.get_double_in("at_time_s", 0.0, 1e6);
-  return f;
-}
-
-}  // namespace
-
-FaultSchedule read_fault_schedule(const std::string& sim_file, const vehicle::VehicleDescription& vehicle) {
-  const ConfigNode root = ConfigNode::load_file(sim_file);
+FaultSchedule fault_schedule_of(const sim::Scenario& scenario, const vehicle::VehicleDescription& vehicle) {
   FaultSchedule schedule;
-  if (!root.has("faults")) return schedule;
-  const ConfigNode list = root["faults"];
-  if (!list.is_sequence()) list.fail("must be a list");
-  for (std::size_t i = 0; i < list.size(); ++i) schedule.push_back(read_entry(list.at(i), vehicle));
+  for (const sim::ActuatorFault& f : scenario.faults) {
+    schedule.push_back({vehicle.actuators[f.actuator].name, f.actuator, f.kind, f.value, f.at_time_s});
+  }
   std::stable_sort(schedule.begin(), schedule.end(),
                    [](const ScheduledFault& a, const ScheduledFault& b) { return a.at_time_s < b.at_time_s; });
   return schedule;
+}
+
+FaultSchedule read_fault_schedule(const std::string& sim_file, const vehicle::VehicleDescription& vehicle) {
+  return fault_schedule_of(sim::load_scenario(sim_file, vehicle), vehicle);
 }
 
 int known_fault_count(const FaultSchedule& schedule, double time_s, double control_dt_s) {

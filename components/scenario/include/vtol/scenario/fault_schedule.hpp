@@ -1,11 +1,12 @@
 // The failure knowledge of a scenario: the faults its sim file injects, with their onset
-// times, read from the sim file's `faults:` block (config/sim/README.md) so that what the
-// plant breaks and what a "known" run tells the allocator are one list.
+// times, read from the sim file's `faults:` block (config/sim/README.md) by the plant's own
+// reader (vtol/sim/scenario.hpp), so that what the plant breaks and what a "known" run
+// tells the allocator are one list read one way.
 //
 // A scenario process publishes a FaultReport holding the first known_fault_count(t) entries
-// whenever that count changes (at each onset); an "unaware" run never does. It reads the plant's schema without
-// the plant (no DART here) and checks names, kinds and values against the vehicle; it does
-// not detect or identify anything.
+// whenever that count changes (at each onset); an "unaware" run never does. The reader
+// needs no DART and checks names, kinds and values against the vehicle; nothing here
+// detects or identifies anything.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "vtol/plant/truth.hpp"
+#include "vtol/sim/scenario.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
 namespace vtol::scenario {
@@ -29,6 +31,8 @@ struct ScheduledFault {
 using FaultSchedule = std::vector<ScheduledFault>;
 
 FaultSchedule read_fault_schedule(const std::string& sim_file, const vehicle::VehicleDescription& vehicle);
+// The same from a scenario already read.
+FaultSchedule fault_schedule_of(const sim::Scenario& scenario, const vehicle::VehicleDescription& vehicle);
 
 // How many faults (a prefix of the schedule) have their onset at or before `time_s`, with
 // half a control step of tolerance as the plant's own half physics step, so a fault at
