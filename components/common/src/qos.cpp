@@ -1,6 +1,5 @@
 #include "vtol/common/qos.hpp"
 
-#include <set>
 
 namespace vtol::bus {
 
@@ -11,12 +10,8 @@ dds_duration_t to_duration(double seconds) {
 }
 
 QosProfile parse_profile(const std::string& name, const ConfigNode& n) {
-  static const std::set<std::string> known = {"reliability", "history", "depth", "durability",
-                                              "durability_service_depth", "deadline_ms",
-                                              "liveliness_lease_ms", "max_blocking_ms"};
-  for (const auto& key : n.keys()) {
-    if (!known.count(key)) n.fail(key, "unknown QoS setting");
-  }
+  n.allow_only({"reliability", "history", "depth", "durability", "durability_service_depth", "deadline_ms",
+                "liveliness_lease_ms", "max_blocking_ms"});
   QosProfile p;
   p.name = name;
   const std::string reliability = n.get_string_or("reliability", "reliable");
@@ -74,11 +69,13 @@ QosCatalog QosCatalog::load(const std::string& path) { return parse(ConfigNode::
 QosCatalog QosCatalog::parse(const ConfigNode& root) {
   QosCatalog c;
   c.source_ = root.file();
+  root.allow_only({"profiles", "topics"});
   const ConfigNode profiles = root["profiles"];
   for (const auto& name : profiles.keys()) c.profiles_[name] = parse_profile(name, profiles[name]);
   const ConfigNode topics = root["topics"];
   for (const auto& name : topics.keys()) {
     const ConfigNode t = topics[name];
+    t.allow_only({"type", "profile"});
     TopicEntry e{name, t.get_string("type"), t.get_string("profile")};
     if (!c.profiles_.count(e.profile)) t.fail("profile", "unknown QoS profile '" + e.profile + "'");
     c.topics_[name] = e;

@@ -5,10 +5,18 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace vtol::detection {
 
 namespace {
+
+// The keys a pair may take from `defaults` instead of giving them itself.
+const std::vector<std::string> kDefaultableKeys = {
+    "na", "bias", "horizon_s", "forgetting", "initial_covariance", "max_covariance_trace", "excitation_min", "min_rms",
+    "fast_memory_s", "reference_memory_s", "settle_s", "stabilisation_s", "threshold", "persistence_s", "window_s",
+    "scale_memory_s", "clip_sigma", "min_sigma", "direction", "freeze_when_alarmed", "contradiction_hold_s"};
 
 // A key is read from the pair when present, else from `defaults` (when given).
 class PairFields {
@@ -108,6 +116,9 @@ void load_effectiveness(const ConfigNode& pair, const PairFields& f, PairDetecto
 }
 
 PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigNode>& defaults, double rate_hz) {
+  std::vector<std::string> keys = kDefaultableKeys;
+  keys.insert(keys.end(), {"name", "model", "output", "inputs", "regime"});
+  pair.allow_only(keys);
   const PairFields f(pair, defaults, rate_hz);
   PairDetectorConfig c;
   c.name = pair.get_string("name");
@@ -118,6 +129,7 @@ PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigN
   if (!inputs.is_sequence()) inputs.fail("expected a list of {signal, nb, delay}");
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const ConfigNode in = inputs.at(i);
+    in.allow_only({"signal", "nb", "delay", "above", "below", "magnitude"});
     c.inputs.push_back(parse_signal_ref(in["signal"]));
     ArxInputSpec spec;
     spec.nb = static_cast<int>(in.has("nb") || c.model == ChannelModel::arx ? in.get_int_in("nb", 1, kMaxRegressors) : 1);
@@ -155,6 +167,7 @@ PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigN
     if (!regime.is_sequence()) regime.fail("expected a list of {signal, max_abs, hold_s}");
     for (std::size_t i = 0; i < regime.size(); ++i) {
       const ConfigNode r = regime.at(i);
+      r.allow_only({"signal", "max_abs", "hold_s"});
       RegimeCondition cond;
       cond.signal = parse_signal_ref(r["signal"]);
       cond.max_abs = r.get_double_in("max_abs", 0.0, 1e12);
@@ -187,6 +200,7 @@ SignalRef parse_signal_ref(const ConfigNode& where) {
 }
 
 DetectorSetup load_detector_setup(const ConfigNode& detector) {
+  detector.allow_only({"frame_rate_hz", "angles", "defaults", "pairs"});
   DetectorSetup setup;
   setup.frame_rate_hz = detector.get_double_in("frame_rate_hz", 0.1, 1e5);
   if (detector.has("angles")) {
@@ -207,7 +221,10 @@ DetectorSetup load_detector_setup(const ConfigNode& detector) {
     }
   }
   std::optional<ConfigNode> defaults;
-  if (detector.has("defaults")) defaults = detector["defaults"];
+  if (detector.has("defaults")) {
+    defaults = detector["defaults"];
+    defaults->allow_only(kDefaultableKeys);
+  }
   const ConfigNode pairs = detector["pairs"];
   if (!pairs.is_sequence() || pairs.size() == 0) pairs.fail("expected a non-empty list of pairs");
   for (std::size_t i = 0; i < pairs.size(); ++i) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace vtol::vehicle {
 
@@ -23,7 +25,16 @@ void check_ordered(const ConfigNode& node, const std::string& lo_key, double lo,
   if (!(lo < hi)) node.fail(lo_key, "minimum must be below maximum");
 }
 
+// The rotor fields rotor_defaults may give for every rotor.
+const std::vector<std::string> kRotorDefaultKeys = {"thrust_coefficient_n_per_radps2", "max_speed_radps",
+                                                    "drag_torque_coefficient_m", "time_constant_up_s",
+                                                    "time_constant_down_s", "tilt_min_rad", "tilt_max_rad",
+                                                    "tilt_rate_limit_radps", "tilt_time_constant_s"};
+
 RotorDescription parse_rotor(const ConfigNode& n, const ConfigNode& defaults) {
+  std::vector<std::string> keys = kRotorDefaultKeys;
+  keys.insert(keys.end(), {"name", "position_body_m", "spin"});
+  n.allow_only(keys);
   // A rotor field may be given per rotor; otherwise it comes from rotor_defaults.
   auto field = [&](const std::string& key) { return n.has(key) ? n : defaults; };
   RotorDescription r;
@@ -57,6 +68,8 @@ RotorDescription parse_rotor(const ConfigNode& n, const ConfigNode& defaults) {
 }
 
 SurfaceDescription parse_surface(const ConfigNode& n) {
+  n.allow_only({"name", "plate", "area_m2", "centre_of_pressure_body_m", "force_axis_body", "lift_slope_per_rad", "min_rad",
+                "max_rad", "rate_limit_radps", "time_constant_s"});
   SurfaceDescription s;
   s.name = n.get_string("name");
   s.plate = n.get_string("plate");
@@ -73,6 +86,8 @@ SurfaceDescription parse_surface(const ConfigNode& n) {
 }
 
 PlateDescription parse_plate(const ConfigNode& n) {
+  n.allow_only({"name", "area_m2", "centre_of_pressure_body_m", "normal_body", "span_axis_body", "lift_slope_per_rad",
+                "zero_lift_alpha_rad", "stall_alpha_rad", "post_stall_lift_slope_per_rad", "drag_zero", "induced_drag_factor"});
   PlateDescription p;
   p.name = n.get_string("name");
   p.area_m2 = n.get_positive("area_m2");
@@ -90,6 +105,7 @@ PlateDescription parse_plate(const ConfigNode& n) {
 }
 
 Eigen::Matrix3d parse_inertia(const ConfigNode& n) {
+  n.allow_only({"xx", "yy", "zz", "xy", "xz", "yz"});
   Eigen::Matrix3d j;
   const double xy = n.get_double_or("xy", 0.0), xz = n.get_double_or("xz", 0.0), yz = n.get_double_or("yz", 0.0);
   j << n.get_positive("xx"), -xy, -xz, -xy, n.get_positive("yy"), -yz, -xz, -yz, n.get_positive("zz");
@@ -106,6 +122,8 @@ Eigen::Matrix3d parse_inertia(const ConfigNode& n) {
 }  // namespace
 
 VehicleDescription parse_vehicle(const ConfigNode& root) {
+  root.allow_only({"name", "mass_kg", "gravity_mps2", "air_density_kgpm3", "inertia_kgm2", "rotor_defaults", "rotors",
+                   "surfaces", "aerodynamics", "envelope", "ground"});
   VehicleDescription v;
   v.source_file = root.file();
   v.name = root.get_string("name");
@@ -115,11 +133,13 @@ VehicleDescription parse_vehicle(const ConfigNode& root) {
   v.inertia_kgm2 = parse_inertia(root["inertia_kgm2"]);
 
   const ConfigNode defaults = root["rotor_defaults"];
+  if (root.has("rotor_defaults")) defaults.allow_only(kRotorDefaultKeys);
   const ConfigNode rotors = root["rotors"];
   if (!rotors.is_sequence() || rotors.size() == 0) rotors.fail("must be a non-empty list");
   for (std::size_t i = 0; i < rotors.size(); ++i) v.rotors.push_back(parse_rotor(rotors.at(i), defaults));
 
   const ConfigNode aero = root["aerodynamics"];
+  aero.allow_only({"plates", "fuselage_drag_area_m2", "damping_nm_per_radps_per_pa"});
   const ConfigNode plates = aero["plates"];
   if (!plates.is_sequence()) plates.fail("must be a list");
   std::set<std::string> plate_names;
@@ -140,6 +160,7 @@ VehicleDescription parse_vehicle(const ConfigNode& root) {
   }
 
   const ConfigNode env = root["envelope"];
+  env.allow_only({"cruise_airspeed_mps", "stall_airspeed_mps", "transition_airspeed_mps", "max_tilt_rate_schedule_radps"});
   v.envelope.cruise_airspeed_mps = env.get_positive("cruise_airspeed_mps");
   v.envelope.stall_airspeed_mps = env.get_positive("stall_airspeed_mps");
   v.envelope.transition_airspeed_mps = env.get_positive("transition_airspeed_mps");
@@ -147,6 +168,7 @@ VehicleDescription parse_vehicle(const ConfigNode& root) {
   if (v.envelope.stall_airspeed_mps >= v.envelope.cruise_airspeed_mps) env.fail("stall_airspeed_mps", "must be below cruise_airspeed_mps");
 
   const ConfigNode ground = root["ground"];
+  ground.allow_only({"gear_points_body_m", "crash_vertical_speed_mps", "crash_tilt_rad"});
   const ConfigNode gear = ground["gear_points_body_m"];
   if (!gear.is_sequence() || gear.size() < 3) gear.fail("needs at least 3 contact points");
   for (std::size_t i = 0; i < gear.size(); ++i) v.ground.gear_points_body_m.push_back(gear.at(i).as_vector3());

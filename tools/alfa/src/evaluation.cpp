@@ -16,6 +16,7 @@ namespace vtol::alfa {
 EvalConfig load_eval_config(const std::string& path) { return load_eval_config(ConfigNode::load_file(path)); }
 
 EvalConfig load_eval_config(const ConfigNode& root) {
+  root.allow_only({"frames", "detector", "cv"});
   EvalConfig c;
   c.file = root.file();
   c.frames = load_frame_spec(root["frames"]);

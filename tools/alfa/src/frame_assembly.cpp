@@ -8,6 +8,7 @@
 namespace vtol::alfa {
 
 FrameSpec load_frame_spec(const ConfigNode& frames) {
+  frames.allow_only({"clock_topic", "max_age_s", "signals"});
   FrameSpec spec;
   spec.clock_topic = frames.get_string("clock_topic");
   spec.max_age_s = frames.get_double_in("max_age_s", 0.0, 3600.0);
@@ -20,6 +21,7 @@ FrameSpec load_frame_spec(const ConfigNode& frames) {
   }
   for (const std::string& name : names) {
     const ConfigNode s = signals[name];
+    s.allow_only({"topic", "measured", "commanded", "scale"});
     if (name.size() > 23) s.fail("signal name longer than 23 characters (SignalPair.name is string<23>)");
     SignalSource src;
     src.name = name;

@@ -46,6 +46,7 @@ std::string flow_text(const YAML::Node& n) {
 
 SearchSpace load_search_space(const ConfigNode& root) {
   const ConfigNode cv = root["cv"];
+  cv.allow_only({"folds", "parameters"});
   SearchSpace space;
   const std::string folds = cv.get_string_or("folds", "flight");
   if (folds == "flight") {
@@ -59,6 +60,7 @@ SearchSpace load_search_space(const ConfigNode& root) {
   if (!params.is_sequence() || params.size() == 0) params.fail("expected a non-empty list of {pair, key, values}");
   for (std::size_t i = 0; i < params.size(); ++i) {
     const ConfigNode p = params.at(i);
+    p.allow_only({"pair", "key", "values"});
     SearchParameter s{p.get_string("pair"), p.get_string("key"), {}, {}, p};
     if (!pair_node(root.yaml(), s.pair).IsDefined()) p.fail("pair", "no pair '" + s.pair + "' in detector.pairs");
     split_key(p, s.key);

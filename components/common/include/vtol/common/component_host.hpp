@@ -213,10 +213,7 @@ class ComponentHost {
   bool lockstep() const { return options_.lockstep; }
   const HostOptions& options() const { return options_; }
   const Log& log() const { return log_; }
-  Participant& participant() { return participant_; }
   const HostCounters& counters() const { return counters_; }
-  bool computed_any() const { return last_step_.has_value(); }
-  std::optional<uint64_t> last_step() const { return last_step_; }
 
   // One pass of the loop without waiting (tests drive the host with it).
   void spin_once(StepComponent& component);
