@@ -20,7 +20,8 @@
 #   SENSORS           a sensor suite file in place of the scenario's
 #   SOLVER            allocator solver override (ipopt, active_set, pinv, ...)
 #   RUN_DIR           recording/ and summary.json go here (default out/NAME/KNOWLEDGE)
-#   DETECTION_CONFIG  detector bank and its processes (default config/detection/tiltrotor.yaml)
+#   DETECTION_CONFIG  detector bank and its processes in place of the scenario's files.detection
+#                     (default config/detection/tiltrotor.yaml)
 #   VTOL_BIN          directory of the executables (default: found on PATH)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,10 +42,11 @@ case "$mode" in lockstep|realtime) ;; *) die "MODE must be lockstep or realtime"
 host=()
 [[ "$mode" == realtime ]] && host=(--no-lockstep)
 identifier=${IDENTIFIER:-$([[ "$knowledge" == identified ]] && echo yes || echo no)}
-detection_file=${DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
 
 describe=$("$(exe vtol-scenario)" --scenario "$scenario_file" --describe) || exit 2
 field() { sed -n "s/^$1=//p" <<<"$describe"; }
+detection_file=${DETECTION_CONFIG:-$(field detection_file)}
+[[ -f "$detection_file" ]] || die "DETECTION_CONFIG: no file '$detection_file'"
 name=$(field name)
 sensors_file=${SENSORS:-$(field sensors_file)}
 [[ -f "$sensors_file" ]] || die "SENSORS: no file '$sensors_file'"

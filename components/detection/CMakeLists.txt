@@ -10,6 +10,7 @@ vtol_library(vtol_detection
     src/effectiveness_estimator.cpp
     src/pair_detector.cpp
     src/detector_bank.cpp
+    src/rate_limited_bank.cpp
   DEPS vtol_common_types Eigen3::Eigen)
 
 vtol_library(vtol_detection_config

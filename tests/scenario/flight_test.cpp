@@ -77,6 +77,33 @@ TEST(ClosedLoop, IsDeterministic) {
   EXPECT_DOUBLE_EQ(first.trace()[1250].time_s, 5.0);
 }
 
+TEST(ClosedLoop, FliesTheDetectorBankOnSensingsFrames) {
+  // The detectors of files.detection watch the loop as the detector processes watch the
+  // SignalFrame topic: quiet in the hover before the motor loss at 5 s, an alarm within
+  // 2 s after it (identified mode: the processes' roll_rate pair alarms at 5.22 s,
+  // docs/SCENARIOS.md; told at once, known mode compensates before any pair sees it).
+  ScenarioDefinition d = load_scenario_definition(scenario_file_for("hover_motor_loss"));
+  d.duration_s = 8.0;
+  const ScenarioSetup setup = load_scenario_setup(d);
+  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, false, true});
+  std::vector<AlarmChange> raised;
+  while (loop.step()) {
+    for (const AlarmChange& a : loop.alarm_changes()) {
+      if (a.raised) raised.push_back(a);
+    }
+  }
+  ASSERT_FALSE(raised.empty()) << "no pair alarmed after the motor loss";
+  EXPECT_GE(raised.front().time_s, 5.0) << raised.front().pair << " alarmed before the onset";
+  EXPECT_LE(raised.front().time_s, 7.0) << raised.front().pair;
+  // Without detectors nothing is reported.
+  ClosedLoopOptions quiet{FaultKnowledge::kKnown, false, true};
+  quiet.detectors = false;
+  ClosedLoop blind(setup, quiet);
+  bool any = false;
+  while (blind.step()) any = any || !blind.alarm_changes().empty();
+  EXPECT_FALSE(any);
+}
+
 class KnownFailure : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KnownFailure, FliesWithinItsCriteria) {

@@ -17,22 +17,22 @@ void copy_text(char (&dst)[N], const std::string& src) {
 }  // namespace
 
 DetectorNode::DetectorNode(bus::Participant& participant, const DetectorBankConfig& bank, bus::HostOptions options,
-                           std::int64_t frame_period_ns)
+                           double frame_rate_hz)
     : host_(participant, std::move(options)),
-      decimator_(frame_period_ns),
-      bank_(bank),
+      bank_(bank, frame_rate_hz),
       frames_(host_.trigger<vtol_msg_SignalFrame>("SignalFrame", [this](const vtol_msg_SignalFrame&) {
         ++counters_.frames;
         return true;
       })),
       residual_writer_(participant, "PairResidual"),
       alarm_writer_(participant, "Alarm") {
-  residuals_.resize(bank_.pair_count());
-  for (std::size_t p = 0; p < bank_.pair_count(); ++p) {
+  const DetectorBank& pairs = bank_.bank();
+  residuals_.resize(pairs.pair_count());
+  for (std::size_t p = 0; p < pairs.pair_count(); ++p) {
     std::memset(&residuals_[p], 0, sizeof residuals_[p]);
-    copy_text(residuals_[p].pair, bank_.pair_name(p));
+    copy_text(residuals_[p].pair, pairs.pair_name(p));
   }
-  alarms_.resize(bank_.pair_count());
+  alarms_.resize(pairs.pair_count());
 }
 
 std::string DetectorNode::summary() const {
@@ -82,7 +82,7 @@ void DetectorNode::publish_outputs(const FrameResult& result, std::uint64_t step
     vtol_msg_Alarm& a = alarms_[alarm_count_++];
     std::memset(&a, 0, sizeof a);
     bus::stamp(a, step, e.stamp_ns, id);
-    copy_text(a.pair, bank_.pair_name(e.pair));
+    copy_text(a.pair, bank_.bank().pair_name(e.pair));
     a.raised = e.raised;
     a.onset_stamp_ns = e.onset_stamp_ns;
     a.z_score = e.statistic;
@@ -120,21 +120,19 @@ void DetectorNode::step(const bus::StepContext& ctx) {
     reject(frame_check_name(check), step);
     return;
   }
-  if (decimator_.skip(message.header.stamp_ns)) {
-    // Faster than the configured rate: the models are fitted per sample at that rate (ARX
-    // orders, forgetting factor), so good frames between its ticks are acknowledged, not used.
-    ++counters_.decimated;
-    return;
+  switch (bank_.step(frame_)) {
+    case FrameOutcome::kDecimated:  // between the configured rate's ticks: acknowledged, not used
+      ++counters_.decimated;
+      return;
+    case FrameOutcome::kRejectedStamp:
+      ++counters_.rejected_stamp;
+      reject("stamp does not increase", step);
+      return;
+    case FrameOutcome::kStepped:
+      ++counters_.accepted;
+      publish_outputs(bank_.result(), step);
+      return;
   }
-  const FrameResult& result = bank_.step(frame_);
-  if (!result.accepted) {
-    ++counters_.rejected_stamp;
-    reject("stamp does not increase", step);
-    return;
-  }
-  ++counters_.accepted;
-  decimator_.used(message.header.stamp_ns);
-  publish_outputs(result, step);
 }
 
 }  // namespace vtol::detection

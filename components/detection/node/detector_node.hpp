@@ -19,7 +19,7 @@
 
 #include "vtol/common/component_host.hpp"
 #include "vtol/detection/detector_bank.hpp"
-#include "vtol/detection/frame_decimator.hpp"
+#include "vtol/detection/rate_limited_bank.hpp"
 
 namespace vtol::detection {
 
@@ -38,11 +38,11 @@ struct DetectorNodeCounters {
 class DetectorNode final : public bus::StepComponent {
  public:
   // Creates every endpoint; throws std::invalid_argument on an invalid bank configuration.
-  // frame_period_ns: the configuration's frame period (frame_rate_hz). From a source
-  // clearly faster (sensing publishes at the control rate) good frames between its ticks
-  // are acknowledged and skipped. 0: use every frame.
+  // frame_rate_hz: the configuration's frame rate. From a source clearly faster (sensing
+  // publishes at the control rate) good frames between its ticks are acknowledged and
+  // skipped (RateLimitedBank). 0: use every frame.
   DetectorNode(bus::Participant& participant, const DetectorBankConfig& bank, bus::HostOptions options,
-               std::int64_t frame_period_ns);
+               double frame_rate_hz);
   int run() { return host_.run(*this); }
 
   void step(const bus::StepContext& ctx) override;
@@ -50,7 +50,7 @@ class DetectorNode final : public bus::StepComponent {
   bus::ComponentHealth health() const override;
 
   const DetectorNodeCounters& counters() const { return counters_; }
-  const DetectorBank& bank() const { return bank_; }
+  const DetectorBank& bank() const { return bank_.bank(); }
   // One line: "frames N accepted N rejected R (malformed a, non-finite b, stamp c) repeated r missed m alarms k
   // decimated d".
   std::string summary() const;
@@ -60,8 +60,7 @@ class DetectorNode final : public bus::StepComponent {
   void reject(const char* reason, std::uint64_t step);
 
   bus::ComponentHost host_;
-  FrameDecimator decimator_;  // the configuration's frame rate
-  DetectorBank bank_;
+  RateLimitedBank bank_;
   bus::StepInput<vtol_msg_SignalFrame>& frames_;
   bus::Writer<vtol_msg_PairResidual> residual_writer_;
   bus::Writer<vtol_msg_Alarm> alarm_writer_;

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
                                  vtol::bus::with_host_switch_flags({"list-processes"}));
     if (!args.positional().empty()) throw vtol::UsageError("unexpected argument '" + args.positional()[0] + "'");
     const vtol::ConfigNode root = vtol::ConfigNode::load_file(vtol::config_path(args.require("config")));
+    // An ALFA evaluation file (frames, cv) is a detector file too: replay flies its bank.
+    root.allow_only({"detector", "processes", "frames", "cv"});
     const vtol::ConfigNode detector = root["detector"];
     vtol::detection::DetectorSetup setup;
     try {
@@ -77,8 +79,7 @@ int main(int argc, char** argv) {
       options.lockstep = false;
     }
     vtol::bus::Participant participant;
-    vtol::detection::DetectorNode node(participant, setup.bank, options,
-                                       static_cast<std::int64_t>(std::llround(1e9 / setup.frame_rate_hz)));
+    vtol::detection::DetectorNode node(participant, setup.bank, options, setup.frame_rate_hz);
     node.run();
     std::printf("%s\n", node.summary().c_str());
     return vtol::kExitOk;

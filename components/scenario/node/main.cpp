@@ -27,9 +27,9 @@ int main(int argc, char** argv) {
       std::printf("name=%s\nsim_file=%s\nduration_s=%.6f\nfailure=%s\n", setup.definition.name.c_str(),
                   setup.definition.sim_file.c_str(), setup.definition.run_duration_s(), has_failure ? "yes" : "no");
       std::printf("vehicle_file=%s\nplant_file=%s\nsensors_file=%s\ncontroller_file=%s\nallocation_file=%s\n"
-                  "identification_file=%s\n",
+                  "identification_file=%s\ndetection_file=%s\n",
                   f.vehicle.c_str(), f.plant.c_str(), f.sensors.c_str(), f.controller.c_str(), f.allocation.c_str(),
-                  f.identification.c_str());
+                  f.identification.c_str(), f.detection.c_str());
       return 0;
     }
     vtol::scenario::ScenarioNodeOptions options;

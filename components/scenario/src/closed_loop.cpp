@@ -5,6 +5,7 @@
 
 #include "vtol/allocation/measured_operating_point.hpp"
 #include "vtol/control/sensor_estimate.hpp"
+#include "vtol/sensing/signal_pairing.hpp"
 
 namespace vtol::scenario {
 
@@ -38,6 +39,9 @@ ClosedLoop::ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& opti
   // from allocation::startup_command at its first step.
   if (options_.knowledge == FaultKnowledge::kIdentified) {
     identifier_ = std::make_unique<identification::FaultIdentifier>(setup.vehicle, setup.identification, setup.controller.dt_s);
+  }
+  if (options_.detectors) {
+    detectors_ = std::make_unique<detection::RateLimitedBank>(setup.detection.bank, setup.detection.frame_rate_hz);
   }
   if (options_.record_trace) trace_.reserve(static_cast<std::size_t>(total_steps_) + 1);
 }
@@ -81,8 +85,10 @@ bool ClosedLoop::step() {
   const plant::ActuatorTruth& actual = plant_->actuator_state();
 
   const sensing::SensorSample& sample = sensors_.update(truth, actual);
+  watch(sample, t);
   controller_->set_unallocated_moment(unallocated_moment_body_nm_);
   const control::ControllerOutput& out = controller_->step(control::estimate_from(sample));
+  last_setpoint_ = out.setpoint;
 
   update_fault_knowledge(t);
   const bool first_step = steps_ == 0;
@@ -127,6 +133,17 @@ bool ClosedLoop::step() {
   ++steps_;
   over_ = steps_ >= total_steps_ || (crashed && options_.stop_on_crash);
   return !over_;
+}
+
+void ClosedLoop::watch(const sensing::SensorSample& sample, double time_s) {
+  alarm_changes_.clear();
+  if (!detectors_) return;
+  SignalFrame frame = last_setpoint_ ? sensing::pair_signals(*last_setpoint_, sample) : sensing::frame_without_setpoint(sample);
+  frame.stamp_ns = static_cast<std::int64_t>(std::llround(time_s * 1e9));
+  if (detectors_->step(frame) != detection::FrameOutcome::kStepped) return;
+  for (const detection::AlarmEvent& e : detectors_->result().events) {
+    alarm_changes_.push_back({detectors_->bank().pair_name(e.pair), e.raised, static_cast<double>(e.stamp_ns) * 1e-9});
+  }
 }
 
 ClosedLoopResult ClosedLoop::result() const {

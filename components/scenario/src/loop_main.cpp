@@ -1,6 +1,6 @@
 // vtol-scenario-loop: flies one scenario in-process (ClosedLoop, no DDS) and writes what the
 // multi-process run writes for the judge: summary.json (with the identifier's reports, as
-// the scenario process records them; no detectors fly here, so no alarms), and with
+// the scenario process records them, and the alarms of the detector bank), and with
 // --trace a CSV trace.
 //
 //   vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--sensors FILE]
@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
     for (bool running = true; running;) {
       const double sample_time_s = loop.time_s();
       running = loop.step();
+      for (const AlarmChange& a : loop.alarm_changes()) pipeline.on_alarm(a.pair, a.raised, a.time_s);
       const vtol::identification::FaultIdentifier* id = loop.identifier();
       if (id && id->faults().revision != reported_revision) {
         reported_revision = id->faults().revision;

@@ -70,11 +70,11 @@ ScenarioCriteria parse_criteria(const ConfigNode& n) {
 }
 
 ScenarioFiles parse_files(const ConfigNode& n) {
-  n.allow_only({"vehicle", "plant", "sensors", "controller", "allocation", "identification"});
+  const std::vector<std::string> keys = {"vehicle", "plant", "sensors", "controller", "allocation", "identification", "detection"};
+  n.allow_only(keys);
   ScenarioFiles f;
-  std::string* fields[] = {&f.vehicle, &f.plant, &f.sensors, &f.controller, &f.allocation, &f.identification};
-  const char* keys[] = {"vehicle", "plant", "sensors", "controller", "allocation", "identification"};
-  for (int i = 0; i < 6; ++i) *fields[i] = n.has(keys[i]) ? existing_file(n, keys[i]) : config_path(*fields[i]);
+  std::string* fields[] = {&f.vehicle, &f.plant, &f.sensors, &f.controller, &f.allocation, &f.identification, &f.detection};
+  for (std::size_t i = 0; i < keys.size(); ++i) *fields[i] = n.has(keys[i]) ? existing_file(n, keys[i]) : config_path(*fields[i]);
   return f;
 }
 

@@ -2,6 +2,9 @@
 #include "vtol/scenario/scenario_setup.hpp"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "vtol/detection/detector_bank.hpp"
 
 namespace vtol::scenario {
 
@@ -12,12 +15,20 @@ ScenarioSetup load_scenario_setup(const ScenarioDefinition& definition) {
   s.vehicle = vehicle::load_vehicle(f.vehicle);
   s.plant = sim::load_plant_config(f.plant, s.vehicle);
   s.sim = sim::load_scenario(definition.sim_file, s.vehicle);
+  s.faults = fault_schedule_of(s.sim, s.vehicle);
   s.sim.duration_s = definition.run_duration_s();
   s.sensors = sensing::load_sensor_config(f.sensors);
   s.controller = control::load_controller_config(f.controller, s.vehicle);
   s.allocation = allocation::load_allocation_config(f.allocation);
   s.identification = identification::load_identification_config(f.identification);
-  s.faults = read_fault_schedule(definition.sim_file, s.vehicle);
+  const ConfigNode detection_root = ConfigNode::load_file(f.detection);
+  const ConfigNode detector = detection_root["detector"];
+  try {
+    s.detection = detection::load_detector_setup(detector);
+    detection::DetectorBank check(s.detection.bank);
+  } catch (const std::invalid_argument& e) {
+    detector.fail(e.what());
+  }
 
   const double plant_dt_s = 1.0 / s.plant.control_rate_hz;
   if (std::abs(s.controller.dt_s - plant_dt_s) > 1e-9) {

@@ -17,6 +17,9 @@
 // names from sample k and the command in force since sample k-1, from step k+1 on (the
 // FaultReport a vtol-identifier process publishes for step k, after ActuatorCommand k). The allocator's solve budget runs on a frozen clock, so results do not
 // depend on the machine's speed (a run is deterministic); solve times are not measured.
+// The detector bank of files.detection watches sensing's SignalFrame of each step (sample k
+// paired with setpoint k-1, as the sensing process pairs them), at its configured rate, as
+// the detector processes do; its alarms are reported, not acted on.
 // Stops at the run duration or at a crash.
 #pragma once
 
@@ -27,6 +30,7 @@
 
 #include "vtol/allocation/step_allocator.hpp"
 #include "vtol/control/flight_controller.hpp"
+#include "vtol/detection/rate_limited_bank.hpp"
 #include "vtol/identification/fault_identifier.hpp"
 #include "vtol/scenario/scenario_judge.hpp"
 #include "vtol/scenario/scenario_setup.hpp"
@@ -44,6 +48,14 @@ struct ClosedLoopOptions {
   FaultKnowledge knowledge = FaultKnowledge::kKnown;
   bool record_trace = false;
   bool stop_on_crash = true;
+  bool detectors = true;     // fly the detector bank of files.detection
+};
+
+// A detector alarm raised or cleared at one step.
+struct AlarmChange {
+  std::string pair;
+  bool raised = false;
+  double time_s = 0.0;       // the frame's time
 };
 
 // One control step of the loop, for plots and checks.
@@ -89,6 +101,8 @@ class ClosedLoop {
   const identification::FaultIdentifier* identifier() const { return identifier_.get(); }
   // The fault set the allocator is given now.
   const allocation::FaultSet& fault_set() const { return fault_set_; }
+  // The alarms raised or cleared by the last step (empty without detectors).
+  const std::vector<AlarmChange>& alarm_changes() const { return alarm_changes_; }
 
  private:
   struct FrozenClock final : allocation::SolveClock {
@@ -96,6 +110,7 @@ class ClosedLoop {
   };
   void update_fault_knowledge(double time_s);
   void update_identified_faults(const sensing::SensorSample& sample, const allocation::ActuatorVector& command_in_force);
+  void watch(const sensing::SensorSample& sample, double time_s);
 
   const ScenarioSetup& setup_;
   ClosedLoopOptions options_;
@@ -107,6 +122,9 @@ class ClosedLoop {
   ScenarioJudge judge_;
   allocation::FaultSet fault_set_;
   std::unique_ptr<identification::FaultIdentifier> identifier_;
+  std::unique_ptr<detection::RateLimitedBank> detectors_;
+  std::optional<ControlSetpoint> last_setpoint_;   // the setpoint of step k-1, sensing's pairing
+  std::vector<AlarmChange> alarm_changes_;
   unsigned identified_revision_ = 0;
   int known_faults_ = 0;
   Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();  // saturation feedback

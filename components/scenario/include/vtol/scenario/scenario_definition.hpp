@@ -101,6 +101,7 @@ struct ScenarioFiles {
   std::string controller = "config/control/tiltrotor.yaml";
   std::string allocation = "config/allocation/allocation.yaml";
   std::string identification = "config/identification/tiltrotor.yaml";
+  std::string detection = "config/detection/tiltrotor.yaml";   // the detector bank and its processes
 };
 
 // How the plant scenario starts, as far as the mission must agree with it.

@@ -11,6 +11,7 @@
 
 #include "vtol/allocation/allocation_config.hpp"
 #include "vtol/control/controller_config.hpp"
+#include "vtol/detection/detection_config.hpp"
 #include "vtol/identification/identification_config.hpp"
 #include "vtol/scenario/fault_schedule.hpp"
 #include "vtol/scenario/scenario_definition.hpp"
@@ -30,6 +31,7 @@ struct ScenarioSetup {
   control::ControllerConfig controller;
   allocation::AllocationConfig allocation;
   identification::IdentificationConfig identification;
+  detection::DetectorSetup detection;   // the detector bank of files.detection
   FaultSchedule faults;                 // the sim file's injected faults (the known failure)
 };
 
