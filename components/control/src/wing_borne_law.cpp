@@ -34,6 +34,7 @@ EnergyInputs WingBorneLaw::energy_inputs(const FlightState& s, const MissionTarg
 }
 
 void WingBorneLaw::engage(const FlightState& s, const MissionTarget& target, double thrust_n) {
+  reference_airspeed_mps_ = s.airspeed_mps;
   energy_.engage(energy_inputs(s, target, s.euler_rpy_rad.x()), thrust_n, s.euler_rpy_rad.y());
 }
 
@@ -50,15 +51,19 @@ PhaseCommand WingBorneLaw::update(const FlightState& s, const MissionTarget& tar
   const double course = s.ground_speed_mps() > 1.0 ? std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x()) : s.yaw_rad();
   const double yaw_rate = gravity_mps2_ * std::tan(bank) / std::max(s.airspeed_mps, 1.0);
   const double roll = s.euler_rpy_rad.x(), pitch = s.euler_rpy_rad.y();
+  if (!reference_airspeed_mps_) reference_airspeed_mps_ = s.airspeed_mps;
+  const double max_step = config_.max_airspeed_rate_mps2 * dt_s;
+  *reference_airspeed_mps_ += std::clamp(target.airspeed_mps - *reference_airspeed_mps_, -max_step, max_step);
+  const double reference_airspeed = *reference_airspeed_mps_;
   out.rate_feedforward_body_radps =
       yaw_rate * Eigen::Vector3d(-std::sin(pitch), std::sin(roll) * std::cos(pitch), std::cos(roll) * std::cos(pitch));
   out.attitude_setpoint = quaternion_from_euler_rpy(Eigen::Vector3d(bank, energy.pitch_setpoint_rad, course));
 
   out.force_body_n = Eigen::Vector3d(energy.thrust_n, 0.0, 0.0);
   out.position_setpoint_ned_m = target.position_ned_m;
-  out.velocity_setpoint_ned_mps = Eigen::Vector3d(target.airspeed_mps * std::cos(course),
-                                                  target.airspeed_mps * std::sin(course), -energy.climb_rate_setpoint_mps);
-  out.airspeed_setpoint_mps = target.airspeed_mps;
+  out.velocity_setpoint_ned_mps = Eigen::Vector3d(reference_airspeed * std::cos(course),
+                                                  reference_airspeed * std::sin(course), -energy.climb_rate_setpoint_mps);
+  out.airspeed_setpoint_mps = reference_airspeed;
   out.altitude_setpoint_m = -target.position_ned_m.z();
   return out;
 }

@@ -4,7 +4,14 @@
 // feedforward. The actuator force is (T, 0, 0): the wing carries the vehicle; T covers the
 // estimated drag plus the energy rate. Lift required in a level turn, m g / cos(bank),
 // sets the trim angle of attack.
+//
+// The published airspeed and velocity setpoints are the reference the energy loop drives
+// the vehicle along: the target airspeed approached at most at max_airspeed_rate_mps2 (the
+// loop's own acceleration limit), not a step to the target. What the detectors compare the
+// measured motion with is then what the loop can follow; control is unchanged.
 #pragma once
+
+#include <optional>
 
 #include "vtol/control/airframe_aero_estimate.hpp"
 #include "vtol/control/controller_config.hpp"
@@ -32,6 +39,7 @@ class WingBorneLaw {
   double mass_kg_;
   double gravity_mps2_;
   TotalEnergyController energy_;
+  std::optional<double> reference_airspeed_mps_;   // from the first update or engage on
 };
 
 }  // namespace vtol::control
