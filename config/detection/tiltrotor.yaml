@@ -28,17 +28,33 @@ detector:
     clip_sigma: 3.0
     min_sigma: 1.0e-6
     direction: both
+    # Airborne only: on the gear the ground carries the vehicle and no commanded/measured
+    # relation of flight holds (touchdown alone raised 7 alarms over mission_nominal). 1.5 m
+    # is ~2 sigma of the GNSS height noise above the ground; the hold lets the take-off
+    # transient pass and keeps a noisy height near the ground from re-arming the pairs.
+    regime:
+      - {signal: height.measured, min_abs: 1.5, hold_s: 3.0}
+  # Spread floors (min_sigma, the smallest window-mean spread a Z-score divides by): a pair
+  # learnt in a still hover knows a spread far below anything that matters, and then calls a
+  # 0.3 deg heading wobble in the back-transition or a gust's 0.1 m/s a failure. The floors
+  # sit at 2-3x the window mean's sensor noise (gyro 0.003 rad/s, GNSS velocity 0.05 m/s at
+  # 10 Hz, airspeed 0.3 m/s, heading 0.005 rad per sample), so an alarm needs a mean error
+  # change of at least 5 floors: 1 deg of heading, 0.015 rad/s, 0.1 m/s, 0.5 m/s.
+  # The airspeed pair models the energy loop of wing-borne flight: it is scored above the
+  # stall speed only (10 m/s, config/vehicle/tiltrotor.yaml), not in the back-transition's
+  # stalled wing.
   pairs:
     - {name: roll,       output: roll.measured,       inputs: [{signal: roll.commanded,       nb: 3}]}
     - {name: pitch,      output: pitch.measured,      inputs: [{signal: pitch.commanded,      nb: 3}]}
-    - {name: yaw,        output: yaw.measured,        inputs: [{signal: yaw.commanded,        nb: 3}]}
-    - {name: roll_rate,  output: roll_rate.measured,  inputs: [{signal: roll_rate.commanded,  nb: 3}]}
-    - {name: pitch_rate, output: pitch_rate.measured, inputs: [{signal: pitch_rate.commanded, nb: 3}]}
-    - {name: yaw_rate,   output: yaw_rate.measured,   inputs: [{signal: yaw_rate.commanded,   nb: 3}]}
-    - {name: velocity_x, output: velocity_x.measured, inputs: [{signal: velocity_x.commanded, nb: 3}]}
-    - {name: velocity_y, output: velocity_y.measured, inputs: [{signal: velocity_y.commanded, nb: 3}]}
-    - {name: velocity_z, output: velocity_z.measured, inputs: [{signal: velocity_z.commanded, nb: 3}]}
-    - {name: airspeed,   output: airspeed.measured,   inputs: [{signal: airspeed.commanded,   nb: 3}]}
+    - {name: yaw,        output: yaw.measured,        inputs: [{signal: yaw.commanded,        nb: 3}], min_sigma: 0.0035}
+    - {name: roll_rate,  output: roll_rate.measured,  inputs: [{signal: roll_rate.commanded,  nb: 3}], min_sigma: 0.003}
+    - {name: pitch_rate, output: pitch_rate.measured, inputs: [{signal: pitch_rate.commanded, nb: 3}], min_sigma: 0.003}
+    - {name: yaw_rate,   output: yaw_rate.measured,   inputs: [{signal: yaw_rate.commanded,   nb: 3}], min_sigma: 0.003}
+    - {name: velocity_x, output: velocity_x.measured, inputs: [{signal: velocity_x.commanded, nb: 3}], min_sigma: 0.02}
+    - {name: velocity_y, output: velocity_y.measured, inputs: [{signal: velocity_y.commanded, nb: 3}], min_sigma: 0.02}
+    - {name: velocity_z, output: velocity_z.measured, inputs: [{signal: velocity_z.commanded, nb: 3}], min_sigma: 0.02}
+    - {name: airspeed,   output: airspeed.measured,   inputs: [{signal: airspeed.commanded,   nb: 3}], min_sigma: 0.1,
+       regime: [{signal: height.measured, min_abs: 1.5, hold_s: 3.0}, {signal: airspeed.measured, min_abs: 10.0, hold_s: 1.0}]}
 
 # How the main job hosts the pairs (deploy/run.sh, deploy/docker-compose.yml): one
 # vtol-detector process per entry, each a lockstep participant acknowledging under its id.

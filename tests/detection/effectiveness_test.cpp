@@ -185,6 +185,37 @@ TEST(RegimeCondition, HoldKeepsTheChannelOutForItsDuration) {
   EXPECT_LE(t, 680);
 }
 
+TEST(RegimeCondition, AMinimumGatesTheChannelBelowIt) {
+  // The same manoeuvre expressed as a floor: the regime is |pitch| >= 1 (2 outside the
+  // manoeuvre, 0.5 inside it), defaulted for every pair. The drop inside is ignored, the
+  // fault after it found.
+  std::string text = kRegime;
+  text.replace(text.find("    regime: [{signal: pitch.commanded, max_abs: 15, hold_s: 2}]\n"), 65, "");
+  text.replace(text.find("clip_sigma: 3}"), 14, "clip_sigma: 3,\n           regime: [{signal: pitch.commanded, min_abs: 1, hold_s: 2}]}");
+  DetectorBank bank(load_detector_setup(ConfigNode::parse(text)).bank);
+  SignalFrame f;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  int first = -1;
+  for (int t = 0; t < 1200 && first < 0; ++t) {
+    const bool manoeuvre = t >= 600 && t < 650;
+    const double cmd = std::sin(0.02 * t);
+    double fx = 0.8 * cmd + 1.0 + noise(rng);
+    if (manoeuvre || t >= 900) fx -= 2.0;
+    f.stamp_ns = t * 100'000'000LL;
+    f.signals = {{"fx", 0, fx, true}, {"cmd", cmd, 0, true}, {"pitch", manoeuvre ? 0.5 : 2.0, 0, true}};
+    for (const AlarmEvent& e : bank.step(f).events) {
+      if (e.raised && first < 0) first = t;
+    }
+  }
+  EXPECT_GE(first, 900) << "the drop inside the manoeuvre raised an alarm";
+  EXPECT_LE(first, 910);
+  // A floor at or above the ceiling is a config error.
+  std::string inverted = kRegime;
+  inverted.replace(inverted.find("max_abs: 15"), 11, "min_abs: 20, max_abs: 15");
+  EXPECT_THROW(load_detector_setup(ConfigNode::parse(inverted)), ConfigError);
+}
+
 TEST(EffectivenessConfig, ErrorsNameTheField) {
   std::string two_inputs = kChannels;
   two_inputs.replace(two_inputs.find("[{signal: roll.error, delay: 4}]"), 31,

@@ -41,14 +41,16 @@ const SignalSample& pair_named(const SignalFrame& f, const std::string& name) {
 }
 
 TEST(SignalPairing, PairsCarryTheRightSignals) {
-  const ControlSetpoint sp = distinct_setpoint();
-  const SensorSample s = distinct_sample();
+  ControlSetpoint sp = distinct_setpoint();
+  sp.altitude_m = 21.5;
+  SensorSample s = distinct_sample();
+  s.position_ned_m.z() = -19.25;
   const SignalFrame f = pair_signals(sp, s);
-  ASSERT_EQ(f.signals.size(), 10u);
+  ASSERT_EQ(f.signals.size(), 11u);
   EXPECT_EQ(f.stamp_ns, 400'000'000);
   const char* expected_names[] = {"roll",       "pitch",    "yaw",       "velocity_x", "velocity_y",
-                                  "velocity_z", "airspeed", "roll_rate", "pitch_rate", "yaw_rate"};
-  for (int i = 0; i < 10; ++i) {
+                                  "velocity_z", "airspeed", "roll_rate", "pitch_rate", "yaw_rate", "height"};
+  for (int i = 0; i < 11; ++i) {
     EXPECT_EQ(f.signals[i].name, expected_names[i]);
     EXPECT_LE(f.signals[i].name.size(), 23u);  // the topic's string bound
     EXPECT_TRUE(f.signals[i].valid) << f.signals[i].name;
@@ -63,6 +65,8 @@ TEST(SignalPairing, PairsCarryTheRightSignals) {
   }
   EXPECT_EQ(pair_named(f, "airspeed").commanded, 18.0);
   EXPECT_EQ(pair_named(f, "airspeed").measured, 17.6);
+  EXPECT_EQ(pair_named(f, "height").commanded, sp.altitude_m);
+  EXPECT_EQ(pair_named(f, "height").measured, -s.position_ned_m.z());
 }
 
 TEST(SignalPairing, MeasuredYawIsUnwrappedNextToTheCommand) {

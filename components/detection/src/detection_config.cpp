@@ -16,7 +16,7 @@ namespace {
 const std::vector<std::string> kDefaultableKeys = {
     "na", "bias", "horizon_s", "forgetting", "initial_covariance", "max_covariance_trace", "excitation_min", "min_rms",
     "fast_memory_s", "reference_memory_s", "settle_s", "stabilisation_s", "threshold", "persistence_s", "window_s",
-    "scale_memory_s", "clip_sigma", "min_sigma", "direction", "freeze_when_alarmed", "contradiction_hold_s"};
+    "scale_memory_s", "clip_sigma", "min_sigma", "direction", "freeze_when_alarmed", "contradiction_hold_s", "regime"};
 
 // A key is read from the pair when present, else from `defaults` (when given).
 class PairFields {
@@ -117,7 +117,7 @@ void load_effectiveness(const ConfigNode& pair, const PairFields& f, PairDetecto
 
 PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigNode>& defaults, double rate_hz) {
   std::vector<std::string> keys = kDefaultableKeys;
-  keys.insert(keys.end(), {"name", "model", "output", "inputs", "regime"});
+  keys.insert(keys.end(), {"name", "model", "output", "inputs"});
   pair.allow_only(keys);
   const PairFields f(pair, defaults, rate_hz);
   PairDetectorConfig c;
@@ -162,15 +162,18 @@ PairDetectorConfig load_pair(const ConfigNode& pair, const std::optional<ConfigN
   if (m.contradiction_hold_samples > 0 && m.direction == AlarmDirection::both) {
     f.owner("contradiction_hold_s").fail("contradiction_hold_s", "needs a one-sided direction (above or below)");
   }
-  if (pair.has("regime")) {
-    const ConfigNode regime = pair["regime"];
-    if (!regime.is_sequence()) regime.fail("expected a list of {signal, max_abs, hold_s}");
+  if (f.has("regime")) {
+    const ConfigNode regime = f.node("regime");
+    if (!regime.is_sequence()) regime.fail("expected a list of {signal, min_abs and/or max_abs, hold_s}");
     for (std::size_t i = 0; i < regime.size(); ++i) {
       const ConfigNode r = regime.at(i);
-      r.allow_only({"signal", "max_abs", "hold_s"});
+      r.allow_only({"signal", "min_abs", "max_abs", "hold_s"});
       RegimeCondition cond;
       cond.signal = parse_signal_ref(r["signal"]);
-      cond.max_abs = r.get_double_in("max_abs", 0.0, 1e12);
+      if (!r.has("min_abs") && !r.has("max_abs")) r.fail("needs min_abs, max_abs or both");
+      if (r.has("min_abs")) cond.min_abs = r.get_double_in("min_abs", 0.0, 1e12);
+      if (r.has("max_abs")) cond.max_abs = r.get_double_in("max_abs", 0.0, 1e12);
+      if (cond.min_abs >= cond.max_abs) r.fail("min_abs", "must be below max_abs");
       cond.hold_samples = static_cast<int>(std::lround(r.get_double_in("hold_s", 0.0, 1e6) * rate_hz));
       c.regime.push_back(cond);
     }

@@ -126,7 +126,8 @@ const FrameResult& DetectorBank::step(const SignalFrame& frame) {
     const std::vector<RegimeCondition>& regime = pairs_[p].config().regime;
     for (std::size_t k = 0; k < regime.size(); ++k) {
       const SignalSlot& s = slots_[b.regime[k]];
-      in_regime = in_regime && s.present && std::abs(field_of(s, regime[k].signal.field)) <= regime[k].max_abs;
+      const double magnitude = std::abs(field_of(s, regime[k].signal.field));
+      in_regime = in_regime && s.present && magnitude >= regime[k].min_abs && magnitude <= regime[k].max_abs;
     }
     const PairStep s = pairs_[p].step(frame.stamp_ns, field_of(slots_[b.output], b.output_field), b.values.data(), in_regime);
     result_.residuals[p] = s.residual;

@@ -4,10 +4,11 @@
 // --trace a CSV trace.
 //
 //   vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--sensors FILE]
-//                      [--out DIR] [--trace]
+//                      [--detection FILE] [--out DIR] [--trace]
 //
 // SCENARIO is a name under config/scenarios/ or a path. --sensors replaces the scenario's
-// `files.sensors`, as deploy/run.sh --sensors does for the processes. Exit code 0 exactly
+// `files.sensors`, as deploy/run.sh --sensors does for the processes; --detection the
+// scenario's `files.detection`, as DETECTION_CONFIG does for the processes. Exit code 0 exactly
 // when passed.
 #include <chrono>
 #include <cstdio>
@@ -39,10 +40,11 @@ vtol::scenario::ReportEntry report_of(const vtol::identification::IdentifiedFaul
 int main(int argc, char** argv) {
   return vtol::run_main("vtol-scenario-loop", [&] {
     using namespace vtol::scenario;
-    const vtol::CommandLine args(argc, argv, {"knowledge", "sensors", "out"}, {"trace"});
+    const vtol::CommandLine args(argc, argv, {"knowledge", "sensors", "detection", "out"}, {"trace"});
     if (args.positional().size() != 1) {
       throw vtol::UsageError(
-          "usage: vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--sensors FILE] [--out DIR] [--trace]");
+          "usage: vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--sensors FILE] [--detection FILE] "
+          "[--out DIR] [--trace]");
     }
     const std::string& name = args.positional().front();
     const std::string file = std::filesystem::exists(name) ? name : scenario_file_for(name);
@@ -53,6 +55,12 @@ int main(int argc, char** argv) {
       definition.files.sensors = args.get("sensors");
       if (!std::filesystem::is_regular_file(definition.files.sensors)) {
         throw vtol::UsageError("--sensors: no file '" + definition.files.sensors + "'");
+      }
+    }
+    if (args.has("detection")) {
+      definition.files.detection = args.get("detection");
+      if (!std::filesystem::is_regular_file(definition.files.detection)) {
+        throw vtol::UsageError("--detection: no file '" + definition.files.detection + "'");
       }
     }
     const ScenarioSetup setup = load_scenario_setup(definition);

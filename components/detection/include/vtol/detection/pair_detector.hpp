@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,13 +34,14 @@ struct SignalRef {
   SignalField field = SignalField::measured;
 };
 
-// The flight regime a channel's model describes: |signal| <= max_abs, and not within
+// The flight regime a channel's model describes: min_abs <= |signal| <= max_abs, and not within
 // `hold_samples` after it last left that range (transients settle). Outside it the channel neither learns
 // nor scores nor raises an alarm: a linear model of a saturating autopilot loop is only
 // valid where the loop does not saturate.
 struct RegimeCondition {
   SignalRef signal;
-  double max_abs = 0.0;
+  double min_abs = 0.0;
+  double max_abs = std::numeric_limits<double>::infinity();
   int hold_samples = 0;
 };
 

@@ -10,6 +10,8 @@
 //                               airspeed sensor in the phases that command airspeed
 //                               (transitions and fixed-wing)
 //   roll_rate, pitch_rate, yaw_rate  commanded body rates vs gyro
+//   height                      commanded altitude vs GNSS height above the origin (up
+//                               positive, valid with GNSS); also the detectors' airborne gate
 // A pair with a non-finite commanded or measured value is marked invalid, never passed on.
 #pragma once
 
@@ -18,7 +20,7 @@
 
 namespace vtol::sensing {
 
-constexpr int kSignalPairCount = 10;
+constexpr int kSignalPairCount = 11;
 // Names in frame order.
 extern const char* const kSignalPairNames[kSignalPairCount];
 
