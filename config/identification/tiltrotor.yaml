@@ -43,3 +43,36 @@ residual:
   lock_range_margin_rad: 0.05         # a fitted stuck angle this far outside travel is no fit
   loss_efficiency_margin: 0.1         # a fitted efficiency this far outside [0, 1] is no fit
   rearm_hold_s: 1.0                   # after a dropped trigger or a report, wait this long
+
+# The same residual rotor-borne (hover, slow legs), for rotors and tilts without feedback:
+# in hover the surfaces move no air, so they are no candidates there. A lost or weakened
+# rotor is a step of heave force with its own signs of roll and pitch moment (its arm) and
+# of yaw moment (its spin); a stuck tilt a horizontal force and yaw moment of its rotor's
+# thrust pointing elsewhere than commanded. Sleeps in transition (between
+# max_ground_speed_mps and residual.min_airspeed_mps), near the ground and rotor-idle.
+hover_residual:
+  max_ground_speed_mps: 5.0           # rotor-borne: GNSS ground speed below this
+  min_thrust_to_weight: 0.6           # expected vertical rotor thrust at least this x weight
+  min_height_m: 2.0                   # above the ground level seen while rotor-idle (take-off,
+                                      # landing: ground contact is no actuator), if seen
+  height_time_constant_s: 0.5         # GNSS altitude low-pass (0.8 m vertical noise)
+  window_s: 0.012                     # angular acceleration over 3 steps (a loss kills in 0.1 s)
+  force_scale_n: [0.3, 0.3, 0.5]      # about the nominal hover spread per axis
+  moment_scale_nm: [0.1, 0.1, 0.15]
+  baseline_time_constant_s: 1.0
+  baseline_delay_s: 0.1
+  trigger_threshold: 5.0
+  trigger_persistence_s: 0.008
+  fit_window_s: 0.008
+  max_fit_window_s: 0.5
+  min_explained_fraction: 0.75
+  min_confidence: 0.3
+  lock_range_margin_rad: 0.05
+  loss_efficiency_margin: 0.1
+  rearm_hold_s: 1.0
+  # After a report the value is refitted (a stuck tilt still slewing to where it stuck, a
+  # rotor still spinning down) and re-reported when it moved this much.
+  follow_time_constant_s: 0.04
+  follow_duration_s: 1.5
+  follow_update_rad: 0.02
+  follow_update_efficiency: 0.05

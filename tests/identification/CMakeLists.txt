@@ -2,6 +2,8 @@
 #   vtol_identification_tests         the core on synthetic signals (no plant)
 #   vtol_identification_flight_tests  every Table I scenario and both nominal ones flown
 #                                     in-process in identified mode (with the plant)
+#   vtol_identification_hover_tests   hover failures and nominal hovers without actuator
+#                                     feedback, in-process
 vtol_gtest(vtol_identification_tests
   SOURCES
     config_test.cpp
@@ -19,4 +21,10 @@ if(VTOL_BUILD_SIM)
     DEPS vtol_scenario_loop
     LABELS identification
     TIMEOUT 300)
+  # Without actuator feedback in hover: failures and nominal flights (~10 runs).
+  vtol_gtest(vtol_identification_hover_tests
+    SOURCES hover_flight_test.cpp
+    DEPS vtol_scenario_loop
+    LABELS identification
+    TIMEOUT 600)
 endif()

@@ -53,6 +53,26 @@ TEST(IdentificationConfig, BadFieldsNameTheField) {
   EXPECT_NE(error_of("feedback: {}\nresidual: {}\n").find("rotor_loss"), std::string::npos);
 }
 
+TEST(IdentificationConfig, HoverBlockIsCheckedLikeTheWingBorneOne) {
+  const IdentificationConfig& c = repository_config();
+  EXPECT_LT(c.hover.max_ground_speed_mps, c.residual.min_airspeed_mps) << "the two paths never overlap";
+  EXPECT_EQ(c.hover_residual.aero_fade_full_mps, c.residual.aero_fade_full_mps);
+  EXPECT_NE(error_of(repository_text_with("max_ground_speed_mps: 5.0", "max_ground_speed_mps: 15.0")).find("hover_residual.max_ground_speed_mps"),
+            std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("max_fit_window_s: 0.5", "max_fit_window_s: 0.001")).find("hover_residual.max_fit_window_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("hover_residual:", "hover_residual:\n  min_airspeed_mps: 3.0")).find("min_airspeed_mps"),
+            std::string::npos) << "the wing-borne path's own keys are not the hover path's";
+  IdentificationConfig long_window = c;
+  long_window.hover_residual.window_s = 1.0;
+  try {
+    FaultIdentifier(tiltrotor(), long_window, kDtS);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("hover_residual.window_s"), std::string::npos) << e.what();
+  }
+}
+
 TEST(IdentificationConfig, WindowLongerThanTheRingIsRejected) {
   IdentificationConfig c = repository_config();
   c.residual.window_s = 1.0;  // 250 steps > WrenchResidual::kMaxWindowSteps

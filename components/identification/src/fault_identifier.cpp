@@ -1,9 +1,15 @@
 // The fault identifier (see fault_identifier.hpp).
 #include "vtol/identification/fault_identifier.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vtol::identification {
+
+FaultIdentifier::ResidualPath::ResidualPath(const vehicle::VehicleDescription& vehicle,
+                                            const vehicle::EffectivenessModel& model, const ResidualConfig& c,
+                                            const std::string& source_file, double dt_s)
+    : config(c), residual(vehicle, model, c, source_file, dt_s), trigger(c, source_file, dt_s), fit(vehicle, c, dt_s) {}
 
 FaultIdentifier::FaultIdentifier(const vehicle::VehicleDescription& vehicle, const IdentificationConfig& config, double dt_s)
     : vehicle_(vehicle),
@@ -12,9 +18,9 @@ FaultIdentifier::FaultIdentifier(const vehicle::VehicleDescription& vehicle, con
       dt_s_(dt_s),
       lag_(vehicle, dt_s),
       feedback_(vehicle, config_, dt_s),
-      residual_(vehicle, model_, config_, dt_s),
-      trigger_(config_, dt_s),
-      fit_(vehicle, config_) {
+      wing_(vehicle, model_, config_.residual, config_.source_file, dt_s),
+      hover_(vehicle, model_, config_.hover_residual, config_.source_file, dt_s),
+      tilts_(vehicle) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw InputError(config.source_file, 0, "control period must be positive");
 }
 
@@ -41,8 +47,9 @@ void FaultIdentifier::reset(const ActuatorVector& position) {
   lag_.reset(position);
   state_ = position;
   feedback_.reset();
-  sleep_residual_path();
-  hold_until_s_ = -1.0;
+  sleep_residual_paths();
+  wing_.hold_until_s = hover_.hold_until_s = -1.0;
+  altitude_seen_ = ground_seen_ = false;
   faults_ = IdentifiedFaultSet();
   diagnostics_ = IdentifierDiagnostics();
 }
@@ -100,21 +107,33 @@ const IdentifiedFaultSet& FaultIdentifier::update(const IdentifierInput& input) 
   return faults_;
 }
 
-void FaultIdentifier::sleep_residual_path() {
-  residual_.reset();
-  trigger_.restart();
-  residual_awake_ = false;
+void FaultIdentifier::sleep(ResidualPath& p) {
+  if (&p == &hover_) follow_ = Follow();
+  if (!p.awake) return;
+  p.residual.reset();
+  p.trigger.restart();
+  p.awake = false;
+  p.fitting = false;
+}
+
+void FaultIdentifier::sleep_residual_paths() {
+  sleep(wing_);
+  sleep(hover_);
+  latest_residual_ = nullptr;
   diagnostics_.residual_active = false;
+  diagnostics_.hover_active = false;
   diagnostics_.fitting = false;
   diagnostics_.change_norm = 0.0;
 }
 
-std::uint32_t FaultIdentifier::residual_candidates(const sensing::SensorSample& s) const {
+std::uint32_t FaultIdentifier::residual_candidates(const sensing::SensorSample& s, bool rotor_borne) const {
   std::uint32_t mask = 0;
   for (int i = 0; i < kActuatorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (s.actuator_feedback_valid[k] || faults_.find(i) != nullptr) continue;
     const vehicle::ActuatorInfo& a = vehicle_.actuators[k];
+    // Rotor-borne the surfaces move (almost) no air: no signature to fit.
+    if (rotor_borne && a.kind == vehicle::ActuatorKind::kSurface) continue;
     // A tilt moves nothing while its rotor is (almost) idle: no signature to fit.
     if (a.kind == vehicle::ActuatorKind::kTilt &&
         state_[vehicle_.thrust_index(a.component)] < config_.rotor_loss.min_expected_thrust_n) {
@@ -125,47 +144,145 @@ std::uint32_t FaultIdentifier::residual_candidates(const sensing::SensorSample& 
   return mask;
 }
 
+FaultIdentifier::Regime FaultIdentifier::regime(const sensing::SensorSample& s) {
+  if (s.airspeed_valid && s.airspeed_mps >= config_.residual.min_airspeed_mps) return Regime::kWingBorne;
+  // Rotor-borne: the rotors (as expected) carry the weight, and the vehicle is away from
+  // the ground it stood on (a ground contact is a wrench no actuator explains).
+  double vertical_thrust_n = 0.0;
+  for (int r = 0; r < vehicle_.rotor_count(); ++r) {
+    vertical_thrust_n += state_[vehicle_.thrust_index(r)] * std::cos(state_[vehicle_.tilt_index(r)]);
+  }
+  const HoverGateConfig& g = config_.hover;
+  const bool thrust_borne = vertical_thrust_n >= g.min_thrust_to_weight * vehicle_.weight_n();
+  if (s.gnss_valid) {
+    const double alpha = 1.0 - std::exp(-dt_s_ / g.height_time_constant_s);
+    altitude_down_m_ = altitude_seen_ ? altitude_down_m_ + alpha * (s.position_ned_m.z() - altitude_down_m_) : s.position_ned_m.z();
+    altitude_seen_ = true;
+    if (!thrust_borne) {
+      ground_down_m_ = altitude_down_m_;
+      ground_seen_ = true;
+    }
+  }
+  const bool off_ground = !ground_seen_ || ground_down_m_ - altitude_down_m_ >= g.min_height_m;
+  const bool slow = s.gnss_valid && s.velocity_ned_mps.head<2>().norm() <= g.max_ground_speed_mps;
+  return thrust_borne && off_ground && slow ? Regime::kRotorBorne : Regime::kNone;
+}
+
 void FaultIdentifier::update_residual_path(const IdentifierInput& input, double time_s) {
   const sensing::SensorSample& s = *input.sample;
-  const bool wing_borne = s.airspeed_valid && s.airspeed_mps >= config_.residual.min_airspeed_mps;
-  if (!wing_borne) {
-    if (residual_awake_) sleep_residual_path();
-    return;
+  const Regime now = regime(s);
+  if (now != Regime::kWingBorne) sleep(wing_);
+  const std::uint32_t hover_candidates = now == Regime::kRotorBorne ? residual_candidates(s, true) : 0u;
+  // With rotor and tilt feedback nothing is left to find rotor-borne: the path sleeps.
+  if (hover_candidates == 0) sleep(hover_);
+  if (!wing_.awake && !hover_.awake) latest_residual_ = nullptr;
+  diagnostics_.residual_active = diagnostics_.hover_active = false;
+  if (now == Regime::kWingBorne) {
+    run_path(wing_, input, time_s, residual_candidates(s, false));
+  } else if (hover_candidates != 0) {
+    run_path(hover_, input, time_s, hover_candidates);
+    diagnostics_.hover_active = diagnostics_.residual_active;
+    follow(hover_, time_s);
+  } else {
+    diagnostics_.fitting = false;
+    diagnostics_.change_norm = 0.0;
   }
-  residual_awake_ = true;
-  if (!residual_.update(s, state_, input.dynamic_pressure_pa)) return;
-  diagnostics_.residual_active = true;
-  if (time_s < hold_until_s_) {
-    trigger_.restart();
-    return;
-  }
-  const Wrench& r = residual_.residual();
-  if (trigger_.update(r)) {
-    ++diagnostics_.triggers;
-    fit_.start(residual_candidates(s));
-    fit_start_s_ = time_s;
-    diagnostics_.fitting = true;
-  }
-  diagnostics_.change_norm = trigger_.change_norm();
-  if (!diagnostics_.fitting) return;
+}
 
-  fit_.add(trigger_.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, trigger_.weights());
-  const double elapsed_s = time_s - fit_start_s_;
-  if (elapsed_s + 0.5 * dt_s_ < config_.residual.fit_window_s) return;
-  const FitDecision d = fit_.decide();
-  const bool out_of_time = elapsed_s + 0.5 * dt_s_ >= config_.residual.max_fit_window_s;
+void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, double time_s, std::uint32_t candidates) {
+  const sensing::SensorSample& s = *input.sample;
+  p.awake = true;
+  diagnostics_.fitting = p.fitting;
+  if (!p.residual.update(s, state_, input.dynamic_pressure_pa)) return;
+  latest_residual_ = &p.residual.residual();
+  diagnostics_.residual_active = true;
+  if (time_s < p.hold_until_s) {
+    p.trigger.restart();
+    return;
+  }
+  const Wrench& r = p.residual.residual();
+  if (p.trigger.update(r)) {
+    ++diagnostics_.triggers;
+    p.fit.start(candidates);
+    p.fit_start_s = time_s;
+    p.fitting = true;
+  }
+  diagnostics_.change_norm = p.trigger.change_norm();
+  diagnostics_.fitting = p.fitting;
+  if (!p.fitting) return;
+
+  p.fit.add(p.trigger.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, p.trigger.weights());
+  const double elapsed_s = time_s - p.fit_start_s;
+  if (elapsed_s + 0.5 * dt_s_ < p.config.fit_window_s) return;
+  const FitDecision d = p.fit.decide();
+  const bool out_of_time = elapsed_s + 0.5 * dt_s_ >= p.config.max_fit_window_s;
   if (!d.accepted && !out_of_time) return;
   diagnostics_.last_decision = d;
+  p.fitting = false;
   diagnostics_.fitting = false;
   if (d.accepted) {
+    // Rotor-borne the fit decides within the spin-down: the efficiency is the latest
+    // sample's (the follow below refits it as it settles).
+    const double value = &p == &hover_ && d.kind == FaultKind::kLoss ? p.fit.latest_efficiency(d.actuator) : d.value;
     // As from feedback: a rotor left with almost nothing is lost (the allocator removes it).
-    const bool lost = d.kind == FaultKind::kLoss && d.value < config_.rotor_loss.lost_below_ratio;
-    record(d.actuator, d.kind, lost ? 0.0 : d.value, d.confidence, time_s, Evidence::kWrenchResidual);
+    const bool lost = d.kind == FaultKind::kLoss && value < config_.rotor_loss.lost_below_ratio;
+    record(d.actuator, d.kind, lost ? 0.0 : value, d.confidence, time_s, Evidence::kWrenchResidual);
+    if (&p == &hover_ && !lost) {
+      follow_ = Follow();
+      follow_.actuator = d.actuator;
+      follow_.until_s = time_s + config_.hover.follow_duration_s;
+      follow_.baseline = p.trigger.baseline();
+    }
   } else {
     ++diagnostics_.dropped_fits;
   }
-  hold_until_s_ = time_s + config_.residual.rearm_hold_s;
-  trigger_.restart();
+  p.hold_until_s = time_s + p.config.rearm_hold_s;
+  p.trigger.restart();
+}
+
+void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
+  if (follow_.actuator < 0 || latest_residual_ == nullptr) return;
+  if (time_s > follow_.until_s) {
+    follow_ = Follow();
+    return;
+  }
+  const IdentifiedFault* f = faults_.find(follow_.actuator);
+  if (f == nullptr) return;
+  const int i = follow_.actuator;
+  const vehicle::ActuatorInfo& a = vehicle_.actuators[static_cast<std::size_t>(i)];
+  const int rotor = a.component;
+  const Wrench change = *latest_residual_ - follow_.baseline;
+  const Eigen::Matrix<double, 6, 1>& w = p.trigger.weights();
+  const double alpha = 1.0 - std::exp(-dt_s_ / config_.hover.follow_time_constant_s);
+  const bool settled = ++follow_.samples * dt_s_ >= config_.hover.follow_time_constant_s;
+  // The residual is measured against the reported value (state_ holds it): y is the
+  // hypothesis' own variable, the stuck angle's or the remaining efficiency's wrench.
+  if (a.kind == vehicle::ActuatorKind::kTilt) {
+    Wrench pv, qv, y;
+    tilts_.terms(rotor, state_[vehicle_.thrust_index(rotor)], state_[i], change, pv, qv, y);
+    follow_.tilt.scale(1.0 - alpha);
+    follow_.tilt.add(pv, qv, y, w, alpha);
+    if (!settled) return;
+    const double angle = std::clamp(follow_.tilt.best_angle(a.min, a.max), a.min, a.max);
+    if (std::abs(angle - f->value) >= config_.hover.follow_update_rad) {
+      record(i, FaultKind::kLock, angle, f->confidence, time_s, Evidence::kWrenchResidual);
+    }
+    return;
+  }
+  if (a.kind != vehicle::ActuatorKind::kRotorThrust) return;
+  // The healthy rotor's wrench g (the lag model's thrust); the residual is y - value g.
+  const Wrench g = lag_.expected()[i] * model_.rotor_unit_wrench(rotor, state_[vehicle_.tilt_index(rotor)]);
+  const Wrench y = change + f->value * g;
+  follow_.gg = (1.0 - alpha) * follow_.gg + alpha * g.cwiseProduct(w).dot(g);
+  follow_.gy = (1.0 - alpha) * follow_.gy + alpha * g.cwiseProduct(w).dot(y);
+  if (!settled || follow_.gg <= 0.0) return;
+  double efficiency = std::clamp(follow_.gy / follow_.gg, 0.0, 1.0);
+  if (std::abs(efficiency - f->value) < config_.hover.follow_update_efficiency) return;
+  if (efficiency < config_.rotor_loss.lost_below_ratio) {
+    efficiency = 0.0;
+    follow_ = Follow();  // lost: nothing left to follow
+  }
+  record(i, FaultKind::kLoss, efficiency, f->confidence, time_s, Evidence::kWrenchResidual);
 }
 
 }  // namespace vtol::identification

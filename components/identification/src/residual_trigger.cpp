@@ -6,14 +6,13 @@
 
 namespace vtol::identification {
 
-ResidualTrigger::ResidualTrigger(const IdentificationConfig& config, double dt_s) {
-  const ResidualConfig& c = config.residual;
+ResidualTrigger::ResidualTrigger(const ResidualConfig& c, const std::string& source_file, double dt_s) {
   weights_ << c.force_scale_n.cwiseProduct(c.force_scale_n).cwiseInverse(), c.moment_scale_nm.cwiseProduct(c.moment_scale_nm).cwiseInverse();
   alpha_ = 1.0 - std::exp(-dt_s / c.baseline_time_constant_s);
   threshold_ = c.trigger_threshold;
   delay_steps_ = static_cast<int>(std::lround(c.baseline_delay_s / dt_s));
   if (delay_steps_ > kMaxDelaySteps) {
-    throw ConfigError(config.source_file, 0, "residual.baseline_delay_s",
+    throw ConfigError(source_file, 0, c.block + ".baseline_delay_s",
                       "gives " + std::to_string(delay_steps_) + " control steps; at most " + std::to_string(kMaxDelaySteps));
   }
   persistence_steps_ = std::max(1, static_cast<int>(std::lround(c.trigger_persistence_s / dt_s)));

@@ -7,15 +7,15 @@
 namespace vtol::identification {
 
 WrenchResidual::WrenchResidual(const vehicle::VehicleDescription& vehicle, const vehicle::EffectivenessModel& model,
-                               const IdentificationConfig& config, double dt_s)
+                               const ResidualConfig& config, const std::string& source_file, double dt_s)
     : model_(model),
-      aero_(vehicle, control::AeroEstimateConfig{config.residual.aero_fade_start_mps, config.residual.aero_fade_full_mps}),
+      aero_(vehicle, control::AeroEstimateConfig{config.aero_fade_start_mps, config.aero_fade_full_mps}),
       mass_kg_(vehicle.mass_kg),
       inertia_kgm2_(vehicle.inertia_kgm2),
       dt_s_(dt_s) {
-  window_ = static_cast<int>(std::lround(config.residual.window_s / dt_s));
+  window_ = static_cast<int>(std::lround(config.window_s / dt_s));
   if (window_ < 1 || window_ > kMaxWindowSteps) {
-    throw ConfigError(config.source_file, 0, "residual.window_s",
+    throw ConfigError(source_file, 0, config.block + ".window_s",
                       "gives " + std::to_string(window_) + " control steps; 1.." + std::to_string(kMaxWindowSteps) + " allowed");
   }
 }

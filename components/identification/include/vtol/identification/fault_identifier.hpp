@@ -6,15 +6,21 @@
 //   feedback (valid) vs expected          -> FeedbackMonitor   -> LOSS / LOCK, that actuator
 //   measured wrench - explained wrench    -> ResidualTrigger  -> SignatureFit over the
 //     (actuators without valid feedback,      candidates without feedback -> best hypothesis
-//      wing-borne: airspeed >= min)
+//      two paths, each with its own windows,
+//      scales and thresholds: wing-borne,
+//      airspeed >= min; rotor-borne, slow,
+//      thrust-borne and off the ground)
 //
 // Actuators with valid feedback enter the residual at their measured value, so their own
 // failures do not disturb the residual path; an identified actuator enters at its
 // identified state. Reports are latched (never withdrawn); a value is refreshed as the
 // evidence settles (a servo still slewing to where it stuck, a rotor spinning down).
-// The residual path only runs wing-borne: in hover the surfaces move no air, and a rotor or
-// tilt without feedback is not identified there (docs/IDENTIFICATION.md). It does not use
-// the detectors' alarms. Non-finite samples are rejected and counted, never used.
+// Wing-borne every actuator without feedback is a candidate; rotor-borne only rotors and
+// tilts (in hover the surfaces move no air), and a value the rotor-borne path reported is
+// refitted for a while and re-reported as it settles (a tilt still slewing to where it
+// stuck). In transition (between the two speeds), near the ground and rotor-idle the
+// residual paths sleep (docs/IDENTIFICATION.md). The detectors' alarms are not used.
+// Non-finite samples are rejected and counted, never used.
 #pragma once
 
 #include "vtol/identification/actuator_lag.hpp"
@@ -29,7 +35,8 @@ namespace vtol::identification {
 
 // What the identifier is doing, for logs, traces and tests.
 struct IdentifierDiagnostics {
-  bool residual_active = false;     // wing-borne, residual window full
+  bool residual_active = false;     // a residual path's window full (either path)
+  bool hover_active = false;        // ... the rotor-borne one
   double change_norm = 0.0;         // weighted norm of residual - baseline
   bool fitting = false;             // a trigger fired, hypotheses being fitted
   int triggers = 0;                 // how often the residual trigger fired
@@ -40,6 +47,7 @@ struct IdentifierDiagnostics {
 
 class FaultIdentifier {
  public:
+  static inline const Wrench kNoResidual = Wrench::Zero();
   FaultIdentifier(const vehicle::VehicleDescription& vehicle, const IdentificationConfig& config, double dt_s);
 
   // Start over, the actuators at rest at `position` (e.g. the plant's initial command).
@@ -56,15 +64,43 @@ class FaultIdentifier {
   const IdentifiedFaultSet& update(const sensing::SensorSample& sample, const ActuatorVector& applied_command);
   const IdentifiedFaultSet& faults() const { return faults_; }
   const IdentifierDiagnostics& diagnostics() const { return diagnostics_; }
-  // The residual of the latest step (zero while the residual path sleeps).
-  const Wrench& residual() const { return residual_.residual(); }
+  // The residual of the latest step of the path that ran (zero while both sleep).
+  const Wrench& residual() const { return latest_residual_ != nullptr ? *latest_residual_ : kNoResidual; }
 
  private:
+  // One residual path: its residual, trigger and fit, with its own configuration.
+  struct ResidualPath {
+    ResidualPath(const vehicle::VehicleDescription& vehicle, const vehicle::EffectivenessModel& model,
+                 const ResidualConfig& config, const std::string& source_file, double dt_s);
+    ResidualConfig config;
+    WrenchResidual residual;
+    ResidualTrigger trigger;
+    SignatureFit fit;
+    bool awake = false;
+    bool fitting = false;
+    double fit_start_s = 0.0;
+    double hold_until_s = -1.0;
+  };
+  // A value the rotor-borne path reported, refitted from the residual (exponential sums).
+  struct Follow {
+    int actuator = -1;
+    double until_s = 0.0;
+    int samples = 0;
+    Wrench baseline = Wrench::Zero();  // the trigger's, from before the onset
+    TiltSums tilt;                     // stuck tilt
+    double gg = 0.0, gy = 0.0;         // lost efficiency: y = e g
+  };
+  enum class Regime { kNone, kWingBorne, kRotorBorne };
+
   static bool finite(const IdentifierInput& input);
   void record(int actuator, FaultKind kind, double value, double confidence, double time_s, Evidence evidence);
+  Regime regime(const sensing::SensorSample& sample);
   void update_residual_path(const IdentifierInput& input, double time_s);
-  void sleep_residual_path();
-  std::uint32_t residual_candidates(const sensing::SensorSample& sample) const;
+  void run_path(ResidualPath& path, const IdentifierInput& input, double time_s, std::uint32_t candidates);
+  void follow(const ResidualPath& path, double time_s);
+  void sleep(ResidualPath& path);
+  void sleep_residual_paths();
+  std::uint32_t residual_candidates(const sensing::SensorSample& sample, bool rotor_borne) const;
 
   const vehicle::VehicleDescription& vehicle_;
   IdentificationConfig config_;
@@ -72,13 +108,16 @@ class FaultIdentifier {
   double dt_s_;
   ActuatorLagModel lag_;
   FeedbackMonitor feedback_;
-  WrenchResidual residual_;
-  ResidualTrigger trigger_;
-  SignatureFit fit_;
+  ResidualPath wing_;
+  ResidualPath hover_;
+  TiltSignature tilts_;
+  Follow follow_;
   ActuatorVector state_ = ActuatorVector::Zero();  // expected physical state, faults included
-  bool residual_awake_ = false;
-  double fit_start_s_ = 0.0;
-  double hold_until_s_ = -1.0;
+  double altitude_down_m_ = 0.0;   // GNSS down position, low-passed
+  bool altitude_seen_ = false;
+  double ground_down_m_ = 0.0;     // of the latest rotor-idle sample
+  bool ground_seen_ = false;
+  const Wrench* latest_residual_ = nullptr;
   IdentifiedFaultSet faults_;
   IdentifierDiagnostics diagnostics_;
 };

@@ -25,10 +25,10 @@ struct ServoLockConfig {
   double value_time_constant_s;
 };
 
+// One residual path's trigger and fit (the wing-borne `residual` block and the rotor-borne
+// `hover_residual` block have the same keys for these).
 struct ResidualConfig {
-  double min_airspeed_mps;
-  double aero_fade_start_mps;
-  double aero_fade_full_mps;
+  std::string block;                // "residual" or "hover_residual": for error messages
   double window_s;
   Eigen::Vector3d force_scale_n;    // body x, y, z
   Eigen::Vector3d moment_scale_nm;
@@ -43,13 +43,31 @@ struct ResidualConfig {
   double lock_range_margin_rad;
   double loss_efficiency_margin;
   double rearm_hold_s;
+  // Wing-borne block only (the airframe estimate's fade is the same in both paths).
+  double min_airspeed_mps = 0.0;
+  double aero_fade_start_mps = 0.0;
+  double aero_fade_full_mps = 0.0;
+};
+
+// When the rotor-borne path runs, and how it follows a value it reported.
+struct HoverGateConfig {
+  double max_ground_speed_mps;      // rotor-borne: GNSS ground speed below this
+  double min_thrust_to_weight;      // expected vertical rotor thrust / weight at least this
+  double min_height_m;              // above the ground level seen on the ground (if any)
+  double height_time_constant_s;    // GNSS altitude low-pass
+  double follow_time_constant_s;    // a reported value refitted over this (exponential)
+  double follow_duration_s;         // ... for this long after the first report
+  double follow_update_rad;         // stuck angle re-reported when it moves this much
+  double follow_update_efficiency;  // efficiency re-reported when it moves this much
 };
 
 struct IdentificationConfig {
   std::string source_file;
   RotorLossConfig rotor_loss;
   ServoLockConfig servo_lock;
-  ResidualConfig residual;
+  ResidualConfig residual;        // wing-borne
+  ResidualConfig hover_residual;  // rotor-borne
+  HoverGateConfig hover;
 };
 
 IdentificationConfig parse_identification_config(const ConfigNode& root);

@@ -20,13 +20,14 @@ class ResidualTrigger {
   static constexpr int kMaxDelaySteps = 256;
 
   // A delay longer than kMaxDelaySteps steps is a ConfigError naming residual.baseline_delay_s.
-  ResidualTrigger(const IdentificationConfig& config, double dt_s);
+  ResidualTrigger(const ResidualConfig& config, const std::string& source_file, double dt_s);
 
   // One residual; true on the step the trigger fires.
   bool update(const Wrench& residual);
   bool fired() const { return fired_; }
   // residual - frozen (or current delayed) baseline.
   Wrench change(const Wrench& residual) const { return residual - baseline_used_; }
+  const Wrench& baseline() const { return baseline_used_; }
   // Weighted norm of the latest change.
   double change_norm() const { return change_norm_; }
   // Forget everything: the next residual starts a new baseline (warm-up again).

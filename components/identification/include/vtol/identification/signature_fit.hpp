@@ -2,7 +2,12 @@
 // samples after the trigger. Each hypothesis has one unknown; with b_k the actuator's column
 // of the effectiveness matrix at sample k and u_k its expected (healthy) value:
 //   lost rotor:    r_k = -a b_k u_k          a = 1 - efficiency
-//   stuck servo:   r_k =  b_k (c - u_k)       c = stuck angle, i.e. y_k = r_k + b_k u_k = b_k c
+//   stuck surface: r_k =  b_k (c - u_k)       c = stuck angle, i.e. y_k = r_k + b_k u_k = b_k c
+//   stuck tilt:    r_k = T_k (g(c) - g(u_k))  exact, not linearised (a tilt stuck 45 deg from
+//                  its command is far outside the Jacobian's reach): the rotor wrench per
+//                  newton is linear in the thrust direction, g(t) = sin t A + cos t B
+//                  (A = g(90 deg), B = g(0)), so y_k = r_k + T_k g(u_k) = T_k (A sin c + B cos c)
+//                  and the SSE is a quadratic form in (sin c, cos c), minimised over c in travel
 // Weighted (W = diag of 1/scale^2 per axis) normal equations from running sums:
 //   lock: c = sum b'Wy / sum b'Wb,   SSE = sum y'Wy - c sum b'Wy
 //   loss: a = sum g'Wr / sum g'Wg,   g = -b u,   SSE = sum r'Wr - a sum g'Wr
@@ -24,6 +29,29 @@
 
 namespace vtol::identification {
 
+// The weighted least-squares sums of one stuck-tilt hypothesis, y = T (A sin c + B cos c):
+// with p = T A, q = T B, SSE(c) = yy - 2 (py sin c + qy cos c) + pp sin^2 c + 2 pq sin c cos c
+// + qq cos^2 c.
+struct TiltSums {
+  double pp = 0.0, pq = 0.0, qq = 0.0, py = 0.0, qy = 0.0, yy = 0.0;
+  void add(const Wrench& p, const Wrench& q, const Wrench& y, const Eigen::Matrix<double, 6, 1>& w, double weight = 1.0);
+  void scale(double factor);
+  double sse(double angle_rad) const;
+  // The angle in [min_rad, max_rad] of least SSE (a 0.5 deg grid, then a parabola through
+  // the best point and its neighbours).
+  double best_angle(double min_rad, double max_rad) const;
+};
+
+// The constant vectors of each rotor's stuck-tilt signature: A = g(90 deg), B = g(0).
+struct TiltSignature {
+  explicit TiltSignature(const vehicle::VehicleDescription& vehicle);
+  TiltSignature() = default;
+  std::array<Wrench, vehicle::kRotorCount> along_x{};  // A
+  std::array<Wrench, vehicle::kRotorCount> along_z{};  // B
+  // p, q of rotor r at thrust T; y = change + T g(tilt) (the hypothesis' own variable).
+  void terms(int rotor, double thrust_n, double tilt_rad, const Wrench& change, Wrench& p, Wrench& q, Wrench& y) const;
+};
+
 struct FitDecision {
   bool accepted = false;
   int actuator = -1;
@@ -36,7 +64,10 @@ struct FitDecision {
 
 class SignatureFit {
  public:
-  SignatureFit(const vehicle::VehicleDescription& vehicle, const IdentificationConfig& config);
+  // dt_s > 0: a lost rotor's efficiency accounts for its spin-down (latest_efficiency).
+  SignatureFit(const vehicle::VehicleDescription& vehicle, const ResidualConfig& config, double dt_s = 0.0);
+  SignatureFit(const vehicle::VehicleDescription& vehicle, const IdentificationConfig& config)
+      : SignatureFit(vehicle, config.residual) {}
 
   // Start a new fit over the given candidates (bit i: actuator i may be the failed one).
   void start(std::uint32_t candidate_mask);
@@ -46,12 +77,20 @@ class SignatureFit {
            const Eigen::Matrix<double, 6, 1>& weights);
   FitDecision decide() const;
   int samples() const { return samples_; }
+  // A rotor hypothesis' efficiency where its spin-down ends: a rotor still spinning down
+  // during the fit window has lost more than the window's mean says. Its speed relative to
+  // the healthy expectation, w = sqrt(1 - a) (a fitted per sample), approaches sqrt(e) as a
+  // first-order lag with the spin-down time constant (decay d per step), so from the first
+  // and the latest sample of the fit, j steps apart: sqrt(e) = (w_last - d^j w_first) /
+  // (1 - d^j), at most the latest sample's own efficiency. 1 without a sample.
+  double latest_efficiency(int actuator) const;
 
  private:
   struct Sums {
     double bb = 0.0, by = 0.0, yy = 0.0;
   };
   std::array<vehicle::ActuatorKind, kActuatorCount> kinds_{};
+  std::array<int, kActuatorCount> component_{};
   std::array<double, kActuatorCount> min_{};
   std::array<double, kActuatorCount> max_{};
   double min_explained_ = 0.0;
@@ -60,6 +99,11 @@ class SignatureFit {
   double efficiency_margin_ = 0.0;
   std::uint32_t candidates_ = 0;
   std::array<Sums, kActuatorCount> sums_{};
+  std::array<Sums, kActuatorCount> latest_{};  // a rotor's sums of the latest sample only
+  std::array<Sums, kActuatorCount> first_{};   // ... of the fit's first sample
+  std::array<double, kActuatorCount> spin_down_decay_{};  // per step, 0: no correction
+  std::array<TiltSums, vehicle::kRotorCount> tilt_sums_{};
+  TiltSignature tilts_;
   double rr_ = 0.0;
   int samples_ = 0;
 };

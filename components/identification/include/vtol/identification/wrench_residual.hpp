@@ -26,7 +26,7 @@ class WrenchResidual {
 
   // A window longer than kMaxWindowSteps steps is a ConfigError naming residual.window_s.
   WrenchResidual(const vehicle::VehicleDescription& vehicle, const vehicle::EffectivenessModel& model,
-                 const IdentificationConfig& config, double dt_s);
+                 const ResidualConfig& config, const std::string& source_file, double dt_s);
 
   // One sample with the actuators' expected physical state; true once the window is full
   // (then residual() is this step's).
