@@ -49,12 +49,14 @@ residual:
 # rotor is a step of heave force with its own signs of roll and pitch moment (its arm) and
 # of yaw moment (its spin); a stuck tilt a horizontal force and yaw moment of its rotor's
 # thrust pointing elsewhere than commanded. Sleeps in transition (between
-# max_ground_speed_mps and residual.min_airspeed_mps), near the ground and rotor-idle.
+# max_ground_speed_mps and residual.min_airspeed_mps) and on or near the ground.
 hover_residual:
   max_ground_speed_mps: 5.0           # rotor-borne: GNSS ground speed below this
-  min_thrust_to_weight: 0.6           # expected vertical rotor thrust at least this x weight
-  min_height_m: 2.0                   # above the ground level seen while rotor-idle (take-off,
-                                      # landing: ground contact is no actuator), if seen
+  min_thrust_to_weight: 0.6           # on the ground: expected vertical rotor thrust below this
+  ground_min_specific_force_ratio: 0.8  # x weight while the specific force is above this x g
+                                      # (something holds the vehicle; in the air it falls)
+  min_height_m: 2.0                   # above the ground level last seen (take-off, landing:
+                                      # a ground contact is no actuator); any height if never
   height_time_constant_s: 0.5         # GNSS altitude low-pass (0.8 m vertical noise)
   window_s: 0.012                     # angular acceleration over 3 steps (a loss kills in 0.1 s)
   force_scale_n: [0.3, 0.3, 0.5]      # about the nominal hover spread per axis
@@ -72,7 +74,7 @@ hover_residual:
   rearm_hold_s: 1.0
   # After a report the value is refitted (a stuck tilt still slewing to where it stuck, a
   # rotor still spinning down) and re-reported when it moved this much.
-  follow_time_constant_s: 0.04
+  follow_time_constant_s: 0.012
   follow_duration_s: 1.5
   follow_update_rad: 0.02
   follow_update_efficiency: 0.05

@@ -77,6 +77,7 @@ struct Flown {
   double max_change_norm = 0.0;
   double first_report_s = -1.0;
   double first_report_value = 0.0;
+  std::string followed;  // the reported value every 0.1 s after the first report
 };
 
 Flown fly(const ScenarioSetup& setup) {
@@ -90,6 +91,12 @@ Flown fly(const ScenarioSetup& setup) {
     if (f.first_report_s < 0.0 && id.faults().count > 0) {
       f.first_report_s = id.faults().faults[0].detected_time_s;
       f.first_report_value = id.faults().faults[0].value;
+    }
+    const double since_s = loop.time_s() - f.first_report_s;
+    if (f.first_report_s >= 0.0 && since_s < 1.05 && std::abs(since_s * 10.0 - std::round(since_s * 10.0)) < 0.01) {
+      char text[32];
+      std::snprintf(text, sizeof text, " %.3f", id.faults().faults[0].value);
+      f.followed += text;
     }
     if (!id.diagnostics().hover_active || loop.time_s() >= onset_s) continue;
     const identification::Wrench& r = id.residual();
@@ -116,6 +123,7 @@ Flown fly(const ScenarioSetup& setup) {
                 x.kind == identification::FaultKind::kLoss ? "loss" : "lock", x.value, x.detected_time_s, f.first_report_value,
                 x.confidence);
   }
+  if (!f.followed.empty()) std::printf("  value every 0.1 s from the first report:%s\n", f.followed.c_str());
   for (const CriterionVerdict& v : s.verdicts) {
     if (!v.passed) std::printf("  failed %s: %.3f (bound %.3f)\n", v.criterion, v.value, v.bound);
   }
@@ -150,7 +158,9 @@ TEST_P(HoverWithoutFeedback, NamesTheActuatorKindAndValue) {
   EXPECT_GE(id.detected_time_s, truth.at_time_s) << "reported before the onset";
   EXPECT_LE(id.detected_time_s - truth.at_time_s, e.max_delay_s);
   EXPECT_FALSE(f.result.summary.crashed);
-  if (e.must_pass) EXPECT_TRUE(f.result.summary.passed) << "the scenario's own criteria";
+  if (e.must_pass) {
+    EXPECT_TRUE(f.result.summary.passed) << "the scenario's own criteria";
+  }
 }
 
 // Table I's two hover failures as the repository flies them, and others: another rotor,

@@ -146,26 +146,29 @@ std::uint32_t FaultIdentifier::residual_candidates(const sensing::SensorSample& 
 
 FaultIdentifier::Regime FaultIdentifier::regime(const sensing::SensorSample& s) {
   if (s.airspeed_valid && s.airspeed_mps >= config_.residual.min_airspeed_mps) return Regime::kWingBorne;
-  // Rotor-borne: the rotors (as expected) carry the weight, and the vehicle is away from
-  // the ground it stood on (a ground contact is a wrench no actuator explains).
+  // Rotor-borne: slow and away from the ground the vehicle stood on (a ground contact is a
+  // wrench no actuator explains). On the ground: the rotors (as expected) carry less than
+  // min_thrust_to_weight of the weight while the specific force says something holds it
+  // (in the air that little thrust is a fall, and the residual still holds).
   double vertical_thrust_n = 0.0;
   for (int r = 0; r < vehicle_.rotor_count(); ++r) {
     vertical_thrust_n += state_[vehicle_.thrust_index(r)] * std::cos(state_[vehicle_.tilt_index(r)]);
   }
   const HoverGateConfig& g = config_.hover;
-  const bool thrust_borne = vertical_thrust_n >= g.min_thrust_to_weight * vehicle_.weight_n();
+  const bool held = vertical_thrust_n < g.min_thrust_to_weight * vehicle_.weight_n() &&
+                    s.accel_body_mps2.norm() >= g.ground_min_specific_force_ratio * vehicle_.gravity_mps2;
   if (s.gnss_valid) {
     const double alpha = 1.0 - std::exp(-dt_s_ / g.height_time_constant_s);
     altitude_down_m_ = altitude_seen_ ? altitude_down_m_ + alpha * (s.position_ned_m.z() - altitude_down_m_) : s.position_ned_m.z();
     altitude_seen_ = true;
-    if (!thrust_borne) {
+    if (held) {
       ground_down_m_ = altitude_down_m_;
       ground_seen_ = true;
     }
   }
-  const bool off_ground = !ground_seen_ || ground_down_m_ - altitude_down_m_ >= g.min_height_m;
+  const bool off_ground = !held && (!ground_seen_ || ground_down_m_ - altitude_down_m_ >= g.min_height_m);
   const bool slow = s.gnss_valid && s.velocity_ned_mps.head<2>().norm() <= g.max_ground_speed_mps;
-  return thrust_borne && off_ground && slow ? Regime::kRotorBorne : Regime::kNone;
+  return off_ground && slow ? Regime::kRotorBorne : Regime::kNone;
 }
 
 void FaultIdentifier::update_residual_path(const IdentifierInput& input, double time_s) {

@@ -52,7 +52,8 @@ struct ResidualConfig {
 // When the rotor-borne path runs, and how it follows a value it reported.
 struct HoverGateConfig {
   double max_ground_speed_mps;      // rotor-borne: GNSS ground speed below this
-  double min_thrust_to_weight;      // expected vertical rotor thrust / weight at least this
+  double min_thrust_to_weight;      // on the ground: expected vertical rotor thrust / weight below
+  double ground_min_specific_force_ratio;  // ... and specific force / g at least this
   double min_height_m;              // above the ground level seen on the ground (if any)
   double height_time_constant_s;    // GNSS altitude low-pass
   double follow_time_constant_s;    // a reported value refitted over this (exponential)
