@@ -52,16 +52,16 @@ residual:
 # max_ground_speed_mps and residual.min_airspeed_mps) and on or near the ground.
 hover_residual:
   max_ground_speed_mps: 5.0           # rotor-borne: GNSS ground speed below this
-  min_thrust_to_weight: 0.6           # on the ground: expected vertical rotor thrust below this
+  min_thrust_to_weight: 0.2           # on the ground: expected vertical rotor thrust below this
   ground_min_specific_force_ratio: 0.8  # x weight while the specific force is above this x g
                                       # (something holds the vehicle; in the air it falls)
   min_height_m: 2.0                   # above the ground level last seen (take-off, landing:
                                       # a ground contact is no actuator); any height if never
   height_time_constant_s: 0.5         # GNSS altitude low-pass (0.8 m vertical noise)
   window_s: 0.012                     # angular acceleration over 3 steps (a loss kills in 0.1 s)
-  force_scale_n: [0.3, 0.3, 0.5]      # about the nominal hover spread per axis
-  moment_scale_nm: [0.1, 0.1, 0.15]
-  baseline_time_constant_s: 1.0
+  force_scale_n: [0.3, 0.3, 1.5]      # about the nominal hover spread per axis; heave
+  moment_scale_nm: [0.1, 0.1, 0.15]   # as wind on the wing makes it (gusty hover: 4 N rms)
+  baseline_time_constant_s: 0.5
   baseline_delay_s: 0.1
   trigger_threshold: 5.0
   trigger_persistence_s: 0.008
@@ -71,10 +71,12 @@ hover_residual:
   min_confidence: 0.3
   lock_range_margin_rad: 0.05
   loss_efficiency_margin: 0.1
-  rearm_hold_s: 1.0
-  # After a report the value is refitted (a stuck tilt still slewing to where it stuck, a
-  # rotor still spinning down) and re-reported when it moved this much.
+  rearm_hold_s: 0.3
+  # After a report the value is refitted (a stuck tilt still slewing to where it stuck, no
+  # faster than its slew limit; a rotor still spinning down) and re-reported when it moved
+  # this much.
   follow_time_constant_s: 0.012
-  follow_duration_s: 1.5
+  follow_duration_s: 1.5              # at most; until the value moved less than an update
+  follow_settle_s: 0.04               # over this (arrived: 0.5 rad/s, a quarter of the slew)
   follow_update_rad: 0.02
   follow_update_efficiency: 0.05

@@ -243,6 +243,22 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   p.trigger.restart();
 }
 
+bool FaultIdentifier::still_moving(double value, double time_s, double threshold) {
+  // A stuck servo slews to where it stuck and stays, a rotor spins down and stays: once the
+  // followed value has moved less than the update threshold over follow_settle_s, it has
+  // arrived, and what the residual says afterwards is the recovery's model error.
+  if (follow_.reference_s < 0.0) {
+    follow_.reference_s = time_s;
+    follow_.reference = value;
+    return true;
+  }
+  if (time_s - follow_.reference_s + 0.5 * dt_s_ < config_.hover.follow_settle_s) return true;
+  const bool moved = std::abs(value - follow_.reference) >= threshold;
+  follow_.reference_s = time_s;
+  follow_.reference = value;
+  return moved;
+}
+
 void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
   if (follow_.actuator < 0 || latest_residual_ == nullptr) return;
   if (time_s > follow_.until_s) {
@@ -265,11 +281,23 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
     tilts_.terms(rotor, state_[vehicle_.thrust_index(rotor)], state_[i], change, pv, qv, y);
     follow_.tilt.scale(1.0 - alpha);
     follow_.tilt.add(pv, qv, y, w, alpha);
+    // A stuck servo still slewing moves no faster than its slew limit: neither does the
+    // followed angle (a manoeuvre's model error is no jump of the servo).
+    if (follow_.samples == 1) follow_.angle_rad = f->value;
+    const double max_step_rad = vehicle_.rotors[static_cast<std::size_t>(rotor)].tilt_rate_limit_radps * dt_s_;
+    const double fitted = std::clamp(follow_.tilt.best_angle(a.min, a.max), a.min, a.max);
+    const double step_rad = std::clamp(fitted - follow_.angle_rad, -max_step_rad, max_step_rad);
+    follow_.angle_rad += step_rad;
+    // The fit lags the servo by half the residual window plus the follow's time constant:
+    // while it still slews, the servo is that much further (its rate, the fit's own step).
+    follow_.rate_radps += alpha * (step_rad / dt_s_ - follow_.rate_radps);
+    const double lag_s = 0.5 * p.config.window_s + config_.hover.follow_time_constant_s;
+    const double ahead_rad = std::clamp(follow_.angle_rad + follow_.rate_radps * lag_s, a.min, a.max);
     if (!settled) return;
-    const double angle = std::clamp(follow_.tilt.best_angle(a.min, a.max), a.min, a.max);
-    if (std::abs(angle - f->value) >= config_.hover.follow_update_rad) {
-      record(i, FaultKind::kLock, angle, f->confidence, time_s, Evidence::kWrenchResidual);
+    if (std::abs(ahead_rad - f->value) >= config_.hover.follow_update_rad) {
+      record(i, FaultKind::kLock, ahead_rad, f->confidence, time_s, Evidence::kWrenchResidual);
     }
+    if (!still_moving(follow_.angle_rad, time_s, config_.hover.follow_update_rad)) follow_ = Follow();
     return;
   }
   if (a.kind != vehicle::ActuatorKind::kRotorThrust) return;
@@ -280,6 +308,10 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
   follow_.gy = (1.0 - alpha) * follow_.gy + alpha * g.cwiseProduct(w).dot(y);
   if (!settled || follow_.gg <= 0.0) return;
   double efficiency = std::clamp(follow_.gy / follow_.gg, 0.0, 1.0);
+  if (!still_moving(efficiency, time_s, config_.hover.follow_update_efficiency)) {
+    follow_ = Follow();
+    return;
+  }
   if (std::abs(efficiency - f->value) < config_.hover.follow_update_efficiency) return;
   if (efficiency < config_.rotor_loss.lost_below_ratio) {
     efficiency = 0.0;

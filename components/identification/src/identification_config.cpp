@@ -74,7 +74,7 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   if (rc.aero_fade_full_mps <= rc.aero_fade_start_mps) r.fail("aero_fade_full_mps", "must exceed aero_fade_start_mps");
 
   const std::vector<std::string> gate_keys = {"max_ground_speed_mps", "min_thrust_to_weight", "ground_min_specific_force_ratio", "min_height_m",
-                                              "height_time_constant_s", "follow_time_constant_s", "follow_duration_s",
+                                              "height_time_constant_s", "follow_time_constant_s", "follow_duration_s", "follow_settle_s",
                                               "follow_update_rad", "follow_update_efficiency"};
   c.hover_residual = parse_residual(root["hover_residual"], "hover_residual", gate_keys);
   c.hover_residual.aero_fade_start_mps = rc.aero_fade_start_mps;
@@ -89,6 +89,7 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   g.height_time_constant_s = h.get_positive("height_time_constant_s");
   g.follow_time_constant_s = h.get_positive("follow_time_constant_s");
   g.follow_duration_s = h.get_double_in("follow_duration_s", 0.0, 60.0);
+  g.follow_settle_s = h.get_positive("follow_settle_s");
   g.follow_update_rad = h.get_positive("follow_update_rad");
   g.follow_update_efficiency = h.get_double_in("follow_update_efficiency", 1e-4, 1.0);
   return c;

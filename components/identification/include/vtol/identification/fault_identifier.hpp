@@ -88,6 +88,10 @@ class FaultIdentifier {
     int samples = 0;
     Wrench baseline = Wrench::Zero();  // the trigger's, from before the onset
     TiltSums tilt;                     // stuck tilt
+    double angle_rad = 0.0;            // ... its followed angle
+    double rate_radps = 0.0;           // ... and how fast it moves (low-passed)
+    double reference = 0.0;            // the followed value follow_settle_s ago
+    double reference_s = -1.0;
     double gg = 0.0, gy = 0.0;         // lost efficiency: y = e g
   };
   enum class Regime { kNone, kWingBorne, kRotorBorne };
@@ -98,6 +102,7 @@ class FaultIdentifier {
   void update_residual_path(const IdentifierInput& input, double time_s);
   void run_path(ResidualPath& path, const IdentifierInput& input, double time_s, std::uint32_t candidates);
   void follow(const ResidualPath& path, double time_s);
+  bool still_moving(double value, double time_s, double threshold);
   void sleep(ResidualPath& path);
   void sleep_residual_paths();
   std::uint32_t residual_candidates(const sensing::SensorSample& sample, bool rotor_borne) const;

@@ -57,7 +57,8 @@ struct HoverGateConfig {
   double min_height_m;              // above the ground level seen on the ground (if any)
   double height_time_constant_s;    // GNSS altitude low-pass
   double follow_time_constant_s;    // a reported value refitted over this (exponential)
-  double follow_duration_s;         // ... for this long after the first report
+  double follow_duration_s;         // ... for this long after the first report at most,
+  double follow_settle_s;           // ... until it moved less than an update over this
   double follow_update_rad;         // stuck angle re-reported when it moves this much
   double follow_update_efficiency;  // efficiency re-reported when it moves this much
 };
