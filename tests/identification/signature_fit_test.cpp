@@ -121,3 +121,65 @@ TEST(SignatureFit, AChangeNoActuatorExplainsIsNotAccepted) {
 
 }  // namespace
 }  // namespace vtol::identification::test
+
+namespace vtol::identification::test {
+namespace {
+
+// Hover: each rotor's tilt stuck far from its command (45 deg forward, 9 deg back) among
+// the eight rotor and tilt hypotheses, with the hover path's noise: named with its angle
+// (the exact signature; the Jacobian's would be 0.3 rad off at 45 deg), and never taken for
+// a partial loss of its rotor.
+TEST(SignatureFit, StuckTiltInHoverIsNamedWithItsAngleExactly) {
+  const ResidualConfig& c = repository_config().hover_residual;
+  Eigen::Matrix<double, 6, 1> w;
+  w << c.force_scale_n.cwiseProduct(c.force_scale_n).cwiseInverse(), c.moment_scale_nm.cwiseProduct(c.moment_scale_nm).cwiseInverse();
+  const vehicle::EffectivenessModel model(tiltrotor());
+  std::mt19937 rng{5};
+  std::normal_distribution<double> n(0.0, 0.5);
+  for (int rotor = 0; rotor < 4; ++rotor) {
+    for (const double stuck_rad : {0.785, -0.157}) {
+      SignatureFit fit(tiltrotor(), c, kDtS);
+      fit.start(0xFFu);
+      for (int k = 0; k < 5; ++k) {
+        ActuatorVector u = hover_command();
+        u[4 + rotor] = 0.02 * std::sin(0.5 * k);
+        ActuatorVector actual = u;
+        actual[4 + rotor] = stuck_rad;
+        Wrench r = model.wrench(actual, 0.0) - model.wrench(u, 0.0);
+        for (int i = 0; i < 3; ++i) r[i] += c.force_scale_n[i] * n(rng), r[3 + i] += c.moment_scale_nm[i] * n(rng);
+        fit.add(r, model.matrix(u, 0.0), u, w);
+      }
+      const FitDecision d = fit.decide();
+      EXPECT_TRUE(d.accepted) << rotor << " " << stuck_rad;
+      EXPECT_EQ(d.actuator, 4 + rotor);
+      EXPECT_EQ(d.kind, FaultKind::kLock);
+      EXPECT_NEAR(d.value, stuck_rad, 0.02);
+    }
+  }
+}
+
+// A rotor found during its spin-down (thrust ratio falling as the vehicle file's spin-down
+// says): the efficiency reported is where it ends, not the window's mean.
+TEST(SignatureFit, SpinningDownRotorIsReportedWhereItEnds) {
+  const ResidualConfig& c = repository_config().hover_residual;
+  const vehicle::EffectivenessModel model(tiltrotor());
+  const double d = std::exp(-kDtS / tiltrotor().rotors[0].time_constant_down_s);
+  for (const double efficiency : {0.0, 0.5}) {
+    SignatureFit fit(tiltrotor(), c, kDtS);
+    fit.start(0xFFu);
+    double speed = 1.0;  // relative to healthy
+    for (int k = 0; k < 3; ++k) {
+      speed = std::sqrt(efficiency) + (speed - std::sqrt(efficiency)) * d;
+      const ActuatorVector u = hover_command();
+      const Wrench r = -(1.0 - speed * speed) * u[0] * model.rotor_unit_wrench(0, 0.0);
+      fit.add(r, model.matrix(u, 0.0), u, Eigen::Matrix<double, 6, 1>::Ones());
+    }
+    const FitDecision decision = fit.decide();
+    EXPECT_EQ(decision.actuator, 0);
+    EXPECT_GT(decision.value, efficiency + 0.2) << "the mean over the spin-down";
+    EXPECT_NEAR(fit.latest_efficiency(0), efficiency, 0.02);
+  }
+}
+
+}  // namespace
+}  // namespace vtol::identification::test
