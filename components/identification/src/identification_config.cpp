@@ -81,6 +81,7 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   c.hover_residual.aero_fade_full_mps = rc.aero_fade_full_mps;
   const ConfigNode h = root["hover_residual"];
   HoverGateConfig& g = c.hover;
+  c.residual.max_loss_efficiency = c.hover_residual.max_loss_efficiency = c.rotor_loss.max_thrust_ratio;
   g.max_ground_speed_mps = h.get_positive("max_ground_speed_mps");
   if (g.max_ground_speed_mps >= rc.min_airspeed_mps) h.fail("max_ground_speed_mps", "must be below residual.min_airspeed_mps");
   g.min_thrust_to_weight = h.get_double_in("min_thrust_to_weight", 0.1, 2.0);

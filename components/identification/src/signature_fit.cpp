@@ -72,6 +72,7 @@ SignatureFit::SignatureFit(const vehicle::VehicleDescription& vehicle, const Res
       min_confidence_(config.min_confidence),
       range_margin_rad_(config.lock_range_margin_rad),
       efficiency_margin_(config.loss_efficiency_margin),
+      max_loss_efficiency_(config.max_loss_efficiency),
       tilts_(vehicle) {
   for (int i = 0; i < kActuatorCount; ++i) {
     const vehicle::ActuatorInfo& a = vehicle.actuators.at(static_cast<std::size_t>(i));
@@ -160,7 +161,9 @@ FitDecision SignatureFit::decide() const {
       const double coefficient = s.by / s.bb;
       sse = std::max(0.0, (rotor ? rr_ : s.yy) - coefficient * s.by);
       value = rotor ? 1.0 - coefficient : coefficient;
-      const bool physical = rotor ? (value >= -efficiency_margin_ && value <= 1.0 + efficiency_margin_)
+      // A rotor keeping more than max_loss_efficiency where its spin-down ends is no loss.
+      const bool physical = rotor ? (value >= -efficiency_margin_ && value <= 1.0 + efficiency_margin_ &&
+                                     latest_efficiency(i) <= max_loss_efficiency_)
                                   : (value >= min_[static_cast<std::size_t>(i)] - range_margin_rad_ &&
                                      value <= max_[static_cast<std::size_t>(i)] + range_margin_rad_);
       if (!physical) continue;

@@ -43,6 +43,9 @@ struct ResidualConfig {
   double lock_range_margin_rad;
   double loss_efficiency_margin;
   double rearm_hold_s;
+  // A fitted loss leaving more than this is no loss (feedback.rotor_loss.max_thrust_ratio:
+  // what the feedback path cannot see either; a fit of a gust as "efficiency 1" is none).
+  double max_loss_efficiency = 1.0;
   // Wing-borne block only (the airframe estimate's fade is the same in both paths).
   double min_airspeed_mps = 0.0;
   double aero_fade_start_mps = 0.0;

@@ -13,8 +13,9 @@
 //   loss: a = sum g'Wr / sum g'Wg,   g = -b u,   SSE = sum r'Wr - a sum g'Wr
 // The best hypothesis has the smallest SSE; it is accepted when it explains at least
 // min_explained_fraction of sum r'Wr, its confidence 1 - SSE_best / SSE_runner_up reaches
-// min_confidence, and its value is physical (efficiency in [0, 1] within
-// loss_efficiency_margin, a stuck angle within travel plus lock_range_margin_rad). A stuck surface that the command happens not to move
+// min_confidence, and its value is physical (efficiency at least -loss_efficiency_margin and
+// at most 1 + that margin, and where its spin-down ends at most max_loss_efficiency: a
+// rotor that kept more is no loss, a stuck angle within travel plus lock_range_margin_rad). A stuck surface that the command happens not to move
 // is still identified (c comes from the offset itself); two actuators with parallel columns
 // (the ailerons in roll) are told apart by the axes where their columns differ (heave
 // force and pitch moment), which is why the force residual is part of the fit.
@@ -97,6 +98,7 @@ class SignatureFit {
   double min_confidence_ = 0.0;
   double range_margin_rad_ = 0.0;
   double efficiency_margin_ = 0.0;
+  double max_loss_efficiency_ = 1.0;
   std::uint32_t candidates_ = 0;
   std::array<Sums, kActuatorCount> sums_{};
   std::array<Sums, kActuatorCount> latest_{};  // a rotor's sums of the latest sample only
