@@ -11,6 +11,7 @@ vtol_library(vtol_sim
     src/aerodynamics.cpp
     src/dart_airframe.cpp
     src/min_norm_solver.cpp
+    src/command_loss.cpp
     src/plant_config.cpp
     src/scenario.cpp
     src/tiltrotor_plant.cpp

@@ -40,3 +40,15 @@ node:
   # before that reader knows the plant) and a volatile reader loses what came before it
   # matched; late matches of up to ~0.4 s were seen on a loaded 2-core machine.
   observer_settle_s: 0.5
+
+# When ActuatorCommands stop (realtime only: in lockstep the plant waits for every command).
+# The last command is held for hold_s of plant time, as ESCs and servos keep their last PWM
+# value; then the failsafe: stop_rotors cuts every rotor to its minimum thrust (an ESC's
+# signal-loss shutdown) while tilts and surfaces stay where they are, hold keeps holding.
+# A restarted allocator or controller answers within hold_s (docs/DEPLOYMENT.md,
+# "Supervision and restarts"); a dead stack does not fly on. Read by
+# vtol::sim::parse_command_loss_config.
+command_loss:
+  hold_s: 1.0                  # plant time the last command is held
+  failsafe: stop_rotors        # hold | stop_rotors
+  report_after_s: 0.1          # commands older than this are a loss (logged, counted); the command QoS deadline

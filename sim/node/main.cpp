@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     options.wait_readers = static_cast<int>(args.get_int("wait-readers", 0));
     if (options.wait_readers < 0) throw UsageError("--wait-readers must be >= 0");
     options.config = sim::parse_plant_node_config(plant_root);
+    options.command_loss = sim::parse_command_loss_config(plant_root);
     if (args.has("lockstep-timeout")) options.config.give_up_after_s = positive_flag(args, "lockstep-timeout", 1.0);
 
     sim::TiltrotorPlant plant(vehicle, plant_config, scenario);

@@ -60,7 +60,8 @@ struct PlantNode::Impl {
       : plant(pl), options(std::move(o)), log(options.id), control_dt_s(plant.control_period_s()),
         control_period_ns(std::llround(control_dt_s * 1e9)), last_step(static_cast<std::uint64_t>(std::llround(options.duration_s / control_dt_s))),
         command(p, "ActuatorCommand"), injection(p, "FaultInjection"), vehicle_state(p, "VehicleState"),
-        actuator_state(p, "ActuatorState"), sim_step(p, "SimStep"), status(p, "ComponentStatus"), command_waitset(p) {
+        actuator_state(p, "ActuatorState"), sim_step(p, "SimStep"), status(p, "ComponentStatus"), command_waitset(p),
+        command_loss(options.command_loss, plant.vehicle()) {
     command_waitset.attach(command);
     if (options.mode == ClockMode::kLockstep && !(options.lockstep_components.empty() && options.lockstep_observers.empty())) {
       barrier.emplace(p, options.lockstep_components, options.lockstep_observers);
@@ -83,6 +84,7 @@ struct PlantNode::Impl {
   bus::Writer<vtol_msg_ComponentStatus> status;
   std::optional<bus::LockstepBarrier> barrier;
   bus::WaitSet command_waitset;
+  CommandLossGuard command_loss;
 
   vtol_msg_VehicleState vehicle_msg{};
   vtol_msg_ActuatorState actuator_msg{};
@@ -103,6 +105,7 @@ struct PlantNode::Impl {
   void publish_step(bool final_step);
   void publish_status(vtol_msg_ComponentState state);
   void apply(const vtol_msg_ActuatorCommand& c);
+  void apply_newest_command();
   void take_injections();
   bool wait_discovery();
   bool wait_command(double timeout_s);
@@ -133,10 +136,12 @@ void PlantNode::Impl::publish_status(vtol_msg_ComponentState state) {
   s.clamped_samples = c.values_clamped;
   s.deadline_misses = command.status().deadline_missed_total + realtime_overruns;
   s.state = state;
-  if (state == vtol_msg_COMPONENT_RUNNING && s.rejected_samples > 0) s.state = vtol_msg_COMPONENT_DEGRADED;
+  const bool degraded = s.rejected_samples > 0 || command_loss.in_loss();
+  if (state == vtol_msg_COMPONENT_RUNNING && degraded) s.state = vtol_msg_COMPONENT_DEGRADED;
   std::snprintf(s.message, sizeof s.message,
-                "t=%.3f s: rejected %" PRIu64 " NaN/Inf values, %" PRIu64 " wrong-size commands, %" PRIu64 " faults; clamped %" PRIu64,
-                time_s(), c.values_rejected, c.commands_rejected, c.faults_rejected, c.values_clamped);
+                "t=%.3f s: rejected %" PRIu64 " NaN/Inf values, %" PRIu64 " wrong-size commands, %" PRIu64
+                " faults; clamped %" PRIu64 "; commands stale %.3f s",
+                time_s(), c.values_rejected, c.commands_rejected, c.faults_rejected, c.values_clamped, command_loss.stale_time_s());
   status.write(s);
 }
 
@@ -151,6 +156,30 @@ void PlantNode::Impl::apply(const vtol_msg_ActuatorCommand& c) {
   } else {
     log.warn(from + ": " + std::to_string(r.rejected_nonfinite) + " NaN/Inf values rejected (previous value held), " +
              std::to_string(r.clamped) + " clamped to the actuator range");
+  }
+}
+
+// Realtime (and free-running): the newest command, or the command-loss rule without one.
+void PlantNode::Impl::apply_newest_command() {
+  const std::string at = "step " + std::to_string(step) + " (" + seconds_text(time_s()) + ")";
+  if (command.take_latest(command_msg)) {
+    apply(command_msg);
+    if (const auto lasted_s = command_loss.fresh(time_s())) {
+      log.info(at + ": ActuatorCommands again after " + seconds_text(*lasted_s) + " without; stale " +
+               seconds_text(command_loss.stale_time_s()) + " in all");
+    }
+    return;
+  }
+  const bool failsafe_before = command_loss.failsafe_active();
+  const auto failsafe = command_loss.stale(time_s(), plant.command());
+  if (command_loss.loss_began()) {
+    log.warn(at + ": no fresh ActuatorCommand for over " + seconds_text(command_loss.config().report_after_s) +
+             "; holding the last one for " + seconds_text(command_loss.config().hold_s));
+  }
+  if (failsafe) plant.apply_command(*failsafe);
+  if (!failsafe_before && command_loss.failsafe_active()) {
+    log.warn(at + ": commands lost for " + seconds_text(command_loss.config().hold_s) + ": failsafe " +
+             to_string(command_loss.config().failsafe));
   }
 }
 
@@ -284,8 +313,8 @@ int PlantNode::Impl::run() {
       }
       if (outcome == StepOutcome::kShutdown) break;
       if (!final_step) apply(command_msg);
-    } else if (command.take_latest(command_msg)) {
-      apply(command_msg);
+    } else {
+      apply_newest_command();
     }
     if (final_step) {
       log.info("final step " + std::to_string(step) + " at " + seconds_text(time_s()) + " after " + seconds_text(seconds_since(start)) +
@@ -297,6 +326,10 @@ int PlantNode::Impl::run() {
     if (options.mode == ClockMode::kRealtime && Clock::now() > start + std::chrono::nanoseconds(stamp_ns() + control_period_ns)) {
       ++realtime_overruns;
     }
+  }
+  if (command_loss.losses() > 0) {
+    log.info("ActuatorCommands lost " + std::to_string(command_loss.losses()) + " time(s), longest " +
+             seconds_text(command_loss.longest_loss_s()) + ", stale " + seconds_text(command_loss.stale_time_s()) + " in all");
   }
   publish_status(vtol_msg_COMPONENT_STOPPING);
   return 0;

@@ -15,7 +15,10 @@
 // exit code 1 naming them. With no listed components there is no barrier: it runs as fast
 // as it can and applies the newest command.
 // Realtime: paced on the wall clock, never waits, applies the newest command; before the
-// first command it holds the scenario's initial (trim) command.
+// first command it holds the scenario's initial (trim) command. When commands stop it holds
+// the last one for `command_loss.hold_s`, then applies the declared failsafe
+// (CommandLossGuard); the loss, the failsafe and the recovery are logged and the stale time
+// is in ComponentStatus.
 //
 // The last step is the one at the scenario's duration, or `end_after_crash_s` after a
 // crash; it carries SimStep.final_step and is not integrated further. Commands pass the
@@ -30,6 +33,7 @@
 
 #include "vtol/common/config.hpp"
 #include "vtol/common/participant.hpp"
+#include "vtol/sim/command_loss.hpp"
 #include "vtol/sim/tiltrotor_plant.hpp"
 
 namespace vtol::sim {
@@ -59,6 +63,7 @@ struct PlantNodeOptions {
   int wait_readers = 0;
   double duration_s = 10.0;                     // simulated time of the last step
   PlantNodeConfig config;
+  CommandLossConfig command_loss;               // when commands stop (realtime, free-running)
 };
 
 class PlantNode {

@@ -10,8 +10,9 @@ int PlantConfig::substeps_per_control_period() const {
 }
 
 PlantConfig parse_plant_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
-  // `node:` is the plant node's block (its lockstep timing), read there.
-  root.allow_only({"physics_rate_hz", "control_rate_hz", "arms", "rotor_drag_coefficient", "contact", "node"});
+  // `node:` is the plant node's block (its lockstep timing), read there; `command_loss:` is
+  // read by parse_command_loss_config.
+  root.allow_only({"physics_rate_hz", "control_rate_hz", "arms", "rotor_drag_coefficient", "contact", "node", "command_loss"});
   PlantConfig c;
   c.source_file = root.file();
   c.physics_rate_hz = root.get_double_in("physics_rate_hz", 100.0, 100000.0);

@@ -3,6 +3,7 @@ vtol_gtest(vtol_sim_tests
   SOURCES
     actuator_dynamics_test.cpp
     aerodynamics_test.cpp
+    command_loss_test.cpp
     plant_physics_test.cpp
     plant_contact_test.cpp
     plant_inputs_test.cpp
