@@ -9,6 +9,7 @@ vtol_library(vtol_scenario
     src/scenario_judge.cpp
     src/pipeline_record.cpp
     src/command_quality.cpp
+    src/restart_record.cpp
   DEPS vtol_control vtol_vehicle vtol_plant_truth vtol_common_config vtol_common_util Eigen3::Eigen)
 
 # The whole control path in one process (plant -> sensing -> controller -> allocator), for

@@ -8,6 +8,7 @@ vtol_gtest(vtol_scenario_tests
     judge_test.cpp
     pipeline_record_test.cpp
     command_quality_test.cpp
+    restart_record_test.cpp
     control_fixes_test.cpp
   DEPS vtol_scenario vtol_control
   LABELS scenario

@@ -64,16 +64,21 @@ ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& set
       setpoints_(host_.input<vtol_msg_ControlSetpoint>("ControlSetpoint")),
       commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand")),
       fault_writer_(participant, "FaultReport"),
-      pipeline_(setup.faults, setup.vehicle) {
+      pipeline_(setup.faults, setup.vehicle),
+      // Commands older than the command topic's deadline are a gap.
+      restarts_(participant.qos().profile(participant.qos().topic("ActuatorCommand").profile).deadline_s) {
   // Lockstep: step k is judged with the setpoint and command of k. Realtime: with the newest
   // heard, so a component that dies does not stop the judge: it sees the flight to the
-  // plant's end, a crash included, as the plant flew it (holding the last command).
+  // plant's end, a crash included, as the plant flew it (config/sim/plant.yaml's command_loss rule).
   host_.join(setpoints_, 0, bus::Await::kLockstepOnly);
   host_.join(commands_, 0, bus::Await::kLockstepOnly);
   host_.events<vtol_msg_Alarm>("Alarm", [this](const vtol_msg_Alarm& a) {
     pipeline_.on_alarm(a.pair, a.raised, static_cast<double>(a.header.stamp_ns) * 1e-9);
   });
   host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { on_report(r); });
+  host_.events<vtol_msg_ComponentStatus>("ComponentStatus", [this](const vtol_msg_ComponentStatus& s) {
+    restarts_.on_status(s.component, s.state == vtol_msg_COMPONENT_STARTING, static_cast<double>(s.header.stamp_ns) * 1e-9);
+  });
   host_.log().info(std::string("judging ") + setup_.definition.name + " (" + to_string(options_.knowledge) + ")");
 }
 
@@ -109,6 +114,9 @@ void ScenarioNode::on_truth(const vtol_msg_VehicleState& s) {
 void ScenarioNode::step(const bus::StepContext& ctx) {
   const vtol_msg_ActuatorCommand* newest_command = commands_.newest_up_to(ctx.step);
   const vtol_msg_ControlSetpoint* newest_setpoint = setpoints_.newest_up_to(ctx.step);
+  restarts_.on_plant_time(static_cast<double>(truth_.at(ctx.step)->header.stamp_ns) * 1e-9,
+                          newest_command ? std::optional<double>(static_cast<double>(newest_command->header.stamp_ns) * 1e-9)
+                                         : std::nullopt);
   if (newest_command == nullptr || newest_setpoint == nullptr) return;  // realtime, before the stack's first output
   const vtol_msg_ActuatorCommand& c = *newest_command;
   const vtol_msg_ControlSetpoint& setpoint = *newest_setpoint;
@@ -147,10 +155,17 @@ int ScenarioNode::finish() {
   const ScenarioSummary s = judge_.summary();
   if (!options_.summary_file.empty()) {
     const bool identifying = options_.knowledge != Knowledge::kKnown && options_.knowledge != Knowledge::kUnaware;
-    const std::vector<std::pair<std::string, std::string>> fields = pipeline_.json_fields(identifying);
+    std::vector<std::pair<std::string, std::string>> fields = pipeline_.json_fields(identifying);
+    restarts_.finish();
+    fields.emplace_back("restarts", restarts_.json());
     std::ofstream out(options_.summary_file);
     out << to_json(s, setup_.definition.name, to_string(options_.knowledge), fields) << '\n';
     if (!out) throw std::runtime_error("cannot write " + options_.summary_file);
+  }
+  for (const RestartEntry& r : restarts_.restarts()) {
+    host_.log().info(r.component + " restarted: died at " + std::to_string(r.time_s) + " s, " +
+                     (r.gap_s ? std::to_string(*r.gap_s) + " s" : std::string("an unmeasured gap")) + " without its " +
+                     (r.command_gap ? "ActuatorCommands" : "ComponentStatus"));
   }
   host_.log().info(std::string("judged ") + std::to_string(judge_.samples()) + " steps: " + (s.passed ? "passed" : "failed"));
   return s.passed ? 0 : 1;

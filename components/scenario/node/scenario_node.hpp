@@ -4,8 +4,9 @@
 // deterministic). In a "known" run it publishes the injected faults as a FaultReport one
 // step before their onset, so the allocator solves the onset step already knowing, as the
 // paper assumes; an "unaware" run never tells, nor does an "identified" run (there the
-// vtol-identifier process is the FaultReport's only source). At the final step it writes
-// summary.json.
+// vtol-identifier process is the FaultReport's only source). It hears every ComponentStatus
+// and records the components that restarted and the gap each left (RestartRecord). At the
+// final step it writes summary.json.
 #pragma once
 
 #include <string>
@@ -13,6 +14,7 @@
 #include "vtol/common/component_host.hpp"
 #include "vtol/scenario/fault_schedule.hpp"
 #include "vtol/scenario/pipeline_record.hpp"
+#include "vtol/scenario/restart_record.hpp"
 #include "vtol/scenario/scenario_judge.hpp"
 #include "vtol/scenario/scenario_definition.hpp"
 
@@ -63,6 +65,7 @@ class ScenarioNode final : public bus::StepComponent {
   bus::StepInput<vtol_msg_ActuatorCommand>& commands_;
   bus::Writer<vtol_msg_FaultReport> fault_writer_;
   PipelineRecord pipeline_;
+  RestartRecord restarts_;
 
   int faults_told_ = 0;
   uint64_t report_id_ = 0;

@@ -1,0 +1,60 @@
+// What the judge learns of component restarts during a flight, for summary.json's
+// `restarts`: which component came back, when it died and how long the plant went without
+// what it gave.
+//
+// A restart is a ComponentStatus STARTING from a component already heard in another state
+// (the dead instance ran; the new one starts). Its gap, in plant time:
+// - when the plant is without fresh ActuatorCommands as the restart is heard (a control-path
+//   component died: allocator, controller, sensing), the command gap it ends: from the last
+//   command before (time_s, the death within one control period) to the first one after;
+// - otherwise (identifier, detector) the gap in that component's own ComponentStatus
+//   stamps, from its last status before to its first RUNNING status after (resolution: the
+//   status period).
+// A gap still open at the end runs to the end. Commands are "fresh" while the newest is at
+// most `gap_threshold_s` older than the plant (the command topic's deadline).
+//
+// Not a process monitor: a component that dies and is not restarted is no entry here (the
+// plant's command-loss log and the supervisor's log say so).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace vtol::scenario {
+
+struct RestartEntry {
+  std::string component;
+  double time_s = 0.0;               // plant time of the death (its last output)
+  std::optional<double> gap_s;       // plant time without its outputs; nothing until measured
+  bool command_gap = false;          // the gap is the plant's ActuatorCommand gap
+};
+
+class RestartRecord {
+ public:
+  explicit RestartRecord(double gap_threshold_s) : gap_threshold_s_(gap_threshold_s) {}
+
+  // The plant is at `plant_time_s`; the newest ActuatorCommand heard is stamped
+  // `newest_command_s` (nothing before the first).
+  void on_plant_time(double plant_time_s, std::optional<double> newest_command_s);
+  // A ComponentStatus of `component` stamped `stamp_s`; `starting` when its state is STARTING.
+  void on_status(const std::string& component, bool starting, double stamp_s);
+  // The flight ended (at the last plant time given): gaps still open run to it.
+  void finish();
+
+  const std::vector<RestartEntry>& restarts() const { return restarts_; }
+  std::string json() const;  // [{"component": ..., "time_s": ..., "gap_s": ...}, ...]
+
+ private:
+  double gap_threshold_s_;
+  double plant_time_s_ = 0.0;
+  std::optional<double> command_gap_from_s_;           // open command gap: the last fresh command's stamp
+  std::map<std::string, double> last_status_s_;         // per component: its newest status stamp
+  std::vector<RestartEntry> restarts_;
+  std::vector<std::size_t> open_command_gaps_;          // entries waiting for the commands to return
+  std::map<std::string, std::size_t> open_status_gaps_; // entries waiting for the component's RUNNING
+};
+
+}  // namespace vtol::scenario

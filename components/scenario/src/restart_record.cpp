@@ -1,0 +1,65 @@
+// Restarts seen by the judge (see restart_record.hpp).
+#include "vtol/scenario/restart_record.hpp"
+
+#include "json_text.hpp"
+
+namespace vtol::scenario {
+
+void RestartRecord::on_plant_time(double plant_time_s, std::optional<double> newest_command_s) {
+  plant_time_s_ = plant_time_s;
+  if (!newest_command_s) return;
+  const bool fresh = plant_time_s - *newest_command_s <= gap_threshold_s_;
+  if (!fresh && !command_gap_from_s_) command_gap_from_s_ = *newest_command_s;
+  if (fresh && command_gap_from_s_) {
+    for (std::size_t i : open_command_gaps_) restarts_[i].gap_s = *newest_command_s - *command_gap_from_s_;
+    open_command_gaps_.clear();
+    command_gap_from_s_.reset();
+  }
+}
+
+void RestartRecord::on_status(const std::string& component, bool starting, double stamp_s) {
+  const auto heard = last_status_s_.find(component);
+  if (starting && heard != last_status_s_.end()) {
+    RestartEntry e;
+    e.component = component;
+    if (command_gap_from_s_) {
+      e.time_s = *command_gap_from_s_;
+      e.command_gap = true;
+      open_command_gaps_.push_back(restarts_.size());
+    } else {
+      e.time_s = heard->second;
+      open_status_gaps_[component] = restarts_.size();
+    }
+    restarts_.push_back(e);
+    last_status_s_.erase(heard);  // the new instance's first status is its own
+    return;
+  }
+  if (starting) return;  // a first start, or a STARTING of the new instance: stamped 0, not an output
+  const auto open = open_status_gaps_.find(component);
+  if (open != open_status_gaps_.end()) {
+    RestartEntry& e = restarts_[open->second];
+    e.gap_s = stamp_s - e.time_s;
+    open_status_gaps_.erase(open);
+  }
+  last_status_s_[component] = stamp_s;
+}
+
+void RestartRecord::finish() {
+  for (std::size_t i : open_command_gaps_) restarts_[i].gap_s = plant_time_s_ - restarts_[i].time_s;
+  for (const auto& open : open_status_gaps_) restarts_[open.second].gap_s = plant_time_s_ - restarts_[open.second].time_s;
+  open_command_gaps_.clear();
+  open_status_gaps_.clear();
+}
+
+std::string RestartRecord::json() const {
+  std::string out = "[";
+  for (std::size_t i = 0; i < restarts_.size(); ++i) {
+    const RestartEntry& e = restarts_[i];
+    out += std::string(i ? ", " : "") + "{\"component\": " + json::quoted(e.component) + ", \"time_s\": " + json::number(e.time_s) +
+           ", \"gap_s\": " + json::number(e.gap_s) + ", \"gap_of\": " + json::quoted(e.command_gap ? "ActuatorCommand" : "ComponentStatus") +
+           "}";
+  }
+  return out + "]";
+}
+
+}  // namespace vtol::scenario
