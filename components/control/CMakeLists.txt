@@ -9,6 +9,7 @@ vtol_library(vtol_control
     src/flight_controller.cpp
     src/l1_guidance.cpp
     src/mission.cpp
+    src/mission_progress.cpp
     src/mission_tracker.cpp
     src/navigation_filter.cpp
     src/rotation.cpp

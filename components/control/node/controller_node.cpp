@@ -3,7 +3,11 @@
 #include "sensing_messages.hpp"
 #include "vtol/control/sensor_estimate.hpp"
 
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 
 
 namespace vtol::control {
@@ -34,13 +38,17 @@ void to_message(const ControlSetpoint& c, vtol_msg_ControlSetpoint& out) {
 }
 
 ControllerNode::ControllerNode(bus::Participant& participant, std::unique_ptr<FlightController> controller,
-                               bus::HostOptions options, bool allocation_feedback)
+                               bus::HostOptions options, bool allocation_feedback, std::string progress_file)
     : controller_(std::move(controller)),
       host_(participant, std::move(options)),
       sensors_(host_.trigger<vtol_msg_SensorData>("SensorData")),
       wrench_writer_(participant, "WrenchSetpoint"),
       setpoint_writer_(participant, "ControlSetpoint"),
-      allocation_feedback_(allocation_feedback) {
+      allocation_feedback_(allocation_feedback),
+      progress_file_(std::move(progress_file)) {
+  if (!progress_file_.empty() && std::filesystem::exists(progress_file_)) {
+    restarted_from_ = parse_mission_progress(ConfigNode::load_file(progress_file_), controller_->mission().mission().waypoints.size());
+  }
   if (allocation_feedback_) {
     // Applied as it arrives: the allocation of step k-1 applies to step k. In lockstep step k
     // waits for it, so a run does not depend on which sample the network delivers first.
@@ -90,7 +98,35 @@ bus::ComponentHealth ControllerNode::health() const {
   return h;
 }
 
+void ControllerNode::resume_if_restarted(double time_s) {
+  if (!restarted_from_) return;
+  const MissionProgress p = *restarted_from_;
+  restarted_from_.reset();
+  if (p.time_s > time_s) {
+    host_.log().warn(progress_file_ + " is of t=" + std::to_string(p.time_s) + " s, after this first step at " + std::to_string(time_s) +
+                     " s: an earlier run's; the mission starts from its first waypoint");
+    return;
+  }
+  controller_->resume_mission(p);
+  host_.log().info("restarted: mission resumed from " + progress_file_ + " of t=" + std::to_string(p.time_s) + " s: waypoint " +
+                   std::to_string(p.waypoint_index) + (p.active ? " active" : " approaching") + ", timer " + std::to_string(p.timer_s) +
+                   " s" + (p.complete ? ", complete" : ""));
+}
+
+void ControllerNode::keep_progress(double time_s) {
+  if (progress_file_.empty()) return;
+  const std::string temporary = progress_file_ + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << to_yaml(controller_->mission().progress(time_s));
+    if (!out) throw std::runtime_error("cannot write " + temporary);
+  }
+  std::filesystem::rename(temporary, progress_file_);
+}
+
 void ControllerNode::step(const bus::StepContext& ctx) {
+  const double time_s = static_cast<double>(ctx.stamp_ns) * 1e-9;
+  resume_if_restarted(time_s);
   controller_->step(estimate_from(sensing::from_message(*sensors_.at(ctx.step))));
   const ControllerStatus& st = controller_->status();
   if (st.samples_rejected > rejected_reported_) {
@@ -99,6 +135,7 @@ void ControllerNode::step(const bus::StepContext& ctx) {
                      std::to_string(st.samples_rejected) + " rejected so far)");
   }
   publish(ctx.step, ctx.stamp_ns);
+  keep_progress(time_s);
 }
 
 int ControllerNode::finish() {

@@ -11,9 +11,16 @@
 // delivers first; without lockstep, and whenever a step was skipped (realtime pacing), the
 // newest status is used and nothing waits. A status with a non-finite
 // moment is not applied (the controller keeps the previous one) and is counted.
+//
+// Mission progress (option progress_file): after every step the node writes where the
+// mission is (MissionProgress) to that file, atomically (a temporary file renamed over it).
+// A controller started with the file present (the supervisor restarted it) continues the
+// mission from it at its first step, unless the file is from a later plant time than that
+// step (an earlier run's: ignored, logged).
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "vtol/common/component_host.hpp"
@@ -24,8 +31,9 @@ namespace vtol::control {
 class ControllerNode final : public bus::StepComponent {
  public:
   // allocation_feedback: use AllocationStatus as saturation feedback (see above).
+  // progress_file: where mission progress is kept across restarts ("" = nowhere).
   ControllerNode(bus::Participant& participant, std::unique_ptr<FlightController> controller, bus::HostOptions options,
-                 bool allocation_feedback);
+                 bool allocation_feedback, std::string progress_file = "");
   // Runs until the final step or a shutdown request. Returns the exit code.
   int run() { return host_.run(*this); }
 
@@ -37,6 +45,8 @@ class ControllerNode final : public bus::StepComponent {
  private:
   void on_allocation_status(const vtol_msg_AllocationStatus& status);
   void publish(uint64_t step, int64_t stamp_ns);
+  void resume_if_restarted(double time_s);
+  void keep_progress(double time_s);
 
   std::unique_ptr<FlightController> controller_;
   bus::ComponentHost host_;
@@ -46,6 +56,8 @@ class ControllerNode final : public bus::StepComponent {
   bool allocation_feedback_;
   uint64_t rejected_reported_ = 0;
   uint64_t rejected_feedback_ = 0;
+  std::string progress_file_;
+  std::optional<MissionProgress> restarted_from_;  // read at start, applied at the first step
 };
 
 // Edge conversions (public for tests); SensorData comes in through sensing's codec.

@@ -1,6 +1,7 @@
 // Mission sequencing (see mission_tracker.hpp).
 #include "vtol/control/mission_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vtol/control/rotation.hpp"
@@ -69,6 +70,47 @@ void MissionTracker::activate(std::size_t index, const FlightState& s) {
   }
 }
 
+// The waypoint's second stage begins: hover holds, transition accelerates, land descends.
+void MissionTracker::enter_active(const Waypoint& wp) {
+  stage_ = Stage::kActive;
+  if (wp.action == WaypointAction::kTransition) {
+    target_.phase = FlightPhase::kTransitionToFixedWing;
+    target_.position_ned_m = wp.position_ned_m;
+  } else if (wp.action == WaypointAction::kLand) {
+    target_.phase = FlightPhase::kLanding;
+    target_.descend = true;
+    target_.position_ned_m = wp.position_ned_m;
+  }
+}
+
+void MissionTracker::start(const FlightState& s) {
+  started_ = true;
+  yaw_hold_rad_ = s.yaw_rad();
+  if (!resume_) {
+    activate(0, s);
+    return;
+  }
+  const MissionProgress& p = *resume_;
+  activate(std::min(p.waypoint_index, mission_.waypoints.size() - 1), s);
+  yaw_hold_rad_ = p.yaw_hold_rad;
+  target_.yaw_rad = yaw_hold_rad_;
+  if (p.active) enter_active(mission_.waypoints[index_]);
+  timer_s_ = p.timer_s;
+  if (p.complete) finish(s);
+  resume_.reset();
+}
+
+MissionProgress MissionTracker::progress(double time_s) const {
+  MissionProgress p;
+  p.time_s = time_s;
+  p.waypoint_index = index_;
+  p.active = stage_ == Stage::kActive;
+  p.timer_s = timer_s_;
+  p.complete = complete_;
+  p.yaw_hold_rad = yaw_hold_rad_;
+  return p;
+}
+
 void MissionTracker::advance(const FlightState& s) {
   if (index_ + 1 < mission_.waypoints.size()) {
     activate(index_ + 1, s);
@@ -95,11 +137,7 @@ void MissionTracker::finish(const FlightState& s) {
 
 const MissionTarget& MissionTracker::update(const FlightState& s, double tilt_trim_rad, double dt_s) {
   if (mission_.waypoints.empty()) return target_;  // stays on the ground
-  if (!started_) {
-    started_ = true;
-    yaw_hold_rad_ = s.yaw_rad();
-    activate(0, s);
-  }
+  if (!started_) start(s);
   if (complete_) return target_;
 
   const Waypoint& wp = mission_.waypoints[index_];
@@ -109,9 +147,7 @@ const MissionTarget& MissionTracker::update(const FlightState& s, double tilt_tr
       break;
 
     case WaypointAction::kHover:
-      if (stage_ == Stage::kApproach && at_rest_near(s, wp.position_ned_m, wp.acceptance_radius_m)) {
-        stage_ = Stage::kActive;
-      }
+      if (stage_ == Stage::kApproach && at_rest_near(s, wp.position_ned_m, wp.acceptance_radius_m)) enter_active(wp);
       if (stage_ == Stage::kActive) {
         timer_s_ += dt_s;
         if (timer_s_ >= wp.hold_s) advance(s);
@@ -121,11 +157,7 @@ const MissionTarget& MissionTracker::update(const FlightState& s, double tilt_tr
     case WaypointAction::kTransition:
       if (stage_ == Stage::kApproach) {
         const bool aligned = std::abs(wrap_pi(s.yaw_rad() - target_.yaw_rad)) < multirotor_.yaw_align_tolerance_rad;
-        if (aligned && s.velocity_ned_mps.norm() < multirotor_.hover_accept_speed_mps) {
-          stage_ = Stage::kActive;
-          target_.phase = FlightPhase::kTransitionToFixedWing;
-          target_.position_ned_m = wp.position_ned_m;
-        }
+        if (aligned && s.velocity_ned_mps.norm() < multirotor_.hover_accept_speed_mps) enter_active(wp);
       } else if (s.airspeed_mps >= transition_airspeed_mps_ &&
                  tilt_trim_rad >= transition_.tilt_fixed_wing_rad - transition_.tilt_complete_tolerance_rad) {
         advance(s);
@@ -152,12 +184,7 @@ const MissionTarget& MissionTracker::update(const FlightState& s, double tilt_tr
     case WaypointAction::kLand:
       if (stage_ == Stage::kApproach) {
         const Eigen::Vector3d above = target_.position_ned_m;
-        if (at_rest_near(s, above, wp.acceptance_radius_m)) {
-          stage_ = Stage::kActive;
-          target_.phase = FlightPhase::kLanding;
-          target_.descend = true;
-          target_.position_ned_m = wp.position_ned_m;
-        }
+        if (at_rest_near(s, above, wp.acceptance_radius_m)) enter_active(wp);
       } else {
         const double height_m = wp.position_ned_m.z() - s.position_ned_m.z();
         const bool stopped = std::abs(s.velocity_ned_mps.z()) < landing_.touchdown_vertical_speed_mps;

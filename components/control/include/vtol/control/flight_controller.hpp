@@ -65,6 +65,8 @@ class FlightController {
   const ControllerOutput& output() const { return output_; }
   const ControllerStatus& status() const { return status_; }
   const MissionTracker& mission() const { return tracker_; }
+  // A restarted controller: continue the mission from `progress` (MissionTracker::resume).
+  void resume_mission(const MissionProgress& progress) { tracker_.resume(progress); }
   const FlightState& state() const { return state_; }
   double dt_s() const { return config_.dt_s; }
 

@@ -15,11 +15,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "vtol/control/controller_config.hpp"
 #include "vtol/control/controller_io.hpp"
 #include "vtol/control/flight_state.hpp"
 #include "vtol/control/mission.hpp"
+#include "vtol/control/mission_progress.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
 namespace vtol::control {
@@ -46,11 +48,18 @@ class MissionTracker {
 
   const MissionTarget& target() const { return target_; }
   bool complete() const { return complete_; }
+  // Where the mission is after the last update, stamped `time_s`.
+  MissionProgress progress(double time_s) const;
+  // Before the first update (a restarted controller): the first update continues from
+  // `progress` (its waypoint, stage, timer and yaw) instead of starting at the first waypoint.
+  void resume(const MissionProgress& progress) { resume_ = progress; }
   const Mission& mission() const { return mission_; }
 
  private:
   enum class Stage { kApproach, kActive };
   void activate(std::size_t index, const FlightState& state);
+  void enter_active(const Waypoint& wp);
+  void start(const FlightState& state);
   void advance(const FlightState& state);
   void finish(const FlightState& state);
   bool at_rest_near(const FlightState& state, const Eigen::Vector3d& point, double radius_m) const;
@@ -68,6 +77,7 @@ class MissionTracker {
   double timer_s_ = 0.0;
   double yaw_hold_rad_ = 0.0;
   MissionTarget target_;
+  std::optional<MissionProgress> resume_;
 };
 
 }  // namespace vtol::control
