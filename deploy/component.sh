@@ -73,8 +73,11 @@ case "$component" in
     exec "$(exe vtol-allocator)" --config "$(field allocation_file)" --vehicle "$vehicle_file" "${flags[@]}"
     ;;
   controller)
+    # Mission progress survives a restart in the run's state/ (deploy/run.sh starts each run
+    # with an empty directory; a file of a later plant time than the start is ignored).
+    mkdir -p "$run_dir/state"
     exec "$(exe vtol-controller)" --mission "$scenario_file" --config "$(field controller_file)" --vehicle "$vehicle_file" \
-      --allocation-feedback "${host[@]}"
+      --allocation-feedback --mission-progress "$run_dir/state/controller_mission.yaml" "${host[@]}"
     ;;
   sensing)
     exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints "${host[@]}"

@@ -3,7 +3,7 @@
 # DDS, records every topic, prints progress and a verdict, draws the figures.
 #
 #   deploy/run.sh SCENARIO [--knowledge known|unaware|identified|both|all] [--realtime] [--solver NAME]
-#                 [--sensors FILE] [--out DIR]
+#                 [--sensors FILE] [--supervision FILE] [--out DIR]
 #
 #   SCENARIO     a name under config/scenarios/ (hover_nominal, mission_nominal,
 #                hover_motor_loss, hover_tilt_lock, cruise_motor_loss, cruise_elevator_lock,
@@ -18,6 +18,10 @@
 #   --solver     allocator solver override (ipopt, pinv, ...)
 #   --sensors    sensor suite file in place of the scenario's (for example
 #                config/sensing/no_actuator_feedback.yaml)
+#   --supervision restart policy per component (default config/deploy/supervision.yaml;
+#                config/deploy/no_restarts.yaml restarts nothing): a component that dies
+#                is restarted as it says, each death and restart logged (logs/supervision.log)
+#                and in summary.json's restarts; Ctrl-C or SIGTERM stops every child
 #
 # Every process reads the files the scenario names (vehicle, plant, sensors, controller,
 # allocation, identification), as the in-process loop does. Writes out/SCENARIO/KNOWLEDGE/
@@ -30,7 +34,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,34p' "$0" | sed 's/^# \{0,1\}//'; }
 [[ $# -ge 1 ]] || { usage >&2; exit 2; }
 case "$1" in -h|--help) usage; exit 0 ;; esac
 scenario=$1
@@ -40,6 +44,7 @@ mode=lockstep
 solver=""
 out_root=out
 sensors_override=""
+supervision_file=config/deploy/supervision.yaml
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --knowledge) knowledge=${2:?--knowledge needs known, unaware, identified, both or all}; shift 2 ;;
@@ -47,6 +52,7 @@ while [[ $# -gt 0 ]]; do
     --solver) solver=${2:?--solver needs a name}; shift 2 ;;
     --out) out_root=${2:?--out needs a directory}; shift 2 ;;
     --sensors) sensors_override=${2:?--sensors needs a file}; shift 2 ;;
+    --supervision) supervision_file=${2:?--supervision needs a file}; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -60,7 +66,7 @@ name=$(basename "$scenario_file" .yaml)
 
 build_dir=${BUILD_DIR:-build}
 bin=$build_dir/bin
-needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic)
+needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision)
 missing=0
 for b in "${needed[@]}"; do [[ -x "$bin/$b" ]] || missing=1; done
 if [[ $missing -eq 1 || "${VTOL_REBUILD:-0}" == 1 ]]; then
@@ -95,11 +101,13 @@ fi
 # One DDS domain per run of this script, so parallel runs never meet.
 export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$(( (RANDOM % 200) + 20 ))}
 
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-}
-trap cleanup EXIT INT TERM
+sup_bin=$bin
+# shellcheck source=deploy/supervise.sh
+source deploy/supervise.sh
+sup_load_policy "$supervision_file"
+trap 'sup_stop_all; exit 130' INT
+trap 'sup_stop_all; exit 143' TERM
+trap sup_stop_all EXIT
 
 fly() {
   local run=$1
@@ -113,31 +121,18 @@ fly() {
   export KNOWLEDGE=$told IDENTIFIER=$with_identifier RUN_DIR=$dir
   echo "run.sh: $name ($run, $mode), domain $VTOL_DOMAIN_ID -> $dir"
 
-  pids=()
+  sup_run_dir=$dir
   local c
   local components=(recorder allocator controller sensing)
   [[ "$with_identifier" == yes ]] && components+=(identifier)
-  for c in "${components[@]}"; do
-    deploy/component.sh "$c" >"$dir/logs/$c.out" 2>"$dir/logs/$c.log" &
-    pids+=($!)
-  done
-  for c in "${detector_ids[@]}"; do
-    deploy/component.sh detector "$c" >"$dir/logs/$c.out" 2>"$dir/logs/$c.log" &
-    pids+=($!)
-  done
-  deploy/component.sh scenario 2>"$dir/logs/scenario.log" | tee "$dir/logs/scenario.out" &
-  pids+=($!)
+  for c in "${components[@]}"; do sup_start "$c" "$c" "$c"; done
+  for c in "${detector_ids[@]}"; do sup_start "detector:$c" "$c" detector "$c"; done
+  sup_start scenario scenario scenario
   sleep 0.5   # the recorder and the components open their endpoints before step 0
-  local plant_rc=0
-  deploy/component.sh plant >"$dir/logs/plant.out" 2>"$dir/logs/plant.log" || plant_rc=$?
-  # Every component stops on the plant's final step; give them time, then insist.
-  local deadline=$((SECONDS + 20))
-  for p in "${pids[@]}"; do
-    while kill -0 "$p" 2>/dev/null && [[ $SECONDS -lt $deadline ]]; do sleep 0.2; done
-    kill "$p" 2>/dev/null || true
-    wait "$p" 2>/dev/null || true
-  done
-  pids=()
+  sup_start plant plant plant
+  sup_watch_plant
+  local plant_rc=$sup_plant_rc
+  sup_wait_rest 20
   if [[ $plant_rc -ne 0 ]]; then
     echo "run.sh: plant exited $plant_rc; last lines of its log:" >&2
     tail -n 5 "$dir/logs/plant.log" >&2
@@ -151,6 +146,9 @@ def fmt(v):
     return f"{v:.2f}" if isinstance(v, float) else str(v)
 print(f"verdict: {sys.argv[2]} ({sys.argv[3]}): {'PASSED' if s.get('passed') else 'FAILED'}  " +
       "  ".join(f"{k}={fmt(s.get(k))}" for k in keys))
+for r in s.get("restarts", []):
+    gap = "open" if r["gap_s"] is None else f"{r['gap_s']:.3f} s"
+    print(f"restart: {r['component']} died at {r['time_s']:.3f} s, {gap} without its {r['gap_of']}")
 sys.exit(0 if s.get("passed") else 1)
 PY
 }

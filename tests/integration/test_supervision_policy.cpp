@@ -1,0 +1,60 @@
+// The restart policy of deploy/run.sh's supervisor (config/deploy/supervision.yaml).
+#include <gtest/gtest.h>
+
+#include "vtol/supervision/restart_policy.hpp"
+
+namespace vtol::supervision {
+namespace {
+
+std::string policy_without(const std::string& left_out, const std::string& allocator = "{restart: on-failure, max_restarts: 2, backoff_s: 0.5}") {
+  std::string text = "components:\n";
+  for (const std::string& c : supervised_components()) {
+    if (c == left_out) continue;
+    text += "  " + c + ": " + (c == "allocator" ? allocator : std::string("{restart: never}")) + "\n";
+  }
+  return text;
+}
+
+TEST(RestartPolicy, TheRepositoryPolicyRestartsTheControlPathAndNeverTheJudgeOrThePlant) {
+  const auto policies = load_restart_policies(VTOL_SOURCE_DIR "/config/deploy/supervision.yaml");
+  ASSERT_EQ(policies.size(), supervised_components().size());
+  for (const RestartPolicy& p : policies) {
+    const bool restarted = p.component == "sensing" || p.component == "controller" || p.component == "allocator" ||
+                           p.component == "identifier" || p.component == "detector";
+    EXPECT_EQ(p.restart, restarted ? Restart::kOnFailure : Restart::kNever) << p.component;
+    if (restarted) EXPECT_GE(p.max_restarts, 1) << p.component;
+  }
+  for (const RestartPolicy& p : load_restart_policies(VTOL_SOURCE_DIR "/config/deploy/no_restarts.yaml")) {
+    EXPECT_EQ(p.restart, Restart::kNever) << p.component;
+  }
+}
+
+TEST(RestartPolicy, TheBackOffDoublesForEachRestart) {
+  const auto policies = parse_restart_policies(ConfigNode::parse(policy_without(""), "s.yaml"));
+  const RestartPolicy& allocator = policies[5];
+  ASSERT_EQ(allocator.component, "allocator");
+  EXPECT_EQ(allocator.max_restarts, 2);
+  EXPECT_DOUBLE_EQ(backoff_before_restart_s(allocator, 1), 0.5);
+  EXPECT_DOUBLE_EQ(backoff_before_restart_s(allocator, 3), 2.0);
+}
+
+void expect_error_naming(const std::string& text, const std::string& field) {
+  try {
+    parse_restart_policies(ConfigNode::parse(text, "supervision.yaml"));
+    FAIL() << "accepted:\n" << text;
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("supervision.yaml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RestartPolicy, AComponentLeftOutOrAWrongRestartIsAConfigErrorNamingTheField) {
+  expect_error_naming(policy_without("allocator"), "allocator");
+  expect_error_naming(policy_without("", "{restart: always, max_restarts: 2, backoff_s: 0.5}"), "restart");
+  expect_error_naming(policy_without("", "{restart: on-failure, backoff_s: 0.5}"), "max_restarts");
+  expect_error_naming(policy_without("", "{restart: never, max_restarts: 2}"), "restart");
+  expect_error_naming(policy_without("") + "  planner: {restart: never}\n", "planner");
+}
+
+}  // namespace
+}  // namespace vtol::supervision
