@@ -1,4 +1,29 @@
 # Multi-process and multi-host tests that span components.
+
+# vtol_run_serial(TARGET [TEST...]): the named discovered tests of TARGET (every one when none
+# is named) run alone (RUN_SERIAL), set after discovery as the labels are.
+function(vtol_run_serial target)
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${target}_serial.cmake)
+  if(ARGN)
+    string(REPLACE ";" " " names "${ARGN}")
+  else()
+    set(names "\${${target}_TESTS}")
+  endif()
+  file(WRITE ${script}
+    "foreach(serial_test ${names})\n"
+    "  list(FIND ${target}_TESTS \${serial_test} serial_index)\n"
+    "  if(serial_index GREATER -1)\n"
+    "    set_tests_properties(\${serial_test} PROPERTIES RUN_SERIAL TRUE)\n"
+    "  endif()\n"
+    "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+endfunction()
+
+vtol_gtest(test_supervision_policy
+  SOURCES test_supervision_policy.cpp
+  DEPS vtol_supervision
+  LABELS common)
+
 vtol_gtest(test_hil_partition
   SOURCES test_hil_partition.cpp
   DEPS vtol_test_support
@@ -19,18 +44,10 @@ if(VTOL_BUILD_SIM)
     DEPS vtol_test_support
     LABELS control integration
     TIMEOUT 900)
-  add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic)
-  # The realtime run paces on the wall clock: alone on the machine, not beside a lockstep
-  # run that takes every core it can (set after discovery, as the labels are).
-  set(serial_script ${CMAKE_CURRENT_BINARY_DIR}/test_main_job_serial.cmake)
-  file(WRITE ${serial_script}
-    "foreach(realtime MainJob.PacedOnTheWallClockTheStackKeepsFlying MainJob.AnAllocatorKilledInFlightIsJudgedToThePlantsEnd)\n"
-    "  list(FIND test_main_job_TESTS \${realtime} realtime_index)\n"
-    "  if(realtime_index GREATER -1)\n"
-    "    set_tests_properties(\${realtime} PROPERTIES RUN_SERIAL TRUE)\n"
-    "  endif()\n"
-    "endforeach()\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${serial_script})
+  add_dependencies(test_main_job vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision)
+  # The realtime runs pace on the wall clock: alone on the machine, not beside a lockstep
+  # run that takes every core it can.
+  vtol_run_serial(test_main_job MainJob.PacedOnTheWallClockTheStackKeepsFlying MainJob.AnAllocatorKilledInFlightIsJudgedToThePlantsEnd)
 
   # Every scenario of config/scenarios/ through run.sh, compared step by step with the
   # in-process loop: one test per scenario and knowledge, ~10-60 s each.
@@ -39,7 +56,7 @@ if(VTOL_BUILD_SIM)
     DEPS vtol_test_support vtol_scenario_loop
     LABELS scenario integration
     TIMEOUT 900)
-  add_dependencies(test_scenarios_as_processes vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic)
+  add_dependencies(test_scenarios_as_processes vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision)
 
   vtol_gtest(test_deploy_files
     SOURCES test_deploy_files.cpp
@@ -64,3 +81,15 @@ vtol_gtest(test_identifier_node
   LABELS identification integration
   TIMEOUT 120)
 add_dependencies(test_identifier_node vtol-identifier)
+
+if(VTOL_BUILD_SIM)
+  # Supervision: components killed in realtime flights and restarted by deploy/run.sh
+  # (~40 s each). Realtime, so alone on the machine.
+  vtol_gtest(test_restarts
+    SOURCES test_restarts.cpp
+    DEPS vtol_test_support
+    LABELS faults integration
+    TIMEOUT 300)
+  add_dependencies(test_restarts vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision)
+  vtol_run_serial(test_restarts)
+endif()

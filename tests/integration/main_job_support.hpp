@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -32,19 +37,51 @@ inline std::string json_value(const std::string& json, const std::string& key) {
 }
 
 // Runs `deploy/run.sh SCENARIO --knowledge KNOWLEDGE --out OUT EXTRA...` from the source
-// tree with this build's executables, echoing its output; returns its exit code (-1 when it
-// did not end in time).
+// tree with this build's executables, echoing its output and passing each line to
+// `on_line` (with the job, e.g. to signal it); returns its exit code (-1 when it did not end
+// in time).
 inline int run_main_job(const std::string& scenario, const std::string& knowledge, const std::string& out,
-                        const std::vector<std::string>& extra = {}) {
+                        const std::vector<std::string>& extra = {},
+                        const std::function<void(const std::string&, ChildProcess&)>& on_line = {}) {
   using namespace std::chrono_literals;
   const std::string bin_dir = VTOL_BIN_DIR;
   const std::string build_dir = bin_dir.substr(0, bin_dir.rfind('/'));
   std::vector<std::string> argv{"/bin/bash", "deploy/run.sh", scenario, "--knowledge", knowledge, "--out", out};
   argv.insert(argv.end(), extra.begin(), extra.end());
   ChildProcess job(argv, {"BUILD_DIR=" + build_dir});
-  while (auto line = job.read_line(600s)) std::printf("%s\n", line->c_str());
+  while (auto line = job.read_line(600s)) {
+    std::printf("%s\n", line->c_str());
+    if (on_line) on_line(*line, job);
+  }
   const auto rc = job.wait(30s);
   return rc ? *rc : -1;
+}
+
+// The pids of every process running `binary` (every process, with "") on this test's DDS
+// domain, found by its environment, so parallel tests on other domains are not touched.
+inline std::vector<int> pids_on_my_domain(const std::string& binary) {
+  const std::string domain = std::string("VTOL_DOMAIN_ID=") + std::getenv("VTOL_DOMAIN_ID");
+  std::vector<int> pids;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename();
+    if (pid.find_first_not_of("0123456789") != std::string::npos || std::stoi(pid) == getpid()) continue;
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink(entry.path() / "exe", ec);
+    if (ec || (!binary.empty() && exe.filename() != binary)) continue;
+    const std::string env = read_file(entry.path() / "environ");
+    std::string var;
+    bool mine = false;
+    for (std::istringstream vars(env); std::getline(vars, var, '\0');) mine = mine || var == domain;
+    if (mine) pids.push_back(std::stoi(pid));
+  }
+  return pids;
+}
+
+// Kills with SIGKILL every process running `binary` on this test's DDS domain. Returns how many.
+inline int kill_on_my_domain(const std::string& binary) {
+  int killed = 0;
+  for (int pid : pids_on_my_domain(binary)) killed += ::kill(pid, SIGKILL) == 0 ? 1 : 0;
+  return killed;
 }
 
 // The actuator commands a recording holds, by step (the first sample of each step: a

@@ -4,7 +4,8 @@
 // and when the identifier process names it from what the vehicle measures (the scenario
 // then tells nothing); paced on the wall clock the stack keeps flying; two lockstep runs of
 // the same scenario record identical streams; --sensors reaches every process; an allocator
-// killed in a realtime flight leaves the judge to the plant's end, crash included.
+// killed in a realtime flight and not restarted (no-restarts policy) leaves the judge to the
+// plant's end, crash included.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -104,41 +105,25 @@ TEST_F(MainJob, PacedOnTheWallClockTheStackKeepsFlying) {
   EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
 }
 
-// Kills with SIGKILL every process running `binary` on this test's DDS domain (found by
-// its environment, so parallel tests on other domains are not touched). Returns how many.
-int kill_on_my_domain(const std::string& binary) {
-  const std::string domain = std::string("VTOL_DOMAIN_ID=") + std::getenv("VTOL_DOMAIN_ID");
-  int killed = 0;
-  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
-    const std::string pid = entry.path().filename();
-    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink(entry.path() / "exe", ec);
-    if (ec || exe.filename() != binary) continue;
-    const std::string env = read_file(entry.path() / "environ");
-    std::string var;
-    bool mine = false;
-    for (std::istringstream vars(env); std::getline(vars, var, '\0');) mine = mine || var == domain;
-    if (mine && ::kill(std::stoi(pid), SIGKILL) == 0) ++killed;
-  }
-  return killed;
-}
+using vtol::testing::kill_on_my_domain;
 
 TEST_F(MainJob, AnAllocatorKilledInFlightIsJudgedToThePlantsEnd) {
-  // Realtime: the allocator is killed 12 s in; nothing restarts it (supervision is not
-  // there yet), the plant holds the last command and the hover is lost. The summary must say
-  // so: judged to the plant's final step, the crash in it, not stopped when the commands did.
+  // Realtime: the allocator is killed 12 s in; nothing restarts it (the no-restarts policy),
+  // the plant holds the last command, then cuts the rotors (config/sim/plant.yaml's
+  // command_loss) and the hover is lost. The summary must say so: judged to the plant's final
+  // step, the crash in it, not stopped when the commands did.
   std::thread killer([] {
     std::this_thread::sleep_for(14s);  // ~2 s of start-up and discovery, then 12 s of flight
     EXPECT_EQ(kill_on_my_domain("vtol-allocator"), 1);
   });
-  run("hover_motor_loss", "known", out_, {"--realtime"});
+  run("hover_motor_loss", "known", out_, {"--realtime", "--supervision", "config/deploy/no_restarts.yaml"});
   killer.join();
   const std::string summary = read_file(out_ + "/hover_motor_loss/known/summary.json");
   ASSERT_FALSE(summary.empty()) << "no summary";
   EXPECT_EQ(json_value(summary, "crashed"), "true") << "the plant saw a crash the summary misses: " << summary;
   EXPECT_EQ(json_value(summary, "passed"), "false") << summary;
   EXPECT_GT(std::stod(json_value(summary, "duration_s")), 13.0) << "the judge stopped with the commands: " << summary;
+  EXPECT_NE(summary.find("\"restarts\": []"), std::string::npos) << "nothing was restarted: " << summary;
 }
 
 TEST_F(MainJob, TwoLockstepRunsRecordIdenticalStreams) {

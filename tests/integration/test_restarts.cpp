@@ -1,0 +1,163 @@
+// Supervision end to end (deploy/run.sh, realtime and lockstep, the whole stack as processes): a
+// component killed with SIGKILL in flight is restarted by the supervisor and regains what it
+// needs (the allocator the fault set, transient-local FaultReports: the flight stays within
+// its bounds; the controller the mission progress, its state file: the mission is flown to
+// its end); summary.json's `restarts` reports the gap. And SIGTERM to run.sh leaves nothing
+// running.
+//
+// Each test fails without the supervision it checks: with config/deploy/no_restarts.yaml the
+// plant's command-loss failsafe stops the rotors 1 s after the death and the vehicle falls.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <filesystem>
+#include <regex>
+#include <thread>
+
+#include "main_job_support.hpp"
+
+using namespace std::chrono_literals;
+using vtol::testing::ChildProcess;
+using vtol::testing::json_value;
+using vtol::testing::read_file;
+
+namespace {
+
+struct Restart {
+  std::string component, gap_of;
+  double time_s = 0.0;
+  double gap_s = -1.0;  // -1: null
+};
+
+std::vector<Restart> restarts_in(const std::string& summary) {
+  std::vector<Restart> out;
+  const std::regex entry(R"re(\{"component": "([^"]+)", "time_s": ([^,]+), "gap_s": ([^,]+), "gap_of": "([^"]+)"\})re");
+  for (auto it = std::sregex_iterator(summary.begin(), summary.end(), entry); it != std::sregex_iterator(); ++it) {
+    Restart r;
+    r.component = (*it)[1];
+    r.time_s = std::stod((*it)[2]);
+    r.gap_s = (*it)[3] == "null" ? -1.0 : std::stod((*it)[3]);
+    r.gap_of = (*it)[4];
+    out.push_back(r);
+  }
+  return out;
+}
+
+class Restarts : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    vtol::testing::isolate_dds_domain();
+    out_ = ::testing::TempDir() + "/vtol_restarts_" + std::to_string(getpid());
+    std::filesystem::remove_all(out_);
+  }
+  void TearDown() override { std::filesystem::remove_all(out_); }
+
+  // Flies hover_motor_loss (known; the motor lost at 5 s), realtime or in lockstep, and kills
+  // `binary` with SIGKILL when the judge reports t = 10 s. Returns the summary.
+  std::string fly_and_kill(const std::string& binary, bool realtime) {
+    realtime_ = realtime;
+    int killed = -1;
+    const std::vector<std::string> mode = realtime ? std::vector<std::string>{"--realtime"} : std::vector<std::string>{};
+    const int rc = vtol::testing::run_main_job("hover_motor_loss", "known", out_, mode,
+                                               [&](const std::string& line, ChildProcess&) {
+                                                 if (killed < 0 && line.rfind("t   10.0 s", 0) == 0) {
+                                                   killed = vtol::testing::kill_on_my_domain(binary);
+                                                 }
+                                               });
+    EXPECT_EQ(killed, 1) << binary << " was not killed once at t = 10 s";
+    job_rc_ = rc;
+    return read_file(out_ + "/hover_motor_loss/known/summary.json");
+  }
+
+  // The one restart the summary reports: `component`'s, its death at ~10 s and a gap shorter
+  // than the plant's 1 s hold: in the commands (realtime), or in the component's status (in
+  // lockstep the plant waits for the commands: they never go stale in plant time).
+  void expect_one_restart(const std::string& summary, const std::string& component) {
+    const std::vector<Restart> restarts = restarts_in(summary);
+    ASSERT_EQ(restarts.size(), 1u) << summary;
+    const Restart& r = restarts[0];
+    EXPECT_EQ(r.component, component) << summary;
+    EXPECT_EQ(r.gap_of, realtime_ ? "ActuatorCommand" : "ComponentStatus") << summary;
+    EXPECT_GT(r.time_s, 9.9) << summary;
+    EXPECT_LT(r.time_s, 10.5) << summary;
+    if (realtime_) EXPECT_GT(r.gap_s, 0.1) << "a restart without a gap? " << summary;
+    EXPECT_GT(r.gap_s, 0.0) << summary;
+    EXPECT_LT(r.gap_s, 1.0) << "the plant's failsafe took over: " << summary;
+    const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/supervision.log");
+    EXPECT_NE(log.find(component + " died (killed by signal 9); restart 1 of"), std::string::npos) << log;
+    EXPECT_NE(log.find(component + " restarted"), std::string::npos) << log;
+  }
+
+  void expect_allocator_restart_keeps_the_hover(bool realtime) {
+    const std::string summary = fly_and_kill("vtol-allocator", realtime);
+    ASSERT_FALSE(summary.empty()) << "no summary";
+    EXPECT_EQ(job_rc_, 0) << "the main job did not pass";
+    EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
+    EXPECT_EQ(json_value(summary, "crashed"), "false") << summary;
+    expect_one_restart(summary, "allocator");
+    // The restarted allocator heard the FaultReport of 5 s (transient local) and solved
+    // without the lost motor from its first step.
+    const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/allocator.log");
+    const auto marker = log.find("--- run.sh supervision: restart 1 ---");
+    ASSERT_NE(marker, std::string::npos) << log;
+    EXPECT_NE(log.find("fault set from scenario: rotor_front_right loss", marker), std::string::npos)
+        << "the restarted allocator never heard of the lost motor:\n" << log.substr(marker);
+  }
+
+  void expect_controller_restart_flies_the_mission(bool realtime) {
+    const std::string summary = fly_and_kill("vtol-controller", realtime);
+    ASSERT_FALSE(summary.empty()) << "no summary";
+    // The restarted controller continued the 22 s hold (mission progress) instead of starting
+    // it again at 10 s: the 6 m leg at 22 s was flown and ended on its waypoint. Started
+    // again, the leg would begin at ~32 s, after the 30 s run (final position error ~6 m).
+    EXPECT_EQ(json_value(summary, "crashed"), "false") << summary;
+    EXPECT_LT(std::stod(json_value(summary, "final_position_error_m")), 1.0) << summary;
+    EXPECT_LT(std::stod(json_value(summary, "altitude_loss_m")), 1.0) << summary;
+    // Not asserted: the attitude bound and the recovery time. The restarted controller's
+    // integrators start from zero (an air start), and after the motor loss that costs ~23 deg
+    // of attitude error for a few seconds (docs/DEPLOYMENT.md, "Supervision and restarts").
+    expect_one_restart(summary, "controller");
+    const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/controller.log");
+    EXPECT_NE(log.find("mission resumed"), std::string::npos) << log;
+  }
+
+  std::string out_;
+  bool realtime_ = true;
+  int job_rc_ = -1;
+};
+
+TEST_F(Restarts, AnAllocatorKilledAfterTheFailureIsRestartedKnowingTheFaultAndTheHoverHolds) {
+  expect_allocator_restart_keeps_the_hover(true);
+}
+
+TEST_F(Restarts, InLockstepAnAllocatorKilledAfterTheFailureIsRestartedKnowingTheFault) {
+  expect_allocator_restart_keeps_the_hover(false);
+}
+
+TEST_F(Restarts, AControllerKilledAfterTheFailureIsRestartedAndFliesTheRestOfTheMission) {
+  expect_controller_restart_flies_the_mission(true);
+}
+
+TEST_F(Restarts, InLockstepAControllerKilledAfterTheFailureIsRestartedAndFliesTheRestOfTheMission) {
+  expect_controller_restart_flies_the_mission(false);
+}
+
+TEST_F(Restarts, SigtermToTheMainJobStopsEveryChild) {
+  bool signalled = false;
+  const int rc = vtol::testing::run_main_job("hover_nominal", "known", out_, {},
+                                             [&](const std::string& line, ChildProcess& job) {
+                                               if (!signalled && line.rfind("t    5.0 s", 0) == 0) {
+                                                 signalled = true;
+                                                 job.signal(SIGTERM);
+                                               }
+                                             });
+  ASSERT_TRUE(signalled) << "the flight never reached 5 s";
+  EXPECT_EQ(rc, 143) << "run.sh should exit 128+SIGTERM";
+  std::this_thread::sleep_for(200ms);
+  const std::vector<int> left = vtol::testing::pids_on_my_domain("");
+  EXPECT_TRUE(left.empty()) << left.size() << " process(es) of the run still running, e.g. pid " << (left.empty() ? 0 : left[0]);
+  for (int pid : left) ::kill(pid, SIGKILL);
+}
+
+}  // namespace
