@@ -55,6 +55,10 @@ profiles:
     history: keep_last
     depth: 1
     durability: transient_local
+  component_status_log:   # a reader that must see every state, STARTING included (the judge's restarts)
+    reliability: reliable
+    history: keep_all
+    durability: transient_local
 
 topics:
   VehicleState:     {type: VehicleState, profile: truth}

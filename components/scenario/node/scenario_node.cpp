@@ -64,6 +64,7 @@ ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& set
       setpoints_(host_.input<vtol_msg_ControlSetpoint>("ControlSetpoint")),
       commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand")),
       fault_writer_(participant, "FaultReport"),
+      statuses_(participant, "ComponentStatus", "component_status_log"),
       pipeline_(setup.faults, setup.vehicle),
       // Commands older than the command topic's deadline are a gap.
       restarts_(participant.qos().profile(participant.qos().topic("ActuatorCommand").profile).deadline_s) {
@@ -76,9 +77,6 @@ ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& set
     pipeline_.on_alarm(a.pair, a.raised, static_cast<double>(a.header.stamp_ns) * 1e-9);
   });
   host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { on_report(r); });
-  host_.events<vtol_msg_ComponentStatus>("ComponentStatus", [this](const vtol_msg_ComponentStatus& s) {
-    restarts_.on_status(s.component, s.state == vtol_msg_COMPONENT_STARTING, static_cast<double>(s.header.stamp_ns) * 1e-9);
-  });
   host_.log().info(std::string("judging ") + setup_.definition.name + " (" + to_string(options_.knowledge) + ")");
 }
 
@@ -114,6 +112,9 @@ void ScenarioNode::on_truth(const vtol_msg_VehicleState& s) {
 void ScenarioNode::step(const bus::StepContext& ctx) {
   const vtol_msg_ActuatorCommand* newest_command = commands_.newest_up_to(ctx.step);
   const vtol_msg_ControlSetpoint* newest_setpoint = setpoints_.newest_up_to(ctx.step);
+  statuses_.take_each([this](const vtol_msg_ComponentStatus& s) {
+    restarts_.on_status(s.component, s.state == vtol_msg_COMPONENT_STARTING, static_cast<double>(s.header.stamp_ns) * 1e-9);
+  });
   restarts_.on_plant_time(static_cast<double>(truth_.at(ctx.step)->header.stamp_ns) * 1e-9,
                           newest_command ? std::optional<double>(static_cast<double>(newest_command->header.stamp_ns) * 1e-9)
                                          : std::nullopt);

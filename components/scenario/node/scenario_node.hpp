@@ -64,6 +64,9 @@ class ScenarioNode final : public bus::StepComponent {
   bus::StepInput<vtol_msg_ControlSetpoint>& setpoints_;
   bus::StepInput<vtol_msg_ActuatorCommand>& commands_;
   bus::Writer<vtol_msg_FaultReport> fault_writer_;
+  // Every ComponentStatus, kept all: with keep-last 1 a restarted component's STARTING was
+  // overwritten by its first RUNNING before the judge took it.
+  bus::Reader<vtol_msg_ComponentStatus> statuses_;
   PipelineRecord pipeline_;
   RestartRecord restarts_;
 
