@@ -22,6 +22,8 @@
 #   RUN_DIR           recording/ and summary.json go here (default out/NAME/KNOWLEDGE)
 #   DETECTION_CONFIG  detector bank and its processes (default config/detection/tiltrotor.yaml)
 #   VTOL_BIN          directory of the executables (default: found on PATH)
+#   VTOL_SCENARIO_DESCRIPTION  `describe`'s output for SCENARIO, when the caller has it
+#                     (deploy/run.sh): saves loading the scenario at every start
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -43,7 +45,14 @@ host=()
 identifier=${IDENTIFIER:-$([[ "$knowledge" == identified ]] && echo yes || echo no)}
 detection_file=${DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
 
-describe=$("$(exe vtol-scenario)" --scenario "$scenario_file" --describe) || exit 2
+# What the scenario is. deploy/run.sh hands its own reading down (VTOL_SCENARIO_DESCRIPTION):
+# loading the scenario again took ~0.25 s of every (re)start, time a restarted allocator's
+# plant flies on a held command.
+if [[ -n "${VTOL_SCENARIO_DESCRIPTION:-}" ]]; then
+  describe=$VTOL_SCENARIO_DESCRIPTION
+else
+  describe=$("$(exe vtol-scenario)" --scenario "$scenario_file" --describe) || exit 2
+fi
 field() { sed -n "s/^$1=//p" <<<"$describe"; }
 name=$(field name)
 sensors_file=${SENSORS:-$(field sensors_file)}

@@ -83,6 +83,8 @@ export SCENARIO=$scenario_file VTOL_BIN=$bin
 [[ -n "$sensors_override" ]] && export SENSORS=$sensors_override
 [[ "$mode" == realtime ]] && export MODE=realtime
 describe=$(deploy/component.sh describe) || exit 2
+VTOL_SCENARIO_DESCRIPTION=$(grep -v "^run_dir=" <<<"$describe")   # every start and restart reuses it
+export VTOL_SCENARIO_DESCRIPTION
 has_failure=$(sed -n 's/^failure=//p' <<<"$describe")
 mapfile -t detector_ids < <(deploy/component.sh detector-ids) || exit 2
 [[ ${#detector_ids[@]} -gt 0 ]] || { echo "run.sh: the detection config hosts no detector process" >&2; exit 2; }

@@ -77,7 +77,8 @@ sup_on_exit() {
     sup_note "$key died ($(sup_describe_exit "$rc")); ${sup_max[$policy]} restart(s) used: not restarted"
     return
   fi
-  wait_s=$(awk -v b="${sup_backoff[$policy]}" -v n="$n" 'BEGIN { printf "%.3f", b * 2 ^ (n - 1) }')
+  wait_s=0.000
+  [[ ${sup_backoff[$policy]} == 0.000 ]] || wait_s=$(awk -v b="${sup_backoff[$policy]}" -v n="$n" 'BEGIN { printf "%.3f", b * 2 ^ (n - 1) }')
   sup_note "$key died ($(sup_describe_exit "$rc")); restart $n of ${sup_max[$policy]} in $wait_s s"
   [[ $wait_s == 0.000 ]] || sleep "$wait_s"
   sup_count[$key]=$n
