@@ -36,6 +36,21 @@ inline std::string json_value(const std::string& json, const std::string& key) {
   return std::regex_search(json, m, re) ? m[1].str() : "";
 }
 
+// What a main-job test runs in: a DDS domain of its own and a fresh output directory
+// (TempDir()/NAME_PID), removed afterwards.
+class MainJobRun {
+ public:
+  explicit MainJobRun(const std::string& name)
+      : out(::testing::TempDir() + "/" + name + "_" + std::to_string(getpid())) {
+    isolate_dds_domain();
+    std::filesystem::remove_all(out);
+  }
+  ~MainJobRun() { std::filesystem::remove_all(out); }
+  MainJobRun(const MainJobRun&) = delete;
+  MainJobRun& operator=(const MainJobRun&) = delete;
+  const std::string out;
+};
+
 // Runs `deploy/run.sh SCENARIO --knowledge KNOWLEDGE --out OUT EXTRA...` from the source
 // tree with this build's executables, echoing its output and passing each line to
 // `on_line` (with the job, e.g. to signal it); returns its exit code (-1 when it did not end

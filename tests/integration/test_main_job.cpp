@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -27,19 +28,13 @@ namespace {
 
 class MainJob : public ::testing::Test {
  protected:
-  void SetUp() override {
-    vtol::testing::isolate_dds_domain();
-    out_ = ::testing::TempDir() + "/vtol_main_job_" + std::to_string(getpid());
-    std::filesystem::remove_all(out_);
-  }
-  void TearDown() override { std::filesystem::remove_all(out_); }
-
   // Runs the main job; returns its exit code.
   int run(const std::string& scenario, const std::string& knowledge, const std::string& out,
           const std::vector<std::string>& extra = {}) {
     return vtol::testing::run_main_job(scenario, knowledge, out, extra);
   }
-  std::string out_;
+  vtol::testing::MainJobRun run_{"vtol_main_job"};
+  const std::string& out_ = run_.out;
 };
 
 }  // namespace
@@ -122,7 +117,16 @@ TEST_F(MainJob, AnAllocatorKilledInFlightIsJudgedToThePlantsEnd) {
   ASSERT_FALSE(summary.empty()) << "no summary";
   EXPECT_EQ(json_value(summary, "crashed"), "true") << "the plant saw a crash the summary misses: " << summary;
   EXPECT_EQ(json_value(summary, "passed"), "false") << summary;
-  EXPECT_GT(std::stod(json_value(summary, "duration_s")), 13.0) << "the judge stopped with the commands: " << summary;
+  // Judged to the plant's final step, which came after the commands stopped, the 1 s hold,
+  // the failsafe and the fall (the plant's log says when each was).
+  const std::string plant_log = read_file(out_ + "/hover_motor_loss/known/logs/plant.log");
+  std::smatch failsafe, end;
+  ASSERT_TRUE(std::regex_search(plant_log, failsafe, std::regex(R"(\(([0-9.]+) s\): commands lost for [0-9.]+ s: failsafe stop_rotors)")))
+      << plant_log;
+  ASSERT_TRUE(std::regex_search(plant_log, end, std::regex(R"(final step [0-9]+ at ([0-9.]+) s)"))) << plant_log;
+  EXPECT_GT(std::stod(end[1]), std::stod(failsafe[1])) << plant_log;
+  EXPECT_NEAR(std::stod(json_value(summary, "duration_s")), std::stod(end[1]), 0.05)
+      << "the judge stopped before the plant's end: " << summary;
   EXPECT_NE(summary.find("\"restarts\": []"), std::string::npos) << "nothing was restarted: " << summary;
 }
 

@@ -47,12 +47,6 @@ std::vector<Restart> restarts_in(const std::string& summary) {
 
 class Restarts : public ::testing::Test {
  protected:
-  void SetUp() override {
-    vtol::testing::isolate_dds_domain();
-    out_ = ::testing::TempDir() + "/vtol_restarts_" + std::to_string(getpid());
-    std::filesystem::remove_all(out_);
-  }
-  void TearDown() override { std::filesystem::remove_all(out_); }
 
   // Flies hover_motor_loss (known; the motor lost at 5 s), realtime or in lockstep, and kills
   // `binary` with SIGKILL when the judge reports t = 10 s. Returns the summary.
@@ -136,7 +130,8 @@ class Restarts : public ::testing::Test {
     EXPECT_NE(log.find("mission resumed"), std::string::npos) << log;
   }
 
-  std::string out_;
+  vtol::testing::MainJobRun run_{"vtol_restarts"};
+  const std::string& out_ = run_.out;
   bool realtime_ = true;
   int job_rc_ = -1;
 };
