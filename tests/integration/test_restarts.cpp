@@ -152,6 +152,29 @@ TEST_F(Restarts, InLockstepAControllerKilledAfterTheFailureIsRestartedAndFliesTh
   expect_controller_restart_flies_the_mission(false);
 }
 
+TEST_F(Restarts, InLockstepAnIdentifierKilledBeforeItsReportIsRestartedAndNamesTheFailure) {
+  // Identified: nobody tells the allocator. The identifier is killed at the start, before
+  // the motor loss at 5 s; the restarted one starts from scratch and still names the motor.
+  realtime_ = false;
+  int killed = -1;
+  const int rc = vtol::testing::run_main_job("hover_motor_loss", "identified", out_, {},
+                                             [&](const std::string& line, ChildProcess&) {
+                                               if (killed < 0 && line.rfind("t    0.0 s", 0) == 0) {
+                                                 killed = vtol::testing::kill_on_my_domain("vtol-identifier");
+                                               }
+                                             });
+  EXPECT_EQ(killed, 1);
+  EXPECT_EQ(rc, 0);
+  const std::string summary = read_file(out_ + "/hover_motor_loss/identified/summary.json");
+  ASSERT_FALSE(summary.empty()) << "no summary";
+  EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
+  EXPECT_EQ(json_value(summary, "identified_correctly"), "true") << summary;
+  const std::vector<Restart> restarts = restarts_in(summary);
+  ASSERT_EQ(restarts.size(), 1u) << summary;
+  EXPECT_EQ(restarts[0].component, "identifier") << summary;
+  EXPECT_LT(restarts[0].time_s, 5.0) << "died before the failure: " << summary;
+}
+
 TEST_F(Restarts, SigtermToTheMainJobStopsEveryChild) {
   bool signalled = false;
   const int rc = vtol::testing::run_main_job("hover_nominal", "known", out_, {},
