@@ -73,6 +73,19 @@ TEST(RestartRecord, FirstStartsAndAHealthyFlightAreNoRestart) {
   EXPECT_EQ(r.json(), "[]");
 }
 
+TEST(RestartRecord, AComponentKilledBeforeItsFirstStepIsARestartFromZero) {
+  Flight f;
+  RestartRecord& r = f.record;
+  r.on_status("identifier", true, 0.0);
+  f.fly(0.0, 1.0);
+  r.on_status("identifier", true, 0.0);   // killed before any RUNNING; the new instance starts
+  r.on_status("identifier", false, 1.2);
+  r.finish();
+  ASSERT_EQ(r.restarts().size(), 1u);
+  EXPECT_EQ(r.restarts()[0].time_s, 0.0);
+  EXPECT_DOUBLE_EQ(*r.restarts()[0].gap_s, 1.2);
+}
+
 TEST(RestartRecord, AGapStillOpenAtTheEndRunsToTheEnd) {
   Flight f;
   RestartRecord& r = f.record;

@@ -18,8 +18,9 @@ void RestartRecord::on_plant_time(double plant_time_s, std::optional<double> new
 }
 
 void RestartRecord::on_status(const std::string& component, bool starting, double stamp_s) {
-  const auto heard = last_status_s_.find(component);
-  if (starting && heard != last_status_s_.end()) {
+  // Each instance writes STARTING once: a second one is a new instance.
+  if (starting && !heard_.insert(component).second) {
+    const auto last = last_status_s_.find(component);
     RestartEntry e;
     e.component = component;
     if (command_gap_from_s_) {
@@ -27,14 +28,15 @@ void RestartRecord::on_status(const std::string& component, bool starting, doubl
       e.command_gap = true;
       open_command_gaps_.push_back(restarts_.size());
     } else {
-      e.time_s = heard->second;
+      e.time_s = last != last_status_s_.end() ? last->second : 0.0;  // 0: it died before its first step
       open_status_gaps_[component] = restarts_.size();
     }
     restarts_.push_back(e);
-    last_status_s_.erase(heard);  // the new instance's first status is its own
+    if (last != last_status_s_.end()) last_status_s_.erase(last);  // the new instance's first status is its own
     return;
   }
-  if (starting) return;  // a first start, or a STARTING of the new instance: stamped 0, not an output
+  heard_.insert(component);
+  if (starting) return;  // stamped 0: not an output
   const auto open = open_status_gaps_.find(component);
   if (open != open_status_gaps_.end()) {
     RestartEntry& e = restarts_[open->second];

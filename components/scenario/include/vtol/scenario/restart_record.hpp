@@ -2,14 +2,14 @@
 // `restarts`: which component came back, when it died and how long the plant went without
 // what it gave.
 //
-// A restart is a ComponentStatus STARTING from a component already heard in another state
-// (the dead instance ran; the new one starts). Its gap, in plant time:
+// A restart is a second ComponentStatus STARTING of a component (each instance writes one;
+// the judge's reader keeps every sample). Its gap, in plant time:
 // - when the plant is without fresh ActuatorCommands as the restart is heard (a control-path
 //   component died: allocator, controller, sensing), the command gap it ends: from the last
 //   command before (time_s, the death within one control period) to the first one after;
 // - otherwise (identifier, detector) the gap in that component's own ComponentStatus
 //   stamps, from its last status before to its first RUNNING status after (resolution: the
-//   status period).
+//   status period); a component that died before its first step had no output: from 0.
 // A gap still open at the end runs to the end. Commands are "fresh" while the newest is at
 // most `gap_threshold_s` older than the plant (the command topic's deadline).
 //
@@ -19,6 +19,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,6 +52,7 @@ class RestartRecord {
   double gap_threshold_s_;
   double plant_time_s_ = 0.0;
   std::optional<double> command_gap_from_s_;           // open command gap: the last fresh command's stamp
+  std::set<std::string> heard_;                          // components whose STARTING was heard
   std::map<std::string, double> last_status_s_;         // per component: its newest status stamp
   std::vector<RestartEntry> restarts_;
   std::vector<std::size_t> open_command_gaps_;          // entries waiting for the commands to return
