@@ -27,15 +27,15 @@ struct Flight {
 TEST(RestartRecord, AnAllocatorRestartIsTheCommandGapItEnds) {
   Flight f;
   RestartRecord& r = f.record;
-  r.on_status("allocator", true, 0.0);      // the first start
-  r.on_status("allocator", false, 0.004);   // running
-  r.on_status("detector_roll", true, 0.0);
-  r.on_status("detector_roll", false, 0.004);
+  r.on_status("allocator", 1, true, 0.0);      // the first start
+  r.on_status("allocator", 1, false, 0.004);   // running
+  r.on_status("detector_roll", 1, true, 0.0);
+  r.on_status("detector_roll", 1, false, 0.004);
   f.fly(0.0, 10.0);
   f.fly(10.0, 10.5, 10.0, 10.7);           // dies at 10.0 s
-  r.on_status("allocator", true, 0.0);      // the new instance starts while the commands are stale
+  r.on_status("allocator", 2, true, 0.0);      // the new instance starts while the commands are stale
   f.fly(10.5, 12.0, 10.0, 10.7);           // answers again from 10.7 s
-  r.on_status("allocator", false, 11.0);
+  r.on_status("allocator", 2, false, 11.0);
   r.finish();
   ASSERT_EQ(r.restarts().size(), 1u);
   const RestartEntry& e = r.restarts()[0];
@@ -50,11 +50,11 @@ TEST(RestartRecord, AnAllocatorRestartIsTheCommandGapItEnds) {
 TEST(RestartRecord, ADetectorRestartIsTheGapInItsOwnStatus) {
   Flight f;
   RestartRecord& r = f.record;
-  r.on_status("detector_roll", true, 0.0);
+  r.on_status("detector_roll", 1, true, 0.0);
   f.fly(0.0, 5.0);
-  for (double t : {1.0, 2.0, 3.0}) r.on_status("detector_roll", false, t);
-  r.on_status("detector_roll", true, 0.0);   // restarted; the commands never stopped
-  r.on_status("detector_roll", false, 4.5);  // its first step
+  for (double t : {1.0, 2.0, 3.0}) r.on_status("detector_roll", 1, false, t);
+  r.on_status("detector_roll", 2, true, 0.0);   // restarted; the commands never stopped
+  r.on_status("detector_roll", 2, false, 4.5);  // its first step
   r.finish();
   ASSERT_EQ(r.restarts().size(), 1u);
   EXPECT_FALSE(r.restarts()[0].command_gap);
@@ -65,9 +65,9 @@ TEST(RestartRecord, ADetectorRestartIsTheGapInItsOwnStatus) {
 TEST(RestartRecord, FirstStartsAndAHealthyFlightAreNoRestart) {
   Flight f;
   RestartRecord& r = f.record;
-  for (const char* c : {"allocator", "controller", "sensing"}) r.on_status(c, true, 0.0);
+  for (const char* c : {"allocator", "controller", "sensing"}) r.on_status(c, 1, true, 0.0);
   f.fly(0.0, 3.0);
-  for (const char* c : {"allocator", "controller", "sensing"}) r.on_status(c, false, 1.0);
+  for (const char* c : {"allocator", "controller", "sensing"}) r.on_status(c, 1, false, 1.0);
   r.finish();
   EXPECT_TRUE(r.restarts().empty());
   EXPECT_EQ(r.json(), "[]");
@@ -76,23 +76,35 @@ TEST(RestartRecord, FirstStartsAndAHealthyFlightAreNoRestart) {
 TEST(RestartRecord, AComponentKilledBeforeItsFirstStepIsARestartFromZero) {
   Flight f;
   RestartRecord& r = f.record;
-  r.on_status("identifier", true, 0.0);
+  r.on_status("identifier", 1, true, 0.0);
   f.fly(0.0, 1.0);
-  r.on_status("identifier", true, 0.0);   // killed before any RUNNING; the new instance starts
-  r.on_status("identifier", false, 1.2);
+  r.on_status("identifier", 2, true, 0.0);   // killed before any RUNNING; the new instance starts
+  r.on_status("identifier", 2, false, 1.2);
   r.finish();
   ASSERT_EQ(r.restarts().size(), 1u);
   EXPECT_EQ(r.restarts()[0].time_s, 0.0);
   EXPECT_DOUBLE_EQ(*r.restarts()[0].gap_s, 1.2);
 }
 
+TEST(RestartRecord, ANewInstanceIsSeenWhenItsStartingWasLost) {
+  Flight f;
+  RestartRecord& r = f.record;
+  r.on_status("controller", 1, false, 9.0);
+  f.fly(0.0, 10.0);
+  r.on_status("controller", 2, false, 10.5);  // a late reader hears only the new writer's RUNNING
+  r.finish();
+  ASSERT_EQ(r.restarts().size(), 1u);
+  EXPECT_DOUBLE_EQ(r.restarts()[0].time_s, 9.0);
+  EXPECT_DOUBLE_EQ(*r.restarts()[0].gap_s, 1.5);
+}
+
 TEST(RestartRecord, AGapStillOpenAtTheEndRunsToTheEnd) {
   Flight f;
   RestartRecord& r = f.record;
-  r.on_status("controller", false, 1.0);
+  r.on_status("controller", 1, false, 1.0);
   f.fly(0.0, 2.0);
   f.fly(2.0, 3.0, 2.0, 1e9);
-  r.on_status("controller", true, 0.0);  // restarted, never answers
+  r.on_status("controller", 2, true, 0.0);  // restarted, never answers
   f.fly(3.0, 4.0, 2.0, 1e9);
   r.finish();
   ASSERT_EQ(r.restarts().size(), 1u);

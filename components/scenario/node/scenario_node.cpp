@@ -112,8 +112,9 @@ void ScenarioNode::on_truth(const vtol_msg_VehicleState& s) {
 void ScenarioNode::step(const bus::StepContext& ctx) {
   const vtol_msg_ActuatorCommand* newest_command = commands_.newest_up_to(ctx.step);
   const vtol_msg_ControlSetpoint* newest_setpoint = setpoints_.newest_up_to(ctx.step);
-  statuses_.take_each([this](const vtol_msg_ComponentStatus& s) {
-    restarts_.on_status(s.component, s.state == vtol_msg_COMPONENT_STARTING, static_cast<double>(s.header.stamp_ns) * 1e-9);
+  statuses_.take_each([this](const vtol_msg_ComponentStatus& s, const dds_sample_info_t& info) {
+    restarts_.on_status(s.component, info.publication_handle, s.state == vtol_msg_COMPONENT_STARTING,
+                        static_cast<double>(s.header.stamp_ns) * 1e-9);
   });
   restarts_.on_plant_time(static_cast<double>(truth_.at(ctx.step)->header.stamp_ns) * 1e-9,
                           newest_command ? std::optional<double>(static_cast<double>(newest_command->header.stamp_ns) * 1e-9)

@@ -17,9 +17,11 @@ void RestartRecord::on_plant_time(double plant_time_s, std::optional<double> new
   }
 }
 
-void RestartRecord::on_status(const std::string& component, bool starting, double stamp_s) {
-  // Each instance writes STARTING once: a second one is a new instance.
-  if (starting && !heard_.insert(component).second) {
+void RestartRecord::on_status(const std::string& component, std::uint64_t writer, bool starting, double stamp_s) {
+  const auto known = writer_of_.find(component);
+  const bool new_instance = known != writer_of_.end() && known->second != writer;
+  writer_of_[component] = writer;
+  if (new_instance) {
     const auto last = last_status_s_.find(component);
     RestartEntry e;
     e.component = component;
@@ -32,10 +34,8 @@ void RestartRecord::on_status(const std::string& component, bool starting, doubl
       open_status_gaps_[component] = restarts_.size();
     }
     restarts_.push_back(e);
-    if (last != last_status_s_.end()) last_status_s_.erase(last);  // the new instance's first status is its own
-    return;
+    if (last != last_status_s_.end()) last_status_s_.erase(last);  // the new instance's statuses are its own
   }
-  heard_.insert(component);
   if (starting) return;  // stamped 0: not an output
   const auto open = open_status_gaps_.find(component);
   if (open != open_status_gaps_.end()) {

@@ -2,8 +2,9 @@
 // `restarts`: which component came back, when it died and how long the plant went without
 // what it gave.
 //
-// A restart is a second ComponentStatus STARTING of a component (each instance writes one;
-// the judge's reader keeps every sample). Its gap, in plant time:
+// A restart is a ComponentStatus of a component from a new writer (a new instance; its
+// STARTING may be lost in discovery, the writer keeps only its newest status for a late
+// reader). Its gap, in plant time:
 // - when the plant is without fresh ActuatorCommands as the restart is heard (a control-path
 //   component died: allocator, controller, sensing), the command gap it ends: from the last
 //   command before (time_s, the death within one control period) to the first one after;
@@ -19,7 +20,7 @@
 
 #include <map>
 #include <optional>
-#include <set>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,8 +41,9 @@ class RestartRecord {
   // The plant is at `plant_time_s`; the newest ActuatorCommand heard is stamped
   // `newest_command_s` (nothing before the first).
   void on_plant_time(double plant_time_s, std::optional<double> newest_command_s);
-  // A ComponentStatus of `component` stamped `stamp_s`; `starting` when its state is STARTING.
-  void on_status(const std::string& component, bool starting, double stamp_s);
+  // A ComponentStatus of `component` from writer `writer` (its publication handle), stamped
+  // `stamp_s`; `starting` when its state is STARTING (stamped 0: not an output).
+  void on_status(const std::string& component, std::uint64_t writer, bool starting, double stamp_s);
   // The flight ended (at the last plant time given): gaps still open run to it.
   void finish();
 
@@ -52,7 +54,7 @@ class RestartRecord {
   double gap_threshold_s_;
   double plant_time_s_ = 0.0;
   std::optional<double> command_gap_from_s_;           // open command gap: the last fresh command's stamp
-  std::set<std::string> heard_;                          // components whose STARTING was heard
+  std::map<std::string, std::uint64_t> writer_of_;      // per component: the writer last heard
   std::map<std::string, double> last_status_s_;         // per component: its newest status stamp
   std::vector<RestartEntry> restarts_;
   std::vector<std::size_t> open_command_gaps_;          // entries waiting for the commands to return
