@@ -73,29 +73,22 @@ TEST(RestartRecord, FirstStartsAndAHealthyFlightAreNoRestart) {
   EXPECT_EQ(r.json(), "[]");
 }
 
-TEST(RestartRecord, AComponentKilledBeforeItsFirstStepIsARestartFromZero) {
-  Flight f;
-  RestartRecord& r = f.record;
-  r.on_status("identifier", 1, true, 0.0);
-  f.fly(0.0, 1.0);
-  r.on_status("identifier", 2, true, 0.0);   // killed before any RUNNING; the new instance starts
-  r.on_status("identifier", 2, false, 1.2);
-  r.finish();
-  ASSERT_EQ(r.restarts().size(), 1u);
-  EXPECT_EQ(r.restarts()[0].time_s, 0.0);
-  EXPECT_DOUBLE_EQ(*r.restarts()[0].gap_s, 1.2);
-}
-
-TEST(RestartRecord, ANewInstanceIsSeenWhenItsStartingWasLost) {
-  Flight f;
-  RestartRecord& r = f.record;
-  r.on_status("controller", 1, false, 9.0);
-  f.fly(0.0, 10.0);
-  r.on_status("controller", 2, false, 10.5);  // a late reader hears only the new writer's RUNNING
-  r.finish();
-  ASSERT_EQ(r.restarts().size(), 1u);
-  EXPECT_DOUBLE_EQ(r.restarts()[0].time_s, 9.0);
-  EXPECT_DOUBLE_EQ(*r.restarts()[0].gap_s, 1.5);
+// Whichever of the new writer's samples comes first, STARTING (a component killed before
+// its first step: dead from 0) or RUNNING (its STARTING lost in discovery), it is a restart.
+TEST(RestartRecord, ANewWriterIsARestartWhicheverOfItsSamplesComesFirst) {
+  struct Case { const char* component; bool first_heard_starting; double last_stamp_s, first_after_s, died_s; };
+  for (const Case c : {Case{"identifier", true, 0.0, 1.2, 0.0}, Case{"controller", false, 9.0, 10.5, 9.0}}) {
+    Flight f;
+    RestartRecord& r = f.record;
+    r.on_status(c.component, 1, c.first_heard_starting, c.last_stamp_s);
+    f.fly(0.0, 1.0);
+    if (c.first_heard_starting) r.on_status(c.component, 2, true, 0.0);
+    r.on_status(c.component, 2, false, c.first_after_s);
+    r.finish();
+    ASSERT_EQ(r.restarts().size(), 1u) << c.component;
+    EXPECT_DOUBLE_EQ(r.restarts()[0].time_s, c.died_s) << c.component;
+    EXPECT_DOUBLE_EQ(*r.restarts()[0].gap_s, c.first_after_s - c.died_s) << c.component;
+  }
 }
 
 TEST(RestartRecord, AGapStillOpenAtTheEndRunsToTheEnd) {
