@@ -23,6 +23,8 @@
 #   DETECTION_CONFIG  detector bank and its processes in place of the scenario's files.detection
 #                     (default config/detection/tiltrotor.yaml)
 #   VTOL_BIN          directory of the executables (default: found on PATH)
+#   VTOL_SCENARIO_DESCRIPTION  `describe`'s output for SCENARIO, when the caller has it
+#                     (deploy/run.sh): saves loading the scenario at every start
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -43,7 +45,14 @@ host=()
 [[ "$mode" == realtime ]] && host=(--no-lockstep)
 identifier=${IDENTIFIER:-$([[ "$knowledge" == identified ]] && echo yes || echo no)}
 
-describe=$("$(exe vtol-scenario)" --scenario "$scenario_file" --describe) || exit 2
+# What the scenario is. deploy/run.sh hands its own reading down (VTOL_SCENARIO_DESCRIPTION):
+# loading the scenario again took ~0.25 s of every (re)start, time a restarted allocator's
+# plant flies on a held command.
+if [[ -n "${VTOL_SCENARIO_DESCRIPTION:-}" ]]; then
+  describe=$VTOL_SCENARIO_DESCRIPTION
+else
+  describe=$("$(exe vtol-scenario)" --scenario "$scenario_file" --describe) || exit 2
+fi
 field() { sed -n "s/^$1=//p" <<<"$describe"; }
 detection_file=${DETECTION_CONFIG:-$(field detection_file)}
 [[ -f "$detection_file" ]] || die "DETECTION_CONFIG: no file '$detection_file'"
@@ -75,8 +84,11 @@ case "$component" in
     exec "$(exe vtol-allocator)" --config "$(field allocation_file)" --vehicle "$vehicle_file" "${flags[@]}"
     ;;
   controller)
+    # Mission progress survives a restart in the run's state/ (deploy/run.sh starts each run
+    # with an empty directory; a file of a later plant time than the start is ignored).
+    mkdir -p "$run_dir/state"
     exec "$(exe vtol-controller)" --mission "$scenario_file" --config "$(field controller_file)" --vehicle "$vehicle_file" \
-      --allocation-feedback "${host[@]}"
+      --allocation-feedback --mission-progress "$run_dir/state/controller_mission.yaml" "${host[@]}"
     ;;
   sensing)
     exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints "${host[@]}"

@@ -4,8 +4,9 @@
 // deterministic). In a "known" run it publishes the injected faults as a FaultReport one
 // step before their onset, so the allocator solves the onset step already knowing, as the
 // paper assumes; an "unaware" run never tells, nor does an "identified" run (there the
-// vtol-identifier process is the FaultReport's only source). At the final step it writes
-// summary.json.
+// vtol-identifier process is the FaultReport's only source). It hears every ComponentStatus
+// and records the components that restarted and the gap each left (RestartRecord). At the
+// final step it writes summary.json.
 #pragma once
 
 #include <optional>
@@ -14,6 +15,7 @@
 #include "vtol/common/component_host.hpp"
 #include "vtol/scenario/fault_schedule.hpp"
 #include "vtol/scenario/pipeline_record.hpp"
+#include "vtol/scenario/restart_record.hpp"
 #include "vtol/scenario/scenario_judge.hpp"
 #include "vtol/scenario/scenario_definition.hpp"
 
@@ -63,7 +65,11 @@ class ScenarioNode final : public bus::StepComponent {
   bus::StepInput<vtol_msg_ControlSetpoint>& setpoints_;
   bus::StepInput<vtol_msg_ActuatorCommand>& commands_;
   bus::Writer<vtol_msg_FaultReport> fault_writer_;
+  // Every ComponentStatus, kept all: with keep-last 1 a restarted component's STARTING was
+  // overwritten by its first RUNNING before the judge took it.
+  bus::Reader<vtol_msg_ComponentStatus> statuses_;
   PipelineRecord pipeline_;
+  RestartRecord restarts_;
 
   std::optional<ControlSetpoint> setpoint_;   // the last good one
   uint64_t rejected_setpoints_ = 0;
