@@ -22,7 +22,9 @@ TEST(RestartPolicy, TheRepositoryPolicyRestartsTheControlPathAndNeverTheJudgeOrT
     const bool restarted = p.component == "sensing" || p.component == "controller" || p.component == "allocator" ||
                            p.component == "identifier" || p.component == "detector";
     EXPECT_EQ(p.restart, restarted ? Restart::kOnFailure : Restart::kNever) << p.component;
-    if (restarted) EXPECT_GE(p.max_restarts, 1) << p.component;
+    if (restarted) {
+      EXPECT_GE(p.max_restarts, 1) << p.component;
+    }
   }
   for (const RestartPolicy& p : load_restart_policies(VTOL_SOURCE_DIR "/config/deploy/no_restarts.yaml")) {
     EXPECT_EQ(p.restart, Restart::kNever) << p.component;
