@@ -165,7 +165,7 @@ TEST_F(SensingNode, AnswersEachStepAndPairsOnlyOnceASetpointExists) {
     EXPECT_NEAR(data->position_ned_m[2], -10.0, 4.0);           // GNSS vertical noise 0.8 m
     const auto frame = plant->signal_frame(k);
     ASSERT_TRUE(frame);
-    ASSERT_EQ(frame->count, 10);
+    ASSERT_EQ(frame->count, 11);  // sensing::kSignalPairCount: ten pairs and the height
     EXPECT_STREQ(frame->pairs[0].name, "roll");
     // No commanded motion yet: pairs are not a fake perfect tracking, they are invalid.
     for (int i = 0; i < frame->count; ++i) EXPECT_FALSE(frame->pairs[i].valid) << frame->pairs[i].name;
