@@ -77,12 +77,11 @@ class Restarts : public ::testing::Test {
     EXPECT_EQ(r.component, component) << summary;
     if (!realtime_) {
       EXPECT_EQ(r.gap_of, "ComponentStatus") << summary;
-    } else if (component == "allocator") {
-      EXPECT_EQ(r.gap_of, "ActuatorCommand") << summary;
     } else {
-      // A dead controller stops the allocator's trigger, yet one run in CI-like load had the
-      // judge measure the status gap instead (open: docs/DEPLOYMENT.md); either is a gap.
-      EXPECT_TRUE(r.gap_of == "ActuatorCommand" || r.gap_of == "ComponentStatus") << summary;
+      // Realtime: a dead allocator or controller stops the commands (the controller's
+      // setpoint triggers the allocator), whether the supervisor had it back before the
+      // commands went stale or after.
+      EXPECT_EQ(r.gap_of, "ActuatorCommand") << summary;
     }
     EXPECT_GT(r.time_s, realtime_ ? 9.9 : 8.9) << summary;
     EXPECT_LT(r.time_s, 10.5) << summary;

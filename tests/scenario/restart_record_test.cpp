@@ -47,6 +47,27 @@ TEST(RestartRecord, AnAllocatorRestartIsTheCommandGapItEnds) {
   EXPECT_NE(r.json().find("\"component\": \"allocator\""), std::string::npos) << r.json();
 }
 
+// A supervisor that restarts at once: the new instance's STARTING is heard while the
+// commands are still within their deadline; the gap that opens after it is still its own.
+TEST(RestartRecord, AnAllocatorBackBeforeTheCommandsAreStaleIsStillTheCommandGap) {
+  Flight f;
+  RestartRecord& r = f.record;
+  r.on_status("allocator", 1, true, 0.0);
+  r.on_status("allocator", 1, false, 9.0);
+  f.fly(0.0, 10.0);
+  f.fly(10.0, 10.04, 10.0, 10.4);              // dies at 10.0 s
+  r.on_status("allocator", 2, true, 0.0);      // back 40 ms later: the commands are not yet stale
+  f.fly(10.04, 11.0, 10.0, 10.4);              // answers again from 10.4 s
+  r.on_status("allocator", 2, false, 10.404);
+  r.finish();
+  ASSERT_EQ(r.restarts().size(), 1u);
+  const RestartEntry& e = r.restarts()[0];
+  EXPECT_TRUE(e.command_gap) << r.json();
+  EXPECT_NEAR(e.time_s, 10.0 - kDt_s, 1e-6);
+  ASSERT_TRUE(e.gap_s);
+  EXPECT_NEAR(*e.gap_s, 0.4 + kDt_s, 1e-6);
+}
+
 TEST(RestartRecord, ADetectorRestartIsTheGapInItsOwnStatus) {
   Flight f;
   RestartRecord& r = f.record;

@@ -138,9 +138,9 @@ bool ClosedLoop::step() {
 void ClosedLoop::watch(const sensing::SensorSample& sample, double time_s) {
   alarm_changes_.clear();
   if (!detectors_) return;
-  SignalFrame frame = last_setpoint_ ? sensing::pair_signals(*last_setpoint_, sample) : sensing::frame_without_setpoint(sample);
-  frame.stamp_ns = static_cast<std::int64_t>(std::llround(time_s * 1e9));
-  if (detectors_->step(frame) != detection::FrameOutcome::kStepped) return;
+  sensing::write_signal_frame(last_setpoint_ ? &*last_setpoint_ : nullptr, sample, frame_);
+  frame_.stamp_ns = static_cast<std::int64_t>(std::llround(time_s * 1e9));
+  if (detectors_->step(frame_) != detection::FrameOutcome::kStepped) return;
   for (const detection::AlarmEvent& e : detectors_->result().events) {
     alarm_changes_.push_back({detectors_->bank().pair_name(e.pair), e.raised, static_cast<double>(e.stamp_ns) * 1e-9});
   }

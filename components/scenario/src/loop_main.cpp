@@ -51,18 +51,14 @@ int main(int argc, char** argv) {
     const FaultKnowledge knowledge = parse_knowledge(args.get("knowledge", "known"));
 
     ScenarioDefinition definition = load_scenario_definition(file);
-    if (args.has("sensors")) {
-      definition.files.sensors = args.get("sensors");
-      if (!std::filesystem::is_regular_file(definition.files.sensors)) {
-        throw vtol::UsageError("--sensors: no file '" + definition.files.sensors + "'");
-      }
-    }
-    if (args.has("detection")) {
-      definition.files.detection = args.get("detection");
-      if (!std::filesystem::is_regular_file(definition.files.detection)) {
-        throw vtol::UsageError("--detection: no file '" + definition.files.detection + "'");
-      }
-    }
+    // A flag that replaces one of the scenario's files: the file must exist.
+    const auto override_file = [&](const char* flag, std::string& file) {
+      if (!args.has(flag)) return;
+      file = args.get(flag);
+      if (!std::filesystem::is_regular_file(file)) throw vtol::UsageError(std::string("--") + flag + ": no file '" + file + "'");
+    };
+    override_file("sensors", definition.files.sensors);
+    override_file("detection", definition.files.detection);
     const ScenarioSetup setup = load_scenario_setup(definition);
     ClosedLoop loop(setup, {knowledge, args.has("trace"), true});
     PipelineRecord pipeline(setup.faults, setup.vehicle);

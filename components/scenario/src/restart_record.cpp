@@ -9,7 +9,19 @@ void RestartRecord::on_plant_time(double plant_time_s, std::optional<double> new
   plant_time_s_ = plant_time_s;
   if (!newest_command_s) return;
   const bool fresh = plant_time_s - *newest_command_s <= gap_threshold_s_;
-  if (!fresh && !command_gap_from_s_) command_gap_from_s_ = *newest_command_s;
+  if (!fresh && !command_gap_from_s_) {
+    command_gap_from_s_ = *newest_command_s;
+    // A restart already heard whose new instance has not yet given an output: it came back
+    // faster than the commands went stale (a fast supervisor), and this gap is its.
+    for (auto open = open_status_gaps_.begin(); open != open_status_gaps_.end();) {
+      RestartEntry& e = restarts_[open->second];
+      if (e.time_s > *command_gap_from_s_) { ++open; continue; }  // died after the commands stopped: not its gap
+      e.time_s = *command_gap_from_s_;
+      e.command_gap = true;
+      open_command_gaps_.push_back(open->second);
+      open = open_status_gaps_.erase(open);
+    }
+  }
   if (fresh && command_gap_from_s_) {
     for (std::size_t i : open_command_gaps_) restarts_[i].gap_s = *newest_command_s - *command_gap_from_s_;
     open_command_gaps_.clear();

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "vtol/detection/detector_bank.hpp"
-
 namespace vtol::scenario {
 
 ScenarioSetup load_scenario_setup(const ScenarioDefinition& definition) {
@@ -21,14 +19,7 @@ ScenarioSetup load_scenario_setup(const ScenarioDefinition& definition) {
   s.controller = control::load_controller_config(f.controller, s.vehicle);
   s.allocation = allocation::load_allocation_config(f.allocation);
   s.identification = identification::load_identification_config(f.identification);
-  const ConfigNode detection_root = ConfigNode::load_file(f.detection);
-  const ConfigNode detector = detection_root["detector"];
-  try {
-    s.detection = detection::load_detector_setup(detector);
-    detection::DetectorBank check(s.detection.bank);
-  } catch (const std::invalid_argument& e) {
-    detector.fail(e.what());
-  }
+  s.detection = detection::load_detector_setup(ConfigNode::load_file(f.detection)["detector"]);
 
   const double plant_dt_s = 1.0 / s.plant.control_rate_hz;
   if (std::abs(s.controller.dt_s - plant_dt_s) > 1e-9) {

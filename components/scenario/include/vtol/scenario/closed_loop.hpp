@@ -125,6 +125,7 @@ class ClosedLoop {
   std::unique_ptr<detection::RateLimitedBank> detectors_;
   std::optional<ControlSetpoint> last_setpoint_;   // the setpoint of step k-1, sensing's pairing
   std::vector<AlarmChange> alarm_changes_;
+  SignalFrame frame_;                              // the detectors' frame, reused step to step
   unsigned identified_revision_ = 0;
   int known_faults_ = 0;
   Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();  // saturation feedback

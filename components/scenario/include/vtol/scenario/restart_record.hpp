@@ -5,9 +5,11 @@
 // A restart is a ComponentStatus of a component from a new writer (a new instance; its
 // STARTING may be lost in discovery, the writer keeps only its newest status for a late
 // reader). Its gap, in plant time:
-// - when the plant is without fresh ActuatorCommands as the restart is heard (a control-path
-//   component died: allocator, controller, sensing), the command gap it ends: from the last
-//   command before (time_s, the death within one control period) to the first one after;
+// - when the plant is without fresh ActuatorCommands as the restart is heard, or the commands
+//   go stale after it is heard and before the new instance's first output (a control-path
+//   component died: allocator, controller, sensing; a supervisor may restart it before the
+//   commands are stale), the command gap it ends: from the last command before (time_s, the
+//   death within one control period) to the first one after;
 // - otherwise (identifier, detector) the gap in that component's own ComponentStatus
 //   stamps, from its last status before to its first RUNNING status after (resolution: the
 //   status period); a component that died before its first step had no output: from 0.
