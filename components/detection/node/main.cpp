@@ -34,14 +34,7 @@ int main(int argc, char** argv) {
     const vtol::ConfigNode root = vtol::ConfigNode::load_file(vtol::config_path(args.require("config")));
     // An ALFA evaluation file (frames, cv) is a detector file too: replay flies its bank.
     root.allow_only({"detector", "processes", "frames", "cv"});
-    const vtol::ConfigNode detector = root["detector"];
-    vtol::detection::DetectorSetup setup;
-    try {
-      setup = vtol::detection::load_detector_setup(detector);
-      vtol::detection::DetectorBank check(setup.bank);
-    } catch (const std::invalid_argument& e) {
-      detector.fail(e.what());
-    }
+    vtol::detection::DetectorSetup setup = vtol::detection::load_detector_setup(root["detector"]);
     const std::vector<vtol::detection::DetectorProcess> processes = vtol::detection::load_detector_processes(root, setup.bank);
     if (args.has("list-processes")) {
       for (const auto& p : processes) {

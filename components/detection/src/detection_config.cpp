@@ -202,7 +202,9 @@ SignalRef parse_signal_ref(const ConfigNode& where) {
   return ref;
 }
 
-DetectorSetup load_detector_setup(const ConfigNode& detector) {
+namespace {
+
+DetectorSetup read_detector_setup(const ConfigNode& detector) {
   detector.allow_only({"frame_rate_hz", "angles", "defaults", "pairs"});
   DetectorSetup setup;
   setup.frame_rate_hz = detector.get_double_in("frame_rate_hz", 0.1, 1e5);
@@ -239,6 +241,18 @@ DetectorSetup load_detector_setup(const ConfigNode& detector) {
     setup.bank.pairs.push_back(std::move(c));
   }
   return setup;
+}
+
+}  // namespace
+
+DetectorSetup load_detector_setup(const ConfigNode& detector) {
+  try {
+    DetectorSetup setup = read_detector_setup(detector);
+    const DetectorBank check(setup.bank);  // what only the bank checks (signals, orders) is a config error too
+    return setup;
+  } catch (const std::invalid_argument& e) {
+    detector.fail(e.what());
+  }
 }
 
 DetectorBankConfig select_pairs(const DetectorBankConfig& bank, const std::vector<std::string>& names) {

@@ -47,12 +47,12 @@ void SensingNode::step(const bus::StepContext& ctx) {
   }
   // Acknowledged even without an output: a plant with nothing valid to measure must not stall here.
   if (rejected && !have_output_) return;
-  SignalFrame frame = commanded_ ? pair_signals(*commanded_, sample) : frame_without_setpoint(sample);
-  frame.stamp_ns = ctx.stamp_ns;  // the step's stamp, exactly
+  write_signal_frame(commanded_ ? &*commanded_ : nullptr, sample, frame_);
+  frame_.stamp_ns = ctx.stamp_ns;  // the step's stamp, exactly
   const std::string& id = host_.options().id;
   to_message(sample, last_data_);
   bus::stamp(last_data_, ctx.step, ctx.stamp_ns, id);
-  to_message(frame, ctx.step, id, last_frame_);
+  to_message(frame_, ctx.step, id, last_frame_);
   sensor_data_.write(last_data_);
   signal_frame_.write(last_frame_);
   have_output_ = true;

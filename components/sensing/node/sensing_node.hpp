@@ -49,6 +49,7 @@ class SensingNode final : public bus::StepComponent {
 
   bool have_output_ = false;                // false until a first good truth
   vtol_msg_SensorData last_data_{};
+  SignalFrame frame_;  // reused step to step
   vtol_msg_SignalFrame last_frame_{};
   std::optional<ControlSetpoint> commanded_;
   std::uint64_t rejected_setpoints_ = 0;

@@ -20,9 +20,15 @@ bool commands_airspeed(FlightPhase phase) {
 
 static std::int64_t stamp_of(const SensorSample& s) { return static_cast<std::int64_t>(std::llround(s.time_s * 1e9)); }
 
-SignalFrame pair_signals(const ControlSetpoint& sp, const SensorSample& s) {
-  SignalFrame frame;
+void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& s, SignalFrame& frame) {
   frame.stamp_ns = stamp_of(s);
+  frame.signals.resize(kSignalPairCount);
+  for (int i = 0; i < kSignalPairCount; ++i) frame.signals[static_cast<std::size_t>(i)].name = kSignalPairNames[i];
+  if (!setpoint) {
+    for (SignalSample& pair : frame.signals) pair.commanded = pair.measured = 0.0, pair.valid = false;
+    return;
+  }
+  const ControlSetpoint& sp = *setpoint;
   const double yaw_measured = sp.euler_rpy_rad.z() + std::remainder(s.euler_rpy_rad.z() - sp.euler_rpy_rad.z(), 2.0 * M_PI);
   const double commanded[kSignalPairCount] = {sp.euler_rpy_rad.x(),   sp.euler_rpy_rad.y(),   sp.euler_rpy_rad.z(),   sp.velocity_ned_mps.x(),
                                               sp.velocity_ned_mps.y(), sp.velocity_ned_mps.z(), sp.airspeed_mps,        sp.body_rate_radps.x(),
@@ -35,21 +41,23 @@ SignalFrame pair_signals(const ControlSetpoint& sp, const SensorSample& s) {
                                             s.airspeed_valid && commands_airspeed(sp.phase),
                                             true,         true,         true,
                                             s.gnss_valid};
-  frame.signals.resize(kSignalPairCount);
   for (int i = 0; i < kSignalPairCount; ++i) {
     SignalSample& pair = frame.signals[static_cast<std::size_t>(i)];
-    pair.name = kSignalPairNames[i];
     pair.valid = available[i] && std::isfinite(commanded[i]) && std::isfinite(measured[i]);
     pair.commanded = pair.valid ? commanded[i] : 0.0;
     pair.measured = pair.valid ? measured[i] : 0.0;
   }
+}
+
+SignalFrame pair_signals(const ControlSetpoint& setpoint, const SensorSample& sample) {
+  SignalFrame frame;
+  write_signal_frame(&setpoint, sample, frame);
   return frame;
 }
 
 SignalFrame frame_without_setpoint(const SensorSample& sample) {
   SignalFrame frame;
-  frame.stamp_ns = stamp_of(sample);
-  for (const char* name : kSignalPairNames) frame.signals.push_back(SignalSample{name, 0.0, 0.0, false});
+  write_signal_frame(nullptr, sample, frame);
   return frame;
 }
 

@@ -21,11 +21,7 @@ EvalConfig load_eval_config(const ConfigNode& root) {
   c.file = root.file();
   c.frames = load_frame_spec(root["frames"]);
   const ConfigNode detector = root["detector"];
-  try {
-    c.detector = detection::load_detector_setup(detector);
-  } catch (const std::invalid_argument& e) {
-    detector.fail(e.what());
-  }
+  c.detector = detection::load_detector_setup(detector);
   std::set<std::string> carried;
   for (const SignalSource& s : c.frames.signals) carried.insert(s.name);
   const ConfigNode pairs = detector["pairs"];

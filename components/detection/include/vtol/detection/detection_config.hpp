@@ -17,7 +17,8 @@ struct DetectorSetup {
   DetectorBankConfig bank;
 };
 
-// `detector` is the node holding frame_rate_hz, angles, defaults and pairs.
+// `detector` is the node holding frame_rate_hz, angles, defaults and pairs. The bank is
+// built once to check it: whatever it refuses is a ConfigError at `detector` too.
 DetectorSetup load_detector_setup(const ConfigNode& detector);
 
 // "roll.measured", "roll.commanded", "roll.error"; a ConfigError at `where` otherwise.

@@ -24,10 +24,14 @@ constexpr int kSignalPairCount = 11;
 // Names in frame order.
 extern const char* const kSignalPairNames[kSignalPairCount];
 
-SignalFrame pair_signals(const ControlSetpoint& setpoint, const SensorSample& sample);
+// The frame of `sample` paired with `setpoint`, written into `frame` in place (its storage
+// is reused: the per-step path of sensing and the in-process loop allocates nothing after the
+// first frame). Without a setpoint (no commanded motion yet) every pair is named and none
+// valid: a commanded value equal to the measurement would look like perfect tracking.
+void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& sample, SignalFrame& frame);
 
-// A frame for a step without any commanded motion yet: every pair named, none valid
-// (a commanded value equal to the measurement would look like perfect tracking).
+// The same, as new frames.
+SignalFrame pair_signals(const ControlSetpoint& setpoint, const SensorSample& sample);
 SignalFrame frame_without_setpoint(const SensorSample& sample);
 
 }  // namespace vtol::sensing
