@@ -4,7 +4,8 @@
 # one run per case, mode and seed, as independent jobs through GNU parallel.
 #
 #   tools/matrix.sh [--jobs N] [--modes known,unaware,identified,identified_nofb] [--wind]
-#                   [--seeds N] [--filter REGEX] [--out DIR] [--sshloginfile F]
+#                   [--seeds N] [--filter REGEX] [--identification FILE] [--out DIR]
+#                   [--sshloginfile F]
 #
 # Failures (tools/matrix.py): rotors lost (efficiency 0) and half lost (0.5); tilts and
 # surfaces locked at two angles, 45 % of the travel from the phase's trim towards each stop.
@@ -17,6 +18,9 @@
 #   --seeds N         sensor and plant seeds: the repository's, then +1 .. +N-1 (default 1)
 #   --filter REGEX    only the runs whose key CASE/MODE/seedI matches (Python regex), e.g.
 #                     'hover_rotor_front_right_loss0/(known|identified)/'
+#   --identification FILE  every run's identifier file instead of the scenarios' (an
+#                     ablation, e.g. a copy of config/identification/tiltrotor.yaml with
+#                     alarms.enabled false; relative to the repository)
 #   --out DIR         default out/matrix; writes DIR/cases/ (generated scenario and sim
 #                     files), DIR/runs/CASE/MODE/seedI/{summary.json,log.txt}, DIR/joblog.tsv,
 #                     DIR/matrix.{md,json,csv,png}
@@ -32,12 +36,12 @@
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-jobs=2 modes=known,unaware,identified,identified_nofb wind="" seeds=1 filter="" out="$repo/out/matrix" sshloginfile=""
+jobs=2 modes=known,unaware,identified,identified_nofb wind="" seeds=1 filter="" identification="" out="$repo/out/matrix" sshloginfile=""
 usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
 die() { echo "matrix: $*" >&2; exit 2; }
 while [[ $# -gt 0 ]]; do
   case $1 in
-    --jobs|--modes|--seeds|--filter|--out|--sshloginfile)
+    --jobs|--modes|--seeds|--filter|--identification|--out|--sshloginfile)
       [[ $# -ge 2 ]] || die "$1 needs a value"
       printf -v "${1#--}" '%s' "$2"; shift 2 ;;
     --wind) wind=--wind; shift ;;
@@ -51,6 +55,11 @@ for m in ${modes//,/ }; do
   case $m in known|unaware|identified|identified_nofb) ;; *) die "--modes: unknown mode '$m'" ;; esac
 done
 [[ -z $sshloginfile || -f $sshloginfile ]] || die "--sshloginfile: no file '$sshloginfile'"
+identification_flag=""
+if [[ -n $identification ]]; then
+  [[ -f $identification || -f $repo/$identification ]] || die "--identification: no file '$identification'"
+  identification_flag="--identification $(cd "$repo" && realpath -m "$identification")"
+fi
 command -v parallel >/dev/null || die "GNU parallel is missing (tools/bootstrap.sh installs it)"
 build_dir=$(cd "$repo" && realpath -m "${BUILD_DIR:-build}")
 loop=$build_dir/bin/vtol-scenario-loop
@@ -71,7 +80,7 @@ fi
 # One job: one vtol-scenario-loop run (scenario, knowledge, sensor file, run directory).
 nice_cmd=(nice -n "${MATRIX_NICE:-10}")
 parallel --will-cite --jobs "$jobs" --colsep '\t' --joblog "$out/joblog.tsv" --halt never "${remote[@]}" \
-  "mkdir -p {4} && ${nice_cmd[*]} $loop {1} --knowledge {2} --sensors {3} --out {4} > {4}/log.txt 2>&1; test \$? -le 1" \
+  "mkdir -p {4} && ${nice_cmd[*]} $loop {1} --knowledge {2} --sensors {3} $identification_flag --out {4} > {4}/log.txt 2>&1; test \$? -le 1" \
   :::: "$out/jobs.tsv" || true
 
 "$python" "$repo/tools/matrix.py" report --out "$out"

@@ -9,6 +9,7 @@ vtol_library(vtol_identification
     src/wrench_residual.cpp
     src/residual_trigger.cpp
     src/signature_fit.cpp
+    src/alarm_evidence.cpp
     src/fault_identifier.cpp
   DEPS vtol_vehicle vtol_sensing vtol_control vtol_common_config Eigen3::Eigen)
 

@@ -10,6 +10,7 @@ vtol_gtest(vtol_identification_tests
     feedback_test.cpp
     signature_fit_test.cpp
     identifier_test.cpp
+    alarm_evidence_test.cpp
   DEPS vtol_identification
   LABELS identification
   TIMEOUT 60)

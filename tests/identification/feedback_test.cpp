@@ -67,7 +67,7 @@ TEST(FeedbackMonitor, LostRotorIsALossAtZeroWithinThePersistenceTime) {
   EXPECT_EQ(f.faults[0].actuator, 0);
   EXPECT_EQ(f.faults[0].kind, FaultKind::kLoss);
   EXPECT_DOUBLE_EQ(f.faults[0].value, 0.0);
-  EXPECT_EQ(f.faults[0].evidence, Evidence::kFeedback);
+  EXPECT_EQ(f.faults[0].evidence, kEvidenceFeedback);
   // Spin-down below 75 % thrust takes one step, then the persistence time.
   EXPECT_GE(reported_s, onset_s + repository_config().rotor_loss.persistence_s - kDtS - 1e-9);
   EXPECT_LT(reported_s, onset_s + 0.06);

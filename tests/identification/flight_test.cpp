@@ -129,7 +129,8 @@ TEST(WithoutFeedback, MotorLostInCruiseIsNamedByTheWrenchResidual) {
   EXPECT_EQ(id.actuator, truth.actuator);
   EXPECT_EQ(id.kind, identification::FaultKind::kLoss);
   EXPECT_DOUBLE_EQ(id.value, 0.0);
-  EXPECT_EQ(id.evidence, identification::Evidence::kWrenchResidual);
+  // Named by the residual (a detector alarm may corroborate it: its bit may join).
+  EXPECT_EQ(id.evidence & ~kEvidenceDetectorAlarm, kEvidenceWrenchResidual) << evidence_text(id.evidence);
   EXPECT_GE(id.detected_time_s, truth.at_time_s);
   EXPECT_LE(id.detected_time_s - truth.at_time_s, 0.25);
   EXPECT_TRUE(f.result.summary.passed);

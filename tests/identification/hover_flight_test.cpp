@@ -156,7 +156,8 @@ TEST_P(HoverWithoutFeedback, NamesTheActuatorKindAndValue) {
   EXPECT_EQ(id.actuator, truth.actuator);
   const bool rotor = setup.vehicle.actuators[static_cast<std::size_t>(truth.actuator)].kind == vehicle::ActuatorKind::kRotorThrust;
   EXPECT_EQ(id.kind, rotor ? identification::FaultKind::kLoss : identification::FaultKind::kLock);
-  EXPECT_EQ(id.evidence, identification::Evidence::kWrenchResidual);
+  // Named by the residual (a detector alarm may corroborate it: its bit may join).
+  EXPECT_EQ(id.evidence & ~kEvidenceDetectorAlarm, kEvidenceWrenchResidual) << evidence_text(id.evidence);
   EXPECT_NEAR(id.value, truth.value, e.value_tolerance) << "the final value";
   EXPECT_GE(id.detected_time_s, truth.at_time_s) << "reported before the onset";
   EXPECT_LE(id.detected_time_s - truth.at_time_s, e.max_delay_s);

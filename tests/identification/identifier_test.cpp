@@ -77,10 +77,17 @@ struct Outcome {
   IdentifierDiagnostics diagnostics;
 };
 
+// A detector's alarm heard by the identifier at `heard_s`, its onset at `onset_s`.
+struct HeardAlarm {
+  double heard_s = -1.0;  // < 0: none
+  double onset_s = 0.0;
+};
+
 // Flies `duration_s`; from `onset_s` on, actuator `stuck` stays at `stuck_rad`.
-Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset_s = 0.0, double stuck_rad = 0.0) {
+Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset_s = 0.0, double stuck_rad = 0.0,
+            HeardAlarm alarm = {}, const IdentificationConfig& config = repository_config()) {
   SyntheticCruise plant;
-  FaultIdentifier identifier(tiltrotor(), repository_config(), kDtS);
+  FaultIdentifier identifier(tiltrotor(), config, kDtS);
   identifier.reset(plant.trim());
   ActuatorLagModel servos(tiltrotor(), kDtS);
   servos.reset(plant.trim());
@@ -90,6 +97,7 @@ Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset
     ActuatorVector actual = servos.step(command);
     if (stuck >= 0 && k * kDtS >= onset_s) actual[stuck] = stuck_rad;
     const sensing::SensorSample& s = plant.step(actual, airspeed_mps);
+    if (alarm.heard_s >= 0.0 && std::abs(s.time_s - alarm.heard_s) < 0.5 * kDtS) identifier.on_alarm("roll_rate", true, alarm.onset_s);
     identifier.update({&s, command, plant.dynamic_pressure_pa(airspeed_mps)});
     command = plant.command(s.time_s);
   }
@@ -103,7 +111,7 @@ TEST(FaultIdentifier, StuckAileronIsNamedByTheWrenchResidual) {
   const IdentifiedFault& f = o.faults.faults[0];
   EXPECT_EQ(f.actuator, 8);
   EXPECT_EQ(f.kind, FaultKind::kLock);
-  EXPECT_EQ(f.evidence, Evidence::kWrenchResidual);
+  EXPECT_EQ(f.evidence, kEvidenceWrenchResidual);
   EXPECT_NEAR(f.value, 0.26, 0.02);
   // Window + trigger persistence + fit window, about 0.2 s.
   const ResidualConfig& c = repository_config().residual;
@@ -131,6 +139,57 @@ TEST(FaultIdentifier, ResidualPathSleepsBelowItsAirspeed) {
   EXPECT_EQ(o.faults.count, 0);
   EXPECT_FALSE(o.diagnostics.residual_active);
   EXPECT_EQ(o.diagnostics.triggers, 0);
+}
+
+// Fusion with the detectors. A lock whose residual change stays between start_fraction and
+// 1 x the trigger threshold (the repository's threshold raised to 80 to put this 0.1 rad
+// aileron lock there, as a real fault smaller than the residual's noise floor would be).
+IdentificationConfig with_trigger_threshold(double threshold, bool alarms = true) {
+  IdentificationConfig c = repository_config();
+  c.residual.trigger_threshold = threshold;
+  c.alarms.enabled = alarms;
+  return c;
+}
+
+TEST(FaultIdentifier, AnAlarmStartsAFitOnAChangeBelowTheTrigger) {
+  const IdentificationConfig c = with_trigger_threshold(80.0);
+  const Outcome alone = fly(8.0, 18.0, 8, 4.0, 0.1, {}, c);
+  EXPECT_EQ(alone.faults.count, 0) << "the trigger alone fires: the case tests nothing";
+  const Outcome fused = fly(8.0, 18.0, 8, 4.0, 0.1, {4.3, 4.1}, c);
+  ASSERT_EQ(fused.faults.count, 1);
+  const IdentifiedFault& f = fused.faults.faults[0];
+  EXPECT_EQ(f.actuator, 8);
+  EXPECT_EQ(f.kind, FaultKind::kLock);
+  EXPECT_NEAR(f.value, 0.1, 0.02);
+  EXPECT_EQ(f.evidence, kEvidenceWrenchResidual | kEvidenceDetectorAlarm);
+  EXPECT_EQ(fused.diagnostics.alarm_starts, 1);
+  EXPECT_GE(f.detected_time_s, 4.3);
+  // Switched off, the same alarm changes nothing.
+  EXPECT_EQ(fly(8.0, 18.0, 8, 4.0, 0.1, {4.3, 4.1}, with_trigger_threshold(80.0, false)).faults.count, 0);
+}
+
+TEST(FaultIdentifier, AnAlarmSoonAfterAReportCorroboratesIt) {
+  const Outcome alone = fly(6.0, 18.0, 8, 4.0, 0.26);
+  ASSERT_EQ(alone.faults.count, 1);
+  EXPECT_EQ(alone.faults.faults[0].evidence, kEvidenceWrenchResidual);
+  // The detectors hold their alarm: it is heard after the residual named the aileron.
+  const Outcome fused = fly(6.0, 18.0, 8, 4.0, 0.26, {4.6, 4.3});
+  ASSERT_EQ(fused.faults.count, 1);
+  EXPECT_GT(4.6, fused.faults.faults[0].detected_time_s);
+  EXPECT_EQ(fused.faults.faults[0].evidence, kEvidenceWrenchResidual | kEvidenceDetectorAlarm);
+  EXPECT_EQ(fused.faults.faults[0].actuator, alone.faults.faults[0].actuator);
+  // Long after it, the alarm is about something else.
+  const Outcome later = fly(8.0, 18.0, 8, 4.0, 0.26, {7.5, 7.4});
+  ASSERT_EQ(later.faults.count, 1);
+  EXPECT_EQ(later.faults.faults[0].evidence, kEvidenceWrenchResidual);
+}
+
+TEST(FaultIdentifier, AnAlarmAloneNamesNothing) {
+  // A nominal flight, an alarm raised at 10 s (a gust, a manoeuvre): the residual did not
+  // change, so no fit starts and nothing is reported.
+  const Outcome o = fly(15.0, 18.0, -1, 0.0, 0.0, {10.0, 9.8});
+  EXPECT_EQ(o.faults.count, 0);
+  EXPECT_EQ(o.diagnostics.alarm_starts, 0);
 }
 
 }  // namespace

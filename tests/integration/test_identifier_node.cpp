@@ -2,16 +2,20 @@
 // SensorData k and ActuatorCommand k (hover, full rotor and tilt feedback) and waits for the
 // node's StepAck k. While the feedback follows the commands no FaultReport is written; when
 // the front-right rotor's thrust estimate collapses, one FaultReport names it (LOSS, value
-// 0) within the persistence time, acknowledged in the same step; rotors spinning up from
-// idle at the start are no loss; a bad config exits 2.
+// 0) within the persistence time, acknowledged in the same step; a detector's Alarm heard
+// after it corroborates it (a second report with the detector_alarm evidence bit, from the
+// step after the Alarm's frame); rotors spinning up from idle at the start are no loss; a
+// bad config exits 2.
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <thread>
 
 #include "vtol/common/endpoint.hpp"
+#include "vtol/common/fault_evidence.hpp"
 #include "vtol/testing/child_process.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
@@ -34,13 +38,14 @@ class IdentifierNode : public ::testing::Test {
     commands_ = std::make_unique<vtol::bus::Writer<vtol_msg_ActuatorCommand>>(p, "ActuatorCommand");
     reports_ = std::make_unique<vtol::bus::Reader<vtol_msg_FaultReport>>(p, "FaultReport");
     acks_ = std::make_unique<vtol::bus::Reader<vtol_msg_StepAck>>(p, "StepAck");
+    alarms_ = std::make_unique<vtol::bus::Writer<vtol_msg_Alarm>>(p, "Alarm");
   }
 
   // Discovery: every endpoint of the test matched with the node's.
   void wait_matched() {
     const auto until = Clock::now() + 10s;
     while ((sensors_->matched_readers() == 0 || commands_->matched_readers() == 0 || reports_->status().matched_writers == 0 ||
-            acks_->status().matched_writers == 0) &&
+            acks_->status().matched_writers == 0 || alarms_->matched_readers() == 0) &&
            Clock::now() < until) {
       std::this_thread::sleep_for(10ms);
     }
@@ -89,6 +94,7 @@ class IdentifierNode : public ::testing::Test {
   std::unique_ptr<vtol::bus::Writer<vtol_msg_ActuatorCommand>> commands_;
   std::unique_ptr<vtol::bus::Reader<vtol_msg_FaultReport>> reports_;
   std::unique_ptr<vtol::bus::Reader<vtol_msg_StepAck>> acks_;
+  std::unique_ptr<vtol::bus::Writer<vtol_msg_Alarm>> alarms_;
 };
 
 }  // namespace
@@ -125,6 +131,27 @@ TEST_F(IdentifierNode, LostRotorFeedbackBecomesOneFaultReport) {
   EXPECT_EQ(r.header.step, onset + 4);
   EXPECT_EQ(reported_step, onset + 4);
   EXPECT_EQ(r.faults[0].detected_stamp_ns, static_cast<int64_t>(onset + 4) * 4000000);
+  EXPECT_EQ(r.faults[0].evidence, vtol::kEvidenceFeedback);
+
+  // The roll-rate detector alarms with frame onset + 6 (its statistic over threshold from
+  // onset + 5), written after step onset + 24 and given time to arrive (in a run the
+  // detector writes it before acknowledging its frame, long before the next step): the
+  // next step computed reports the fault again, corroborated.
+  vtol_msg_Alarm a{};
+  a.header.step = onset + 6;
+  a.header.stamp_ns = static_cast<int64_t>(onset + 6) * 4000000;
+  std::snprintf(a.pair, sizeof a.pair, "roll_rate");
+  a.raised = true;
+  a.onset_stamp_ns = static_cast<int64_t>(onset + 5) * 4000000;
+  alarms_->write(a);
+  std::this_thread::sleep_for(100ms);
+  for (; k < onset + 40; ++k) ASSERT_TRUE(step(k, 0.0, reports)) << "no StepAck for step " << k;
+  ASSERT_EQ(reports.size(), 2u);
+  EXPECT_EQ(reports[1].report_id, 2u);
+  EXPECT_EQ(reports[1].header.step, onset + 25) << "the first step computed after the Alarm arrived";
+  ASSERT_EQ(reports[1].count, 1);
+  EXPECT_EQ(reports[1].faults[0].actuator, r.faults[0].actuator);
+  EXPECT_EQ(reports[1].faults[0].evidence, vtol::kEvidenceFeedback | vtol::kEvidenceDetectorAlarm);
   node.signal(SIGTERM);
   EXPECT_EQ(node.wait(10s), 0);
 }

@@ -71,10 +71,17 @@ TEST(PipelineRecord, IdentifiedCorrectlyOnlyWithTheRightActuatorKindAndValueAndN
   {
     // The experimenter's own report (known runs) is recorded, never judged.
     PipelineRecord r(aileron_locked_at_10s(), tiltrotor());
-    r.on_report({9.996, "scenario", {{left, plant::FaultKind::kLock, 0.262}}}, true);
+    r.on_report({9.996, "scenario", {{left, plant::FaultKind::kLock, 0.262, kEvidenceTold}}}, true);
     EXPECT_FALSE(r.identified_correctly());
     EXPECT_EQ(field(r, "reports"),
-              "[{\"actuator\": \"aileron_left\", \"kind\": \"lock\", \"value\": 0.262, \"time_s\": 9.996, \"source\": \"scenario\"}]");
+              "[{\"actuator\": \"aileron_left\", \"kind\": \"lock\", \"value\": 0.262, \"time_s\": 9.996, \"source\": \"scenario\", "
+              "\"evidence\": \"told\"}]");
+  }
+  {
+    // The identifier's report says what named each fault.
+    PipelineRecord r(aileron_locked_at_10s(), tiltrotor());
+    r.on_report({10.15, "identifier", {{left, plant::FaultKind::kLock, 0.26, kEvidenceWrenchResidual | kEvidenceDetectorAlarm}}}, false);
+    EXPECT_NE(field(r, "reports").find("\"evidence\": \"wrench_residual+detector_alarm\""), std::string::npos) << field(r, "reports");
   }
   {
     // A run told the failure (or told nothing, with no identifier) has no identification to

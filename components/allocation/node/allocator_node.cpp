@@ -19,7 +19,7 @@ AllocatorNode::AllocatorNode(bus::Participant& participant, const vehicle::Vehic
       command_writer_(participant, "ActuatorCommand"),
       status_writer_(participant, "AllocationStatus") {
   host_.join(sensors_, 0, bus::Await::kAlways);
-  host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { waiting_reports_.push_back(r); });
+  host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { waiting_reports_.hold(r); });
   host_.log().info(std::string("solver ") + solver_name(allocator_.allocator().solver_kind()));
 }
 
@@ -48,10 +48,7 @@ void AllocatorNode::on_fault_report(const vtol_msg_FaultReport& report) {
 }
 
 void AllocatorNode::apply_reports_before(uint64_t step) {
-  while (!waiting_reports_.empty() && waiting_reports_.front().header.step < step) {
-    on_fault_report(waiting_reports_.front());
-    waiting_reports_.pop_front();
-  }
+  waiting_reports_.apply_before(step, [this](const vtol_msg_FaultReport& r) { on_fault_report(r); });
 }
 
 void AllocatorNode::publish(uint64_t step, int64_t stamp_ns) {

@@ -12,7 +12,6 @@
 // SimStep.final_step or SIGTERM.
 #pragma once
 
-#include <deque>
 #include <optional>
 #include <string>
 
@@ -46,7 +45,7 @@ class AllocatorNode final : public bus::StepComponent {
   bus::Writer<vtol_msg_ActuatorCommand> command_writer_;
   bus::Writer<vtol_msg_AllocationStatus> status_writer_;
 
-  std::deque<vtol_msg_FaultReport> waiting_reports_;  // received, in order, not yet due
+  bus::HeldEvents<vtol_msg_FaultReport> waiting_reports_;  // received, not yet due
   FaultSet faults_;
   uint64_t rejected_reports_ = 0;
 };

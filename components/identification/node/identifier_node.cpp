@@ -5,7 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
-
+#include <cstring>
 
 namespace vtol::identification {
 
@@ -22,6 +22,7 @@ void to_message(const IdentifiedFaultSet& faults, vtol_msg_FaultReport& out) {
     m.value = f.value;
     m.confidence = f.confidence;
     m.detected_stamp_ns = static_cast<int64_t>(std::llround(f.detected_time_s * 1e9));
+    m.evidence = f.evidence;
   }
 }
 
@@ -36,7 +37,23 @@ IdentifierNode::IdentifierNode(bus::Participant& participant, const vehicle::Veh
       fault_writer_(participant, "FaultReport") {
   // Lockstep: step k is released by ActuatorCommand k (see the header); realtime: at once.
   host_.join(commands_, 0, bus::Await::kLockstepOnly);
+  host_.events<vtol_msg_Alarm>("Alarm", [this](const vtol_msg_Alarm& a) { hold_alarm(a); });
 }
+
+void IdentifierNode::hold_alarm(const vtol_msg_Alarm& a) {
+  const std::size_t length = ::strnlen(a.pair, sizeof a.pair);
+  if (length == 0 || length == sizeof a.pair || !(a.onset_stamp_ns >= 0)) {
+    ++rejected_alarms_;
+    return;
+  }
+  if (started_ && a.header.step < computed_step_) {
+    // Its frame's step has passed: counts from now on (a slow detector in realtime).
+    if (late_alarms_++ < 10) host_.log().warn("Alarm of step " + std::to_string(a.header.step) + " heard after step " +
+                                               std::to_string(computed_step_) + ": applied late");
+  }
+  held_alarms_.hold(a);
+}
+
 
 bool IdentifierNode::accept_command(const vtol_msg_ActuatorCommand& c) {
   if (c.count == kActuatorCount) return true;
@@ -61,7 +78,7 @@ void IdentifierNode::publish_report(uint64_t step, int64_t stamp_ns) {
     char entry[160];
     std::snprintf(entry, sizeof entry, "%s%s %s %.4f (confidence %.2f, %s)", i ? "; " : "",
                   vehicle_.actuators[static_cast<std::size_t>(f.actuator)].name.c_str(), f.kind == FaultKind::kLoss ? "loss" : "lock",
-                  f.value, f.confidence, f.evidence == Evidence::kFeedback ? "feedback" : "wrench residual");
+                  f.value, f.confidence, evidence_text(f.evidence).c_str());
     text += entry;
   }
   host_.log().info("FaultReport " + std::to_string(report_id_) + " at step " + std::to_string(step) + ": " + text);
@@ -75,6 +92,10 @@ static ActuatorVector command_vector(const vtol_msg_ActuatorCommand& c) {
 
 void IdentifierNode::step(const bus::StepContext& ctx) {
   const sensing::SensorSample sample = sensing::from_message(*sensors_.at(ctx.step));
+  held_alarms_.apply_before(ctx.step, [this](const vtol_msg_Alarm& a) {
+    identifier_.on_alarm(std::string(a.pair, ::strnlen(a.pair, sizeof a.pair)), a.raised, static_cast<double>(a.onset_stamp_ns) * 1e-9);
+  });
+  computed_step_ = ctx.step;
   if (!started_) {
     // In lockstep the release (command k) is held; in realtime the newest command serves.
     const vtol_msg_ActuatorCommand* first = commands_.at(ctx.step) ? commands_.at(ctx.step) : commands_.newest();
@@ -96,7 +117,7 @@ void IdentifierNode::step(const bus::StepContext& ctx) {
 bus::ComponentHealth IdentifierNode::health() const {
   const IdentifierDiagnostics& d = identifier_.diagnostics();
   bus::ComponentHealth h;
-  h.rejected_samples = d.rejected_samples + rejected_commands_;
+  h.rejected_samples = d.rejected_samples + rejected_commands_ + rejected_alarms_;
   h.degraded = h.rejected_samples > 0;
   h.message = std::to_string(identifier_.faults().count) + " fault(s) identified, " + std::to_string(report_id_) +
               " report(s), " + std::to_string(d.triggers) + " residual trigger(s)";
@@ -106,9 +127,11 @@ bus::ComponentHealth IdentifierNode::health() const {
 int IdentifierNode::finish() {
   const IdentifierDiagnostics& d = identifier_.diagnostics();
   host_.log().info(std::to_string(identifier_.faults().count) + " fault(s) identified, " + std::to_string(report_id_) +
-                   " report(s), " + std::to_string(d.triggers) + " residual trigger(s), " + std::to_string(d.dropped_fits) +
-                   " dropped, " + std::to_string(d.rejected_samples) + " rejected sample(s), " +
-                   std::to_string(rejected_commands_) + " rejected command(s)");
+                   " report(s), " + std::to_string(d.triggers) + " residual trigger(s) (" + std::to_string(d.alarm_starts) +
+                   " started by an alarm), " + std::to_string(d.corroborated_accepts) + " accepted on an alarm's corroboration, " +
+                   std::to_string(d.dropped_fits) + " dropped, " + std::to_string(d.rejected_samples) + " rejected sample(s), " +
+                   std::to_string(rejected_commands_) + " rejected command(s), " + std::to_string(rejected_alarms_) +
+                   " rejected alarm(s), " + std::to_string(late_alarms_) + " late alarm(s)");
   return 0;
 }
 

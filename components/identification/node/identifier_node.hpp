@@ -6,7 +6,10 @@
 // report, and applies it from step k+1 on, every run alike (the in-process ClosedLoop does
 // the same). At step 0 the actuators are taken to rest at sample 0's feedback where valid,
 // else at command 0; sample 0 is not judged. A repeated step is acknowledged again without feeding the core twice.
-// Stops on SimStep.final_step or SIGTERM. It does not use the detectors' alarms.
+// The detectors' Alarms are evidence too (FaultIdentifier::on_alarm): an Alarm of frame j
+// counts from step j+1 on, the same in every run (the in-process loop does the same); one
+// heard after that step was computed counts at once and is logged as late.
+// Stops on SimStep.final_step or SIGTERM.
 #pragma once
 
 #include <string>
@@ -34,6 +37,7 @@ class IdentifierNode final : public bus::StepComponent {
 
  private:
   bool accept_command(const vtol_msg_ActuatorCommand& command);
+  void hold_alarm(const vtol_msg_Alarm& alarm);
   void publish_report(uint64_t step, int64_t stamp_ns);
 
   const vehicle::VehicleDescription& vehicle_;
@@ -43,6 +47,10 @@ class IdentifierNode final : public bus::StepComponent {
   bus::StepInput<vtol_msg_ActuatorCommand>& commands_;   // k-1 is the input of step k, k its release
   bus::Writer<vtol_msg_FaultReport> fault_writer_;
 
+  bus::HeldEvents<vtol_msg_Alarm> held_alarms_;  // heard, not yet applied (their step not yet passed)
+  uint64_t computed_step_ = 0;  // the latest step computed (alarms of earlier frames are late)
+  uint64_t late_alarms_ = 0;
+  uint64_t rejected_alarms_ = 0;
   bool started_ = false;        // actuators taken to rest at the first step
   unsigned published_revision_ = 0;
   uint64_t report_id_ = 0;

@@ -18,6 +18,7 @@ FaultIdentifier::FaultIdentifier(const vehicle::VehicleDescription& vehicle, con
       dt_s_(dt_s),
       lag_(vehicle, dt_s),
       feedback_(vehicle, config_, dt_s),
+      alarms_(config_.alarms),
       wing_(vehicle, model_, config_.residual, config_.source_file, dt_s),
       hover_(vehicle, model_, config_.hover_residual, config_.source_file, dt_s),
       tilts_(vehicle) {
@@ -47,11 +48,26 @@ void FaultIdentifier::reset(const ActuatorVector& position) {
   lag_.reset(position);
   state_ = position;
   feedback_.reset();
+  alarms_.reset();
   sleep_residual_paths();
   wing_.hold_until_s = hover_.hold_until_s = -1.0;
   altitude_seen_ = ground_seen_ = false;
   faults_ = IdentifiedFaultSet();
   diagnostics_ = IdentifierDiagnostics();
+}
+
+void FaultIdentifier::on_alarm(const std::string& pair, bool raised, double onset_s) {
+  if (!config_.alarms.enabled) return;
+  alarms_.on_alarm(pair, raised, onset_s);
+  if (!raised) return;
+  // The detectors answer after the residual (their holds): an alarm soon after a fault was
+  // named corroborates it.
+  for (int i = 0; i < faults_.count; ++i) {
+    IdentifiedFault& f = faults_.faults[static_cast<std::size_t>(i)];
+    if (std::abs(onset_s - f.detected_time_s) > config_.alarms.window_s || (f.evidence & kEvidenceDetectorAlarm)) continue;
+    f.evidence |= kEvidenceDetectorAlarm;
+    ++faults_.revision;
+  }
 }
 
 bool FaultIdentifier::finite(const IdentifierInput& in) {
@@ -61,17 +77,19 @@ bool FaultIdentifier::finite(const IdentifierInput& in) {
          in.applied_command.allFinite() && std::isfinite(in.dynamic_pressure_pa);
 }
 
-void FaultIdentifier::record(int actuator, FaultKind kind, double value, double confidence, double time_s, Evidence evidence) {
+void FaultIdentifier::record(int actuator, FaultKind kind, double value, double confidence, double time_s, std::uint32_t evidence) {
   for (int i = 0; i < faults_.count; ++i) {
     IdentifiedFault& f = faults_.faults[static_cast<std::size_t>(i)];
     if (f.actuator != actuator) continue;
-    if (f.value != value) {
+    if (f.value != value || (f.evidence | evidence) != f.evidence) {
       f.value = value;
+      f.evidence |= evidence;
       ++faults_.revision;
     }
     return;
   }
   if (faults_.count >= kMaxIdentifiedFaults) return;
+  if (alarms_.corroborates(time_s)) evidence |= kEvidenceDetectorAlarm;
   faults_.faults[static_cast<std::size_t>(faults_.count++)] = {actuator, kind, value, confidence, time_s, evidence};
   ++faults_.revision;
 }
@@ -87,7 +105,7 @@ const IdentifiedFaultSet& FaultIdentifier::update(const IdentifierInput& input) 
   feedback_.update(s.time_s, expected, s);
   for (int i = 0; i < kActuatorCount; ++i) {
     const FeedbackVerdict& v = feedback_.verdict(i);
-    if (v.faulted) record(i, v.kind, v.value, v.confidence, s.time_s, Evidence::kFeedback);
+    if (v.faulted) record(i, v.kind, v.value, v.confidence, s.time_s, kEvidenceFeedback);
   }
 
   // The state the residual explains: measured where fed back, identified where failed,
@@ -204,11 +222,22 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
     return;
   }
   const Wrench& r = p.residual.residual();
-  if (p.trigger.update(r)) {
+  bool fire = p.trigger.update(r);
+  bool by_alarm = false;
+  // A raise no fit has used starts one on a smaller change than the trigger's own.
+  if (!fire && !p.fitting && p.trigger.armed() && alarms_.unused_raise(time_s) &&
+      p.trigger.change_norm() >= config_.alarms.start_fraction * p.config.trigger_threshold) {
+    p.trigger.fire_now();
+    fire = by_alarm = true;
+    ++diagnostics_.alarm_starts;
+  }
+  if (fire) {
     ++diagnostics_.triggers;
     p.fit.start(candidates);
     p.fit_start_s = time_s;
+    p.fit_by_alarm = by_alarm;
     p.fitting = true;
+    alarms_.use_raises();
   }
   diagnostics_.change_norm = p.trigger.change_norm();
   diagnostics_.fitting = p.fitting;
@@ -217,19 +246,27 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   p.fit.add(p.trigger.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, p.trigger.weights());
   const double elapsed_s = time_s - p.fit_start_s;
   if (elapsed_s + 0.5 * dt_s_ < p.config.fit_window_s) return;
-  const FitDecision d = p.fit.decide();
+  FitDecision d = p.fit.decide();
+  const bool corroborated = p.fit_by_alarm || alarms_.corroborates(time_s);
+  const AlarmFusionConfig& af = config_.alarms;
+  if (!d.accepted && corroborated && d.actuator >= 0 && d.explained_fraction >= af.corroborated_min_explained_fraction &&
+      d.confidence >= af.corroborated_min_confidence) {
+    d.accepted = true;
+    ++diagnostics_.corroborated_accepts;
+  }
   const bool out_of_time = elapsed_s + 0.5 * dt_s_ >= p.config.max_fit_window_s;
   if (!d.accepted && !out_of_time) return;
   diagnostics_.last_decision = d;
   p.fitting = false;
   diagnostics_.fitting = false;
   if (d.accepted) {
+    const std::uint32_t evidence = kEvidenceWrenchResidual | (corroborated ? kEvidenceDetectorAlarm : 0u);
     // Rotor-borne the fit decides within the spin-down: the efficiency is the latest
     // sample's (the follow below refits it as it settles).
     const double value = &p == &hover_ && d.kind == FaultKind::kLoss ? p.fit.latest_efficiency(d.actuator) : d.value;
     // As from feedback: a rotor left with almost nothing is lost (the allocator removes it).
     const bool lost = d.kind == FaultKind::kLoss && value < config_.rotor_loss.lost_below_ratio;
-    record(d.actuator, d.kind, lost ? 0.0 : value, d.confidence, time_s, Evidence::kWrenchResidual);
+    record(d.actuator, d.kind, lost ? 0.0 : value, d.confidence, time_s, evidence);
     if (&p == &hover_ && !lost) {
       follow_ = Follow();
       follow_.actuator = d.actuator;
@@ -295,7 +332,7 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
     const double ahead_rad = std::clamp(follow_.angle_rad + follow_.rate_radps * lag_s, a.min, a.max);
     if (!settled) return;
     if (std::abs(ahead_rad - f->value) >= config_.hover.follow_update_rad) {
-      record(i, FaultKind::kLock, ahead_rad, f->confidence, time_s, Evidence::kWrenchResidual);
+      record(i, FaultKind::kLock, ahead_rad, f->confidence, time_s, kEvidenceWrenchResidual);
     }
     if (!still_moving(follow_.angle_rad, time_s, config_.hover.follow_update_rad)) follow_ = Follow();
     return;
@@ -317,7 +354,7 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
     efficiency = 0.0;
     follow_ = Follow();  // lost: nothing left to follow
   }
-  record(i, FaultKind::kLoss, efficiency, f->confidence, time_s, Evidence::kWrenchResidual);
+  record(i, FaultKind::kLoss, efficiency, f->confidence, time_s, kEvidenceWrenchResidual);
 }
 
 }  // namespace vtol::identification

@@ -72,6 +72,7 @@ void ScenarioNode::publish_faults(uint64_t step, int64_t stamp_ns, int count) {
     r.faults[i].value = f.value;
     r.faults[i].confidence = 1.0;
     r.faults[i].detected_stamp_ns = static_cast<int64_t>(std::llround(f.at_time_s * 1e9));
+    r.faults[i].evidence = kEvidenceTold;
   }
   fault_writer_.write(r);
   host_.log().info("told the allocator: " + std::to_string(count) + " fault(s), latest " + setup_.faults[count - 1].actuator_name +
@@ -131,7 +132,8 @@ void ScenarioNode::on_report(const vtol_msg_FaultReport& r) {
   for (int i = 0; i < std::clamp(r.count, 0, vtol_msg_MAX_FAULTS); ++i) {
     const vtol_msg_ActuatorFault& f = r.faults[i];
     if (f.kind == vtol_msg_FAULT_NONE) continue;
-    entry.faults.push_back({f.actuator, f.kind == vtol_msg_FAULT_LOCK ? plant::FaultKind::kLock : plant::FaultKind::kLoss, f.value});
+    entry.faults.push_back(
+        {f.actuator, f.kind == vtol_msg_FAULT_LOCK ? plant::FaultKind::kLock : plant::FaultKind::kLoss, f.value, f.evidence});
   }
   pipeline_.on_report(entry, entry.source == host_.options().id);
 }

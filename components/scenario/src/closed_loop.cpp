@@ -85,6 +85,11 @@ bool ClosedLoop::step() {
   const plant::ActuatorTruth& actual = plant_->actuator_state();
 
   const sensing::SensorSample& sample = sensors_.update(truth, actual);
+  // The alarms of frame k-1 reach the identifier before its step k, as vtol-identifier
+  // applies the Alarms of the steps before the one it computes.
+  if (identifier_) {
+    for (const AlarmChange& a : alarm_changes_) identifier_->on_alarm(a.pair, a.raised, a.onset_s);
+  }
   watch(sample, t);
   controller_->set_unallocated_moment(unallocated_moment_body_nm_);
   const control::ControllerOutput& out = controller_->step(control::estimate_from(sample));
@@ -142,7 +147,8 @@ void ClosedLoop::watch(const sensing::SensorSample& sample, double time_s) {
   frame_.stamp_ns = static_cast<std::int64_t>(std::llround(time_s * 1e9));
   if (detectors_->step(frame_) != detection::FrameOutcome::kStepped) return;
   for (const detection::AlarmEvent& e : detectors_->result().events) {
-    alarm_changes_.push_back({detectors_->bank().pair_name(e.pair), e.raised, static_cast<double>(e.stamp_ns) * 1e-9});
+    alarm_changes_.push_back({detectors_->bank().pair_name(e.pair), e.raised, static_cast<double>(e.stamp_ns) * 1e-9,
+                              static_cast<double>(e.onset_stamp_ns) * 1e-9});
   }
 }
 

@@ -4,12 +4,13 @@
 // --trace a CSV trace.
 //
 //   vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--sensors FILE]
-//                      [--detection FILE] [--out DIR] [--trace]
+//                      [--detection FILE] [--identification FILE] [--out DIR] [--trace]
 //
 // SCENARIO is a name under config/scenarios/ or a path. --sensors replaces the scenario's
 // `files.sensors`, as deploy/run.sh --sensors does for the processes; --detection the
-// scenario's `files.detection`, as DETECTION_CONFIG does for the processes. Exit code 0 exactly
-// when passed.
+// scenario's `files.detection`, as DETECTION_CONFIG does for the processes; --identification
+// its `files.identification` (an ablation: the same flight with a source of evidence off).
+// Exit code 0 exactly when passed.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -30,7 +31,7 @@ vtol::scenario::ReportEntry report_of(const vtol::identification::IdentifiedFaul
   entry.source = "identifier";
   for (int i = 0; i < found.count; ++i) {
     const vtol::identification::IdentifiedFault& f = found.faults[static_cast<std::size_t>(i)];
-    if (f.kind != vtol::FaultKind::kNone) entry.faults.push_back({f.actuator, f.kind, f.value});
+    if (f.kind != vtol::FaultKind::kNone) entry.faults.push_back({f.actuator, f.kind, f.value, f.evidence});
   }
   return entry;
 }
@@ -40,11 +41,11 @@ vtol::scenario::ReportEntry report_of(const vtol::identification::IdentifiedFaul
 int main(int argc, char** argv) {
   return vtol::run_main("vtol-scenario-loop", [&] {
     using namespace vtol::scenario;
-    const vtol::CommandLine args(argc, argv, {"knowledge", "sensors", "detection", "out"}, {"trace"});
+    const vtol::CommandLine args(argc, argv, {"knowledge", "sensors", "detection", "identification", "out"}, {"trace"});
     if (args.positional().size() != 1) {
       throw vtol::UsageError(
           "usage: vtol-scenario-loop SCENARIO [--knowledge known|unaware|identified] [--sensors FILE] [--detection FILE] "
-          "[--out DIR] [--trace]");
+          "[--identification FILE] [--out DIR] [--trace]");
     }
     const std::string& name = args.positional().front();
     const std::string file = std::filesystem::exists(name) ? name : scenario_file_for(name);
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
     };
     override_file("sensors", definition.files.sensors);
     override_file("detection", definition.files.detection);
+    override_file("identification", definition.files.identification);
     const ScenarioSetup setup = load_scenario_setup(definition);
     ClosedLoop loop(setup, {knowledge, args.has("trace"), true});
     PipelineRecord pipeline(setup.faults, setup.vehicle);
@@ -103,10 +105,11 @@ int main(int argc, char** argv) {
         std::printf("  identified %s %s %.4f at %.3fs (confidence %.2f, %s)\n",
                     setup.vehicle.actuators[static_cast<std::size_t>(f.actuator)].name.c_str(),
                     f.kind == vtol::identification::FaultKind::kLoss ? "loss" : "lock", f.value, f.detected_time_s, f.confidence,
-                    f.evidence == vtol::identification::Evidence::kFeedback ? "feedback" : "wrench residual");
+                    vtol::evidence_text(f.evidence).c_str());
       }
       const vtol::identification::IdentifierDiagnostics& d = id->diagnostics();
-      std::printf("  identifier: %d faults, %d residual triggers, %d dropped, %llu rejected samples\n", found.count, d.triggers,
+      std::printf("  identifier: %d faults, %d residual triggers (%d started by an alarm), %d accepted on an alarm's corroboration, "
+                  "%d dropped, %llu rejected samples\n", found.count, d.triggers, d.alarm_starts, d.corroborated_accepts,
                   d.dropped_fits, static_cast<unsigned long long>(d.rejected_samples));
     }
     for (const CriterionVerdict& v : s.verdicts) {

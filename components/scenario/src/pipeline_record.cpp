@@ -134,7 +134,8 @@ std::vector<std::pair<std::string, std::string>> PipelineRecord::json_fields(boo
     for (const ReportedFault& f : reports_[i].faults) {
       reports += std::string(any ? ", " : "") + "{\"actuator\": " + quoted(name_of(f.actuator)) + ", \"kind\": " +
                  quoted(kind_name(f.kind)) + ", \"value\": " + number(f.value) + ", \"time_s\": " +
-                 number(reports_[i].time_s) + ", \"source\": " + quoted(reports_[i].source) + "}";
+                 number(reports_[i].time_s) + ", \"source\": " + quoted(reports_[i].source) +
+                 ", \"evidence\": " + quoted(evidence_text(f.evidence)) + "}";
       any = true;
     }
   }

@@ -171,6 +171,31 @@ class EventInput final : public HostInput {
   std::function<void(const T&)> fn_;
 };
 
+// Samples of an event topic (fault reports, alarms) held until the step after their own: a
+// sample of step j counts from the first step computed after j, in every run alike, whatever
+// the moment it arrived within step j.
+template <typename T>
+class HeldEvents {
+ public:
+  void hold(const T& sample) { held_.push_back(sample); }
+  // Gives every held sample of a step before `step` to `fn`, in arrival order; keeps the rest.
+  template <typename Fn>
+  void apply_before(uint64_t step, Fn&& fn) {
+    auto kept = held_.begin();
+    for (auto it = held_.begin(); it != held_.end(); ++it) {
+      if (it->header.step < step) {
+        fn(*it);
+      } else {
+        *kept++ = *it;
+      }
+    }
+    held_.erase(kept, held_.end());
+  }
+
+ private:
+  std::vector<T> held_;
+};
+
 struct HostCounters {
   uint64_t steps = 0;        // computed
   uint64_t repeated = 0;     // answered again

@@ -19,11 +19,15 @@
 // tilts (in hover the surfaces move no air), and a value the rotor-borne path reported is
 // refitted for a while and re-reported as it settles (a tilt still slewing to where it
 // stuck). In transition (between the two speeds), near the ground and rotor-idle the
-// residual paths sleep (docs/IDENTIFICATION.md). The detectors' alarms are not used.
+// residual paths sleep (docs/IDENTIFICATION.md). The detectors' alarms (on_alarm) join the
+// residual paths: a raise no fit has used may start one on a change below the trigger's
+// threshold, an alarm near a decision corroborates it (lower acceptance thresholds), and a
+// fault named near an alarm carries the detector_alarm evidence bit (AlarmEvidence).
 // Non-finite samples are rejected and counted, never used.
 #pragma once
 
 #include "vtol/identification/actuator_lag.hpp"
+#include "vtol/identification/alarm_evidence.hpp"
 #include "vtol/identification/feedback_monitor.hpp"
 #include "vtol/identification/identification_config.hpp"
 #include "vtol/identification/identification_types.hpp"
@@ -40,6 +44,8 @@ struct IdentifierDiagnostics {
   double change_norm = 0.0;         // weighted norm of residual - baseline
   bool fitting = false;             // a trigger fired, hypotheses being fitted
   int triggers = 0;                 // how often the residual trigger fired
+  int alarm_starts = 0;             // ... of them, fits an alarm's raise started below the threshold
+  int corroborated_accepts = 0;     // fits accepted only because an alarm corroborated them
   int dropped_fits = 0;             // triggers no hypothesis explained
   FitDecision last_decision;        // of the latest finished fit
   std::uint64_t rejected_samples = 0;
@@ -62,6 +68,10 @@ class FaultIdentifier {
   // with the dynamic pressure from airspeed where valid, else from ground speed.
   void start(const sensing::SensorSample& first, const ActuatorVector& first_command);
   const IdentifiedFaultSet& update(const sensing::SensorSample& sample, const ActuatorVector& applied_command);
+  // A detector's Alarm (pair raised with the onset of its statistic, or cleared), heard
+  // before the update it is to count for. A raise also corroborates the faults named within
+  // alarms.window_s before its onset.
+  void on_alarm(const std::string& pair, bool raised, double onset_s);
   const IdentifiedFaultSet& faults() const { return faults_; }
   const IdentifierDiagnostics& diagnostics() const { return diagnostics_; }
   // The residual of the latest step of the path that ran (zero while both sleep).
@@ -79,6 +89,7 @@ class FaultIdentifier {
     bool awake = false;
     bool fitting = false;
     double fit_start_s = 0.0;
+    bool fit_by_alarm = false;      // the running fit was started by an alarm's raise
     double hold_until_s = -1.0;
   };
   // A value the rotor-borne path reported, refitted from the residual (exponential sums).
@@ -97,7 +108,7 @@ class FaultIdentifier {
   enum class Regime { kNone, kWingBorne, kRotorBorne };
 
   static bool finite(const IdentifierInput& input);
-  void record(int actuator, FaultKind kind, double value, double confidence, double time_s, Evidence evidence);
+  void record(int actuator, FaultKind kind, double value, double confidence, double time_s, std::uint32_t evidence);
   Regime regime(const sensing::SensorSample& sample);
   void update_residual_path(const IdentifierInput& input, double time_s);
   void run_path(ResidualPath& path, const IdentifierInput& input, double time_s, std::uint32_t candidates);
@@ -113,6 +124,7 @@ class FaultIdentifier {
   double dt_s_;
   ActuatorLagModel lag_;
   FeedbackMonitor feedback_;
+  AlarmEvidence alarms_;
   ResidualPath wing_;
   ResidualPath hover_;
   TiltSignature tilts_;

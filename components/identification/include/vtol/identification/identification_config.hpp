@@ -66,6 +66,15 @@ struct HoverGateConfig {
   double follow_update_efficiency;  // efficiency re-reported when it moves this much
 };
 
+// How the detectors' alarms join the residual paths (the `alarms` block).
+struct AlarmFusionConfig {
+  bool enabled = false;
+  double window_s = 0.0;                             // an alarm this recent corroborates a fit
+  double start_fraction = 0.0;                       // an unused raise starts a fit at this x trigger_threshold
+  double corroborated_min_explained_fraction = 0.0;  // a corroborated fit is accepted from these
+  double corroborated_min_confidence = 0.0;
+};
+
 struct IdentificationConfig {
   std::string source_file;
   RotorLossConfig rotor_loss;
@@ -73,6 +82,7 @@ struct IdentificationConfig {
   ResidualConfig residual;        // wing-borne
   ResidualConfig hover_residual;  // rotor-borne
   HoverGateConfig hover;
+  AlarmFusionConfig alarms;
 };
 
 IdentificationConfig parse_identification_config(const ConfigNode& root);

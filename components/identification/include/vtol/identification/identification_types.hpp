@@ -6,6 +6,7 @@
 
 #include <array>
 
+#include "vtol/common/fault_evidence.hpp"
 #include "vtol/common/fault_kind.hpp"
 #include "vtol/sensing/sensor_types.hpp"
 #include "vtol/vehicle/effectiveness.hpp"
@@ -18,8 +19,6 @@ using vehicle::Wrench;
 
 using vtol::FaultKind;
 
-// Which evidence named the actuator.
-enum class Evidence { kFeedback, kWrenchResidual };
 
 struct IdentifiedFault {
   int actuator = -1;             // index into the vehicle's actuator list
@@ -27,7 +26,7 @@ struct IdentifiedFault {
   double value = 0.0;            // LOSS: remaining efficiency 0..1; LOCK: stuck angle, rad
   double confidence = 0.0;       // 0..1
   double detected_time_s = 0.0;  // when the identifier first reported it
-  Evidence evidence = Evidence::kFeedback;
+  std::uint32_t evidence = kEvidenceNone;  // what named it: bits of vtol::FaultEvidence
 };
 
 constexpr int kMaxIdentifiedFaults = 8;  // IDL MAX_FAULTS

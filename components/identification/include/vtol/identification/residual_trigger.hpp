@@ -25,6 +25,10 @@ class ResidualTrigger {
   // One residual; true on the step the trigger fires.
   bool update(const Wrench& residual);
   bool fired() const { return fired_; }
+  // Warmed up and not fired: fire_now() may freeze the baseline.
+  bool armed() const { return !fired_ && seen_ >= warmup_steps_; }
+  // Fire on other evidence (a detector's alarm), as if the change had stayed above the threshold.
+  void fire_now() { fired_ = true; }
   // residual - frozen (or current delayed) baseline.
   Wrench change(const Wrench& residual) const { return residual - baseline_used_; }
   const Wrench& baseline() const { return baseline_used_; }

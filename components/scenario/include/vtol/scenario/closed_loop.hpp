@@ -56,6 +56,7 @@ struct AlarmChange {
   std::string pair;
   bool raised = false;
   double time_s = 0.0;       // the frame's time
+  double onset_s = 0.0;      // raised: the first sample of the run over threshold
 };
 
 // One control step of the loop, for plots and checks.

@@ -10,11 +10,13 @@
 // it what it reads from the Alarm and FaultReport topics.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "vtol/common/fault_evidence.hpp"
 #include "vtol/scenario/fault_schedule.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
@@ -30,6 +32,7 @@ struct ReportedFault {
   int actuator = -1;
   plant::FaultKind kind = plant::FaultKind::kNone;
   double value = 0.0;
+  std::uint32_t evidence = kEvidenceNone;  // what named it: bits of vtol::FaultEvidence
 };
 
 struct ReportEntry {
