@@ -84,12 +84,10 @@ hover_residual:
 # The detectors' alarms (vtol-detector's Alarm topic) fused with the residual paths. An
 # alarm says the vehicle stopped tracking its commands, not which actuator: it never names
 # one alone. A raise that no fit has used starts one on a residual change of start_fraction
-# x the path's trigger_threshold (a fault too small or too slow for the trigger alone); an
-# alarm within window_s corroborates a fit, which is then accepted from the lower thresholds
-# below, and the report carries the detector_alarm evidence bit.
+# x the path's trigger_threshold (a fault too small or too slow for the trigger alone), and
+# accepted on the path's own thresholds; a fault named within window_s of an alarm's onset
+# (before or after it) carries the detector_alarm evidence bit.
 alarms:
   enabled: true
   window_s: 1.0                       # the detectors' holds are 0.2-3 s (config/detection)
   start_fraction: 0.5
-  corroborated_min_explained_fraction: 0.6
-  corroborated_min_confidence: 0.15

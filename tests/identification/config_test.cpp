@@ -53,16 +53,11 @@ TEST(IdentificationConfig, BadFieldsNameTheField) {
   EXPECT_NE(error_of("feedback: {}\nresidual: {}\n").find("rotor_loss"), std::string::npos);
 }
 
-TEST(IdentificationConfig, TheAlarmsBlockIsCheckedAndOnlyLowersTheThresholds) {
+TEST(IdentificationConfig, TheAlarmsBlockIsChecked) {
   EXPECT_TRUE(repository_config().alarms.enabled);
   EXPECT_NE(error_of(repository_text_with("  enabled: true", "  enabled: maybe")).find("alarms.enabled"), std::string::npos);
   EXPECT_NE(error_of(repository_text_with("  window_s: 1.0 ", "  window_s: -1.0 ")).find("alarms.window_s"), std::string::npos);
-  EXPECT_NE(error_of(repository_text_with("corroborated_min_explained_fraction: 0.6", "corroborated_min_explained_fraction: 0.9"))
-                .find("exceeds residual.min_explained_fraction"),
-            std::string::npos);
-  EXPECT_NE(error_of(repository_text_with("corroborated_min_confidence: 0.15", "corroborated_min_confidence: 0.25"))
-                .find("exceeds residual.min_confidence"),
-            std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("  start_fraction: 0.5", "  start_fraction: 1.5")).find("alarms.start_fraction"), std::string::npos);
   EXPECT_NE(error_of(repository_text_with("  start_fraction: 0.5", "  start_fractoin: 0.5")).find("start_fractoin"), std::string::npos);
 }
 

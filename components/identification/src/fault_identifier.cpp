@@ -246,14 +246,10 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   p.fit.add(p.trigger.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, p.trigger.weights());
   const double elapsed_s = time_s - p.fit_start_s;
   if (elapsed_s + 0.5 * dt_s_ < p.config.fit_window_s) return;
-  FitDecision d = p.fit.decide();
+  // A corroborated fit is accepted on the path's own thresholds: accepted on lower ones
+  // (0.6 / 0.15), a gusty hover named a healthy tilt (docs/IDENTIFICATION.md).
+  const FitDecision d = p.fit.decide();
   const bool corroborated = p.fit_by_alarm || alarms_.corroborates(time_s);
-  const AlarmFusionConfig& af = config_.alarms;
-  if (!d.accepted && corroborated && d.actuator >= 0 && d.explained_fraction >= af.corroborated_min_explained_fraction &&
-      d.confidence >= af.corroborated_min_confidence) {
-    d.accepted = true;
-    ++diagnostics_.corroborated_accepts;
-  }
   const bool out_of_time = elapsed_s + 0.5 * dt_s_ >= p.config.max_fit_window_s;
   if (!d.accepted && !out_of_time) return;
   diagnostics_.last_decision = d;

@@ -95,20 +95,11 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   g.follow_update_efficiency = h.get_double_in("follow_update_efficiency", 1e-4, 1.0);
 
   const ConfigNode a = root["alarms"];
-  a.allow_only({"enabled", "window_s", "start_fraction", "corroborated_min_explained_fraction", "corroborated_min_confidence"});
+  a.allow_only({"enabled", "window_s", "start_fraction"});
   AlarmFusionConfig& af = c.alarms;
   af.enabled = a.get_bool("enabled");
   af.window_s = a.get_double_in("window_s", 0.0, 10.0);
   af.start_fraction = a.get_double_in("start_fraction", 0.0, 1.0);
-  af.corroborated_min_explained_fraction = a.get_double_in("corroborated_min_explained_fraction", 0.0, 1.0);
-  af.corroborated_min_confidence = a.get_double_in("corroborated_min_confidence", 0.0, 1.0);
-  // Lower, never higher: an alarm corroborates, it does not make a fit harder to accept.
-  for (const ResidualConfig* r : {&c.residual, &c.hover_residual}) {
-    if (af.corroborated_min_explained_fraction > r->min_explained_fraction) {
-      a.fail("corroborated_min_explained_fraction", "exceeds " + r->block + ".min_explained_fraction");
-    }
-    if (af.corroborated_min_confidence > r->min_confidence) a.fail("corroborated_min_confidence", "exceeds " + r->block + ".min_confidence");
-  }
   return c;
 }
 

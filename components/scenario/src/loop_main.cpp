@@ -108,9 +108,8 @@ int main(int argc, char** argv) {
                     vtol::evidence_text(f.evidence).c_str());
       }
       const vtol::identification::IdentifierDiagnostics& d = id->diagnostics();
-      std::printf("  identifier: %d faults, %d residual triggers (%d started by an alarm), %d accepted on an alarm's corroboration, "
-                  "%d dropped, %llu rejected samples\n", found.count, d.triggers, d.alarm_starts, d.corroborated_accepts,
-                  d.dropped_fits, static_cast<unsigned long long>(d.rejected_samples));
+      std::printf("  identifier: %d faults, %d residual triggers (%d started by an alarm), %d dropped, %llu rejected samples\n",
+                  found.count, d.triggers, d.alarm_starts, d.dropped_fits, static_cast<unsigned long long>(d.rejected_samples));
     }
     for (const CriterionVerdict& v : s.verdicts) {
       if (!v.passed) std::printf("  failed %s: %.3f (bound %.3f)\n", v.criterion, v.value, v.bound);

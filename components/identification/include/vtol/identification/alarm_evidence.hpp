@@ -1,8 +1,8 @@
 // The detectors' alarms as evidence of the fault identifier (docs/IDENTIFICATION.md,
 // "Fusion with the detectors"): which pairs are raised now and when each was last raised.
-// An alarm with an onset within `window_s` of a residual fit's decision corroborates it (the
-// fit may then be accepted on lower thresholds); a raise no fit has used yet may start one
-// on a residual change below the trigger's threshold. The detectors see tracking, not
+// An alarm with an onset within `window_s` of a fault's naming corroborates it (the report
+// carries the detector_alarm evidence bit); a raise no fit has used yet may start one on a
+// residual change below the trigger's threshold. The detectors see tracking, not
 // wrenches: an alarm never names an actuator by itself.
 #pragma once
 

@@ -21,8 +21,8 @@
 // stuck). In transition (between the two speeds), near the ground and rotor-idle the
 // residual paths sleep (docs/IDENTIFICATION.md). The detectors' alarms (on_alarm) join the
 // residual paths: a raise no fit has used may start one on a change below the trigger's
-// threshold, an alarm near a decision corroborates it (lower acceptance thresholds), and a
-// fault named near an alarm carries the detector_alarm evidence bit (AlarmEvidence).
+// threshold, and a fault named near an alarm carries the detector_alarm evidence bit
+// (AlarmEvidence).
 // Non-finite samples are rejected and counted, never used.
 #pragma once
 
@@ -45,7 +45,6 @@ struct IdentifierDiagnostics {
   bool fitting = false;             // a trigger fired, hypotheses being fitted
   int triggers = 0;                 // how often the residual trigger fired
   int alarm_starts = 0;             // ... of them, fits an alarm's raise started below the threshold
-  int corroborated_accepts = 0;     // fits accepted only because an alarm corroborated them
   int dropped_fits = 0;             // triggers no hypothesis explained
   FitDecision last_decision;        // of the latest finished fit
   std::uint64_t rejected_samples = 0;

@@ -71,8 +71,6 @@ struct AlarmFusionConfig {
   bool enabled = false;
   double window_s = 0.0;                             // an alarm this recent corroborates a fit
   double start_fraction = 0.0;                       // an unused raise starts a fit at this x trigger_threshold
-  double corroborated_min_explained_fraction = 0.0;  // a corroborated fit is accepted from these
-  double corroborated_min_confidence = 0.0;
 };
 
 struct IdentificationConfig {
