@@ -38,12 +38,15 @@ def read_topic(run_dir, topic):
     if len(rows) < 2:
         return None
     header = [h.split(" [")[0] for h in rows[0]]
+    # A recorder stopped mid-write leaves a short last row: drop it rather than fail on it.
+    body = [r for r in rows[1:] if len(r) == len(header)]
     cols = {}
     for i, name in enumerate(header):
+        values = [r[i] for r in body]
         try:
-            cols[name] = np.array([float(r[i]) for r in rows[1:]])
+            cols[name] = np.array([float(v) for v in values])
         except ValueError:
-            pass  # text column (source ids, enum names)
+            cols[name] = np.array(values)  # text column (source ids, pair names, enum names)
     return cols
 
 
