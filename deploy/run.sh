@@ -170,11 +170,14 @@ summary_line="run.sh: $name: ${results[0]}"
 for r in "${results[@]:1}"; do summary_line+=", $r"; done
 [[ ${#runs[@]} -gt 1 ]] && summary_line+=" (every run meant to recover $([[ $status -eq 0 ]] && echo passed || echo 'did NOT pass'))"
 
-# Figures: under the interpreter that has matplotlib (a plain Debian python3 does).
+# Figures: under the interpreter that has matplotlib (a plain Debian python3 does). The
+# detection figure draws the thresholds of the detection file the detectors flew with.
 plotter=python3
 for candidate in /usr/bin/python3 python3; do
-  if "$candidate" -c "import matplotlib, numpy" 2>/dev/null; then plotter=$candidate; break; fi
+  if "$candidate" -c "import matplotlib, numpy, yaml" 2>/dev/null; then plotter=$candidate; break; fi
 done
-"$plotter" tools/plot_scenario.py "$out_root/$name" || echo "run.sh: plots not drawn (see message above)" >&2
+detection_file=${DETECTION_CONFIG:-$(sed -n 's/^detection_file=//p' <<<"$describe")}
+"$plotter" tools/plot_scenario.py "$out_root/$name" --detection "$detection_file" ||
+  echo "run.sh: plots not drawn (see message above)" >&2
 echo "$summary_line"
 exit $status

@@ -22,3 +22,14 @@ if(VTOL_BUILD_SIM)
     LABELS scenario
     TIMEOUT 400)
 endif()
+
+# tools/plot_scenario.py's detection figure on a synthetic scenario folder the test writes
+# (no build, no flight: ~5 s of CPU). Under the interpreter deploy/run.sh prefers, the one a
+# Debian system gives numpy, matplotlib and yaml; exit 77 (skipped) where one is missing.
+find_program(VTOL_PLOT_PYTHON python3 HINTS /usr/bin)
+if(VTOL_PLOT_PYTHON)
+  add_test(NAME plot_scenario.detection_figure
+    COMMAND ${VTOL_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_scenario_test.py
+    WORKING_DIRECTORY ${VTOL_SOURCE_DIR})
+  set_tests_properties(plot_scenario.detection_figure PROPERTIES LABELS scenario TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()
