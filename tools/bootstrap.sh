@@ -17,7 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-dev                    # the fuzz targets: clang and its libFuzzer/ASan/UBSan runtimes
   python3 python3-numpy python3-matplotlib # plots and reports
-  python3-yaml parallel                    # tools/matrix.sh: case files, runs as GNU parallel jobs
+  python3-yaml parallel                    # tools/matrix.sh: case files, runs as GNU parallel jobs; plot thresholds
   iproute2                                 # network namespaces for HIL partition tests
   docker-compose                           # the compose file is checked by a test (no engine needed)
 )

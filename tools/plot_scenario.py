@@ -1,13 +1,22 @@
 #!/usr/bin/env python3
 """Figures of one scenario run, like the allocation paper's: actuator commands over time,
 attitude (measured against commanded), and the 3D path; the known-failure and unaware runs
-side by side when both were recorded.
+side by side when both were recorded. Per run a detection figure: one panel per detector
+pair, its statistic (PairResidual z_score) against its threshold, its alarm spans, the
+failure onsets and the identifier's reports, and under the panels what was injected,
+alarmed and reported (summary.json).
 
     tools/plot_scenario.py out/SCENARIO            # every run under it (known, unaware, identified, nominal)
     tools/plot_scenario.py out/SCENARIO/known      # one run
+    tools/plot_scenario.py out/SCENARIO --detection FILE   # thresholds from FILE
 
 Reads the CSVs `vtol-topic record` wrote into <run>/recording/ and writes PNGs into the
-scenario folder. Needs numpy and matplotlib (Debian: python3-numpy python3-matplotlib).
+scenario folder: actuators.png, attitude.png, path.png (one run: actuators_RUN.png, ...) and
+detection_RUN.png per run. The thresholds come from the detection file the run flew with
+(--detection, which deploy/run.sh passes; else the files.detection of the scenario that
+summary.json names); a run without PairResidual or summary.json gets no detection figure
+and a line on stderr saying why. It only reads; it does not judge or re-run a detector.
+Needs numpy, matplotlib and yaml (Debian: python3-numpy python3-matplotlib python3-yaml).
 """
 import argparse
 import csv
