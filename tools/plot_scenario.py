@@ -246,12 +246,57 @@ def run_text(summary, limits_note):
     return lines
 
 
+def draw_pair(ax, pair, t, z, stabilised, limit, summary, t_end):
+    """One pair's panel: its samples (t, z, stabilised), its (threshold, direction) or None,
+    and the run's alarms of this pair, onsets and report times from summary.json."""
+    threshold, direction = limit or (None, None)
+    z_range = (0.0, 0.0)
+    if not len(t):
+        ax.text(0.5, 0.5, "no samples recorded", transform=ax.transAxes, ha="center", color="0.4")
+    elif not stabilised.any():
+        ax.text(0.5, 0.5, "never stabilised: no statistic", transform=ax.transAxes, ha="center", color="0.4")
+    else:
+        # Before the warm-up gate the topic carries zeros, not a statistic: leave a gap.
+        z = np.where(stabilised, z, np.nan)
+        ax.plot(t, z, lw=0.8, color="C0")
+        z_range = (np.nanmin(z), np.nanmax(z))
+    if threshold is not None:
+        for sign in {"above": (1,), "below": (-1,)}.get(direction, (1, -1)):
+            ax.axhline(sign * threshold, color="k", ls="--", lw=0.8)
+        # Linear inside the threshold, logarithmic beyond: a failure's Z-score of hundreds
+        # and the nominal noise around 1 both stay readable.
+        ax.set_yscale("symlog", linthresh=threshold)
+        low, high = min(-1.5 * threshold, 1.3 * z_range[0]), max(1.5 * threshold, 1.3 * z_range[1])
+        ax.set_ylim(low, high)
+        # Ticks at the threshold and its decades, so the limit reads off the axis.
+        ticks, tick = [0.0], threshold
+        while tick <= max(-low, high):
+            ticks, tick = ticks + [-tick, tick], tick * 10
+        ax.set_yticks(ticks)
+        ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    spans = [a for a in summary.get("alarms") or [] if a["pair"] == pair]
+    for a in spans:
+        cleared = t_end if a["cleared_s"] is None else a["cleared_s"]  # still raised at the end
+        ax.axvspan(a["raised_s"], cleared, color="orange", alpha=0.35, lw=0)
+    for i in summary.get("injected") or []:
+        ax.axvline(i["onset_s"], color="red", lw=1.2)
+    for report_s in sorted({r["time_s"] for r in summary.get("reports") or []}):
+        ax.axvline(report_s, color="green", ls=":", lw=1.0)
+    rule = ("threshold unknown" if threshold is None else
+            {"above": f"z > {threshold:g}", "below": f"z < {-threshold:g}"}.get(direction, f"|z| > {threshold:g}"))
+    ax.set_title(f"{pair}: {rule}, {len(spans)} alarm{'s' if len(spans) != 1 else ''}", fontsize=9)
+    ax.set_ylabel("z", fontsize=8)
+    ax.tick_params(labelsize=7)
+    ax.grid(True, alpha=0.3)
+    ax.set_xlim(0.0, t_end)
+
+
 def plot_detection(name, run_dir, out, given_detection=None):
     """One panel per detector pair: its statistic (PairResidual.z_score, stabilised samples only)
     against its threshold, its alarm spans, the failure onsets and the identifier's reports.
     Returns why the figure was not drawn, or None once written."""
     residual = read_topic(run_dir, "PairResidual")
-    if residual is None or "pair" not in residual:
+    if residual is None or "pair" not in residual or not len(residual["pair"]):
         return "no PairResidual recorded"
     summary = read_summary(run_dir)
     if summary is None:
@@ -281,46 +326,7 @@ def plot_detection(name, run_dir, out, given_detection=None):
         ax.set_visible(False)
     for ax, pair in zip(axes.flat, pairs):
         mine = residual["pair"] == pair
-        threshold, direction = limits.get(pair, (None, None))
-        z_range = (0.0, 0.0)
-        if not mine.any():
-            ax.text(0.5, 0.5, "no samples recorded", transform=ax.transAxes, ha="center", color="0.4")
-        elif not stabilised[mine].any():
-            ax.text(0.5, 0.5, "never stabilised: no statistic", transform=ax.transAxes, ha="center", color="0.4")
-        else:
-            # Before the warm-up gate the topic carries zeros, not a statistic: leave a gap.
-            z = np.where(stabilised[mine], residual["z_score"][mine], np.nan)
-            ax.plot(t[mine], z, lw=0.8, color="C0")
-            z_range = (np.nanmin(z), np.nanmax(z))
-        if threshold is not None:
-            for sign in {"above": (1,), "below": (-1,)}.get(direction, (1, -1)):
-                ax.axhline(sign * threshold, color="k", ls="--", lw=0.8)
-            # Linear inside the threshold, logarithmic beyond: a failure's Z-score of hundreds
-            # and the nominal noise around 1 both stay readable.
-            ax.set_yscale("symlog", linthresh=threshold)
-            low, high = min(-1.5 * threshold, 1.3 * z_range[0]), max(1.5 * threshold, 1.3 * z_range[1])
-            ax.set_ylim(low, high)
-            # Ticks at the threshold and its decades, so the limit reads off the axis.
-            ticks, tick = [0.0], threshold
-            while tick <= max(-low, high):
-                ticks, tick = ticks + [-tick, tick], tick * 10
-            ax.set_yticks(ticks)
-            ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
-        spans = [a for a in summary.get("alarms") or [] if a["pair"] == pair]
-        for a in spans:
-            cleared = t_end if a["cleared_s"] is None else a["cleared_s"]
-            ax.axvspan(a["raised_s"], cleared, color="orange", alpha=0.35, lw=0)
-        for i in summary.get("injected") or []:
-            ax.axvline(i["onset_s"], color="red", lw=1.2)
-        for report_s in sorted({r["time_s"] for r in summary.get("reports") or []}):
-            ax.axvline(report_s, color="green", ls=":", lw=1.0)
-        limit = ("threshold unknown" if threshold is None else
-                 {"above": f"z > {threshold:g}", "below": f"z < {-threshold:g}"}.get(direction, f"|z| > {threshold:g}"))
-        ax.set_title(f"{pair}: {limit}, {len(spans)} alarm{'s' if len(spans) != 1 else ''}", fontsize=9)
-        ax.set_ylabel("z", fontsize=8)
-        ax.tick_params(labelsize=7)
-        ax.grid(True, alpha=0.3)
-        ax.set_xlim(0.0, t_end)
+        draw_pair(ax, pair, t[mine], residual["z_score"][mine], stabilised[mine], limits.get(pair), summary, t_end)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
         ax.tick_params(labelbottom=True)
