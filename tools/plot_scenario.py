@@ -3,8 +3,8 @@
 attitude (measured against commanded), and the 3D path; the known-failure and unaware runs
 side by side when both were recorded. Per run a detection figure: one panel per detector
 pair, its statistic (PairResidual z_score) against its threshold, its alarm spans, the
-failure onsets and the identifier's reports, and under the panels what was injected,
-alarmed and reported (summary.json).
+failure onsets and the fault reports (the identifier's; in a known run the scenario's), and
+under the panels what was injected, alarmed and reported (summary.json).
 
     tools/plot_scenario.py out/SCENARIO            # every run under it (known, unaware, identified, nominal)
     tools/plot_scenario.py out/SCENARIO/known      # one run
@@ -213,7 +213,7 @@ def fault_text(actuator, kind, value):
 
 
 def report_lines(reports):
-    """The identifier's reports, repeats of the same finding folded, the first few listed."""
+    """The fault reports, repeats of the same finding folded, the first few listed."""
     lines, last = [], None
     for r in reports:
         key = (r["actuator"], r["kind"], round(r["value"], 3), r.get("evidence"))
@@ -293,7 +293,7 @@ def draw_pair(ax, pair, t, z, stabilised, limit, summary, t_end):
 
 def plot_detection(name, run_dir, out, given_detection=None):
     """One panel per detector pair: its statistic (PairResidual.z_score, stabilised samples only)
-    against its threshold, its alarm spans, the failure onsets and the identifier's reports.
+    against its threshold, its alarm spans, the failure onsets and the fault reports.
     Returns why the figure was not drawn, or None once written."""
     residual = read_topic(run_dir, "PairResidual")
     if residual is None or "pair" not in residual or not len(residual["pair"]):
@@ -337,7 +337,7 @@ def plot_detection(name, run_dir, out, given_detection=None):
                Line2D([], [], color="k", ls="--", lw=0.8, label="threshold"),
                Patch(color="orange", alpha=0.35, label="alarm raised"),
                Line2D([], [], color="red", lw=1.2, label="failure onset"),
-               Line2D([], [], color="green", ls=":", lw=1.0, label="identifier report")]
+               Line2D([], [], color="green", ls=":", lw=1.0, label="fault report")]
     fig.legend(handles=handles, loc="upper right", ncol=5, fontsize=8, frameon=False)
     fig.suptitle(f"{summary.get('scenario', '?')} ({name}): detection", x=0.01, ha="left", fontsize=11)
     height = fig.get_figheight()
