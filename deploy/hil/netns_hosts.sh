@@ -1,38 +1,46 @@
 #!/usr/bin/env bash
 # Makes (or removes) two network namespaces joined by a veth pair, standing in for the two
-# hosts of deploy/hil/two_hosts.yaml, optionally with a lossy, delayed link (tc netem).
-# Needs root. Only addresses inside the namespaces this script creates are used.
+# hosts of a partition map (deploy/hil/two_hosts.yaml): namespace PREFIX-HOST holds the
+# host's address from the map, optionally behind a lossy, delayed link (tc netem on both
+# ends, so each direction has the loss and the one-way delay given). Needs root. Only
+# addresses inside the namespaces this script creates are used.
 #
-#   deploy/hil/netns_hosts.sh up PREFIX [NETEM...]   e.g. up vtolhil delay 2ms loss 1%
-#   deploy/hil/netns_hosts.sh down PREFIX
+#   deploy/hil/netns_hosts.sh up MAP PREFIX [NETEM...]   e.g. up deploy/hil/two_hosts.yaml vh1 delay 20ms loss 5%
+#   deploy/hil/netns_hosts.sh down MAP PREFIX
+#
+# PREFIX is at most 10 characters (the veth ends are PREFIX0, PREFIX1: 15 at most).
 set -euo pipefail
-cmd=${1:?usage: netns_hosts.sh up|down PREFIX [netem args]}
-prefix=${2:?usage: netns_hosts.sh up|down PREFIX [netem args]}
-shift 2
-sim="${prefix}-sim"
-flight="${prefix}-flight"
+usage="usage: netns_hosts.sh up|down MAP PREFIX [netem args]"
+cmd=${1:?$usage}
+map=${2:?$usage}
+prefix=${3:?$usage}
+shift 3
+[[ ${#prefix} -le 10 ]] || { echo "netns_hosts: prefix '$prefix' is longer than 10 characters" >&2; exit 2; }
+bin=${VTOL_BIN:-$(cd "$(dirname "$0")/../.." && pwd)/build/bin}
+mapfile -t hosts < <("$bin/vtol-partition" --config "$map" | sed -n 's/^host //p')
+[[ ${#hosts[@]} -eq 2 ]] || { echo "netns_hosts: $map: field 'hosts': one veth pair joins exactly two hosts, got ${#hosts[@]}" >&2; exit 2; }
+name=("${hosts[0]%% *}" "${hosts[1]%% *}")
+addr=("${hosts[0]##* }" "${hosts[1]##* }")
 case "$cmd" in
   up)
-    ip netns add "$sim"
-    ip netns add "$flight"
-    ip link add "${prefix}a" type veth peer name "${prefix}b"
-    ip link set "${prefix}a" netns "$sim"
-    ip link set "${prefix}b" netns "$flight"
-    ip -n "$sim" addr add 10.77.0.1/24 dev "${prefix}a"
-    ip -n "$flight" addr add 10.77.0.2/24 dev "${prefix}b"
-    for ns in "$sim" "$flight"; do
+    ip link add "${prefix}0" type veth peer name "${prefix}1"
+    for i in 0 1; do
+      ns="$prefix-${name[$i]}"
+      ip netns add "$ns"
+      ip link set "${prefix}$i" netns "$ns"
       ip -n "$ns" link set lo up   # participant creation fails without it
+      # A point-to-point address: the peer is reachable whatever subnet the map's addresses are in.
+      ip -n "$ns" addr add "${addr[$i]}" peer "${addr[$((1 - i))]}" dev "${prefix}$i"
+      ip -n "$ns" link set "${prefix}$i" up
+      if [[ $# -gt 0 ]]; then
+        ip netns exec "$ns" tc qdisc add dev "${prefix}$i" root netem "$@" \
+          || { echo "netns_hosts: tc netem $* refused (kernel without sch_netem, or bad arguments)" >&2; exit 1; }
+      fi
     done
-    ip -n "$sim" link set "${prefix}a" up
-    ip -n "$flight" link set "${prefix}b" up
-    if [[ $# -gt 0 ]]; then
-      ip netns exec "$sim" tc qdisc add dev "${prefix}a" root netem "$@" \
-        || { echo "netns_hosts: tc netem unavailable on this kernel (link left ideal)" >&2; exit 1; }
-    fi
     ;;
   down)
-    ip netns del "$sim" 2>/dev/null || true
-    ip netns del "$flight" 2>/dev/null || true
+    for n in "${name[@]}"; do ip netns del "$prefix-$n" 2>/dev/null || true; done
+    ip link del "${prefix}0" 2>/dev/null || true   # an `up` that failed before moving it
     ;;
   *) echo "netns_hosts: unknown command $cmd" >&2; exit 2 ;;
 esac

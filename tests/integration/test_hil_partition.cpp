@@ -21,18 +21,20 @@ class HilPartition : public ::testing::Test {
     if (std::system("command -v ip >/dev/null 2>&1") != 0) GTEST_SKIP() << "iproute2 (ip) is not installed";
     domain_ = vtol::testing::isolate_dds_domain();
     prefix_ = "vh" + std::to_string(getpid() % 100000);
-    ASSERT_EQ(run("deploy/hil/netns_hosts.sh up " + prefix_), 0);
+    ASSERT_EQ(run("deploy/hil/netns_hosts.sh up " + kMap + " " + prefix_), 0);
     up_ = true;
     for (const char* host : {"sim", "flight"}) {
       const std::string file = ::testing::TempDir() + "/cyclone-" + prefix_ + "-" + host + ".xml";
-      ASSERT_EQ(run("deploy/hil/make_cyclone_config.sh deploy/hil/two_hosts.yaml " + std::string(host) + " > " + file), 0);
+      ASSERT_EQ(run("deploy/hil/make_cyclone_config.sh " + kMap + " " + std::string(host) + " > " + file), 0);
       config_[host] = file;
     }
   }
   void TearDown() override {
-    if (up_) run("deploy/hil/netns_hosts.sh down " + prefix_);
+    if (up_) run("deploy/hil/netns_hosts.sh down " + kMap + " " + prefix_);
   }
-  static int run(const std::string& cmd) { return std::system(cmd.c_str()); }
+  // The scripts read the map with this build's vtol-partition.
+  static int run(const std::string& cmd) { return std::system(("VTOL_BIN=" VTOL_BIN_DIR " " + cmd).c_str()); }
+  const std::string kMap = "deploy/hil/two_hosts.yaml";
 
   // argv that runs a project binary on one of the two hosts.
   std::vector<std::string> on_host(const std::string& host, std::vector<std::string> args) {
