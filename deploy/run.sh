@@ -3,7 +3,7 @@
 # DDS, records every topic, prints progress and a verdict, draws the figures.
 #
 #   deploy/run.sh SCENARIO [--knowledge known|unaware|identified|both|all] [--realtime] [--solver NAME]
-#                 [--sensors FILE] [--supervision FILE] [--out DIR]
+#                 [--sensors FILE] [--supervision FILE] [--partition MAP [--netem ARGS]] [--out DIR]
 #
 #   SCENARIO     a name under config/scenarios/ (hover_nominal, mission_nominal,
 #                hover_motor_loss, hover_tilt_lock, cruise_motor_loss, cruise_elevator_lock,
@@ -22,6 +22,14 @@
 #                config/deploy/no_restarts.yaml restarts nothing): a component that dies
 #                is restarted as it says, each death and restart logged (logs/supervision.log)
 #                and in summary.json's restarts; Ctrl-C or SIGTERM stops every child
+#   --partition  a hardware-in-the-loop partition map (deploy/hil/two_hosts.yaml): each of
+#                its two hosts becomes a network namespace on this machine, joined by a
+#                veth pair, and each component runs in its host's namespace with a Cyclone
+#                config for unicast peers on that link (written to out/SCENARIO/partition/);
+#                supervised as on one host; the namespaces are removed at the end or on
+#                Ctrl-C. Needs root. Across two real machines see docs/DEPLOYMENT.md.
+#   --netem      tc netem arguments for both ends of that link, e.g. "loss 5% delay 20ms"
+#                (each direction loses and delays by that much)
 #
 # Every process reads the files the scenario names (vehicle, plant, sensors, controller,
 # allocation, identification), as the in-process loop does. Writes out/SCENARIO/KNOWLEDGE/
@@ -45,6 +53,8 @@ solver=""
 out_root=out
 sensors_override=""
 supervision_file=config/deploy/supervision.yaml
+partition_file=""
+netem=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --knowledge) knowledge=${2:?--knowledge needs known, unaware, identified, both or all}; shift 2 ;;
@@ -53,6 +63,8 @@ while [[ $# -gt 0 ]]; do
     --out) out_root=${2:?--out needs a directory}; shift 2 ;;
     --sensors) sensors_override=${2:?--sensors needs a file}; shift 2 ;;
     --supervision) supervision_file=${2:?--supervision needs a file}; shift 2 ;;
+    --partition) partition_file=${2:?--partition needs a map file}; shift 2 ;;
+    --netem) netem=${2:?--netem needs tc netem arguments}; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -66,7 +78,7 @@ name=$(basename "$scenario_file" .yaml)
 
 build_dir=${BUILD_DIR:-build}
 bin=$build_dir/bin
-needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision)
+needed=(vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision vtol-partition)
 missing=0
 for b in "${needed[@]}"; do [[ -x "$bin/$b" ]] || missing=1; done
 if [[ $missing -eq 1 || "${VTOL_REBUILD:-0}" == 1 ]]; then
@@ -107,9 +119,15 @@ sup_bin=$bin
 # shellcheck source=deploy/supervise.sh
 source deploy/supervise.sh
 sup_load_policy "$supervision_file"
-trap 'sup_stop_all; exit 130' INT
-trap 'sup_stop_all; exit 143' TERM
-trap sup_stop_all EXIT
+# shellcheck source=deploy/hil/partition.sh
+source deploy/hil/partition.sh
+[[ -z "$partition_file" ]] || hil_load "$partition_file" "$netem"
+[[ -n "$partition_file" || -z "$netem" ]] || { echo "run.sh: --netem needs --partition (it shapes the link between its hosts)" >&2; exit 2; }
+# Children first: a namespace is only gone once no process is left in it.
+trap 'sup_stop_all; hil_down; exit 130' INT
+trap 'sup_stop_all; hil_down; exit 143' TERM
+trap 'sup_stop_all; hil_down' EXIT
+[[ -z "$partition_file" ]] || hil_up "$out_root/$name/partition"
 
 fly() {
   local run=$1

@@ -11,10 +11,13 @@
 #   sup_wait_rest SECONDS              gives the others that long to end, then stops them
 #   sup_stop_all                       SIGTERM to every child, SIGKILL after 5 s
 #
-# Variables of the caller: sup_bin (executables), sup_run_dir (logs/ goes under it).
+# Variables of the caller: sup_bin (executables), sup_run_dir (logs/ goes under it), and
+# sup_exec_on[COMPONENT] (optional): the command a component's start is prefixed with, to run
+# it on another host (deploy/hil/partition.sh: `ip netns exec NS env CYCLONEDDS_URI=...`).
 
 declare -A sup_restart=() sup_max=() sup_backoff=()   # policy by component
 declare -A sup_key_of=()                             # live pid -> key
+declare -A sup_exec_on=()                            # component -> command prefix (a partition's host)
 declare -A sup_args=() sup_log=() sup_count=()       # key -> component.sh arguments, log name, restarts
 sup_plant_rc=0
 
@@ -36,12 +39,13 @@ sup_note() {
 
 # Starts (or restarts) KEY. The scenario's stdout (the progress lines) also goes to ours.
 sup_launch() {
-  local key=$1 log=$sup_run_dir/logs/${sup_log[$1]}
+  local key=$1 log=$sup_run_dir/logs/${sup_log[$1]} on
+  on=${sup_exec_on[$(sup_policy_of "$key")]:-}   # execs the component: $! stays its pid
   # shellcheck disable=SC2086
   if [[ $key == scenario ]]; then
-    deploy/component.sh ${sup_args[$key]} 2>>"$log.log" > >(tee -a "$log.out") &
+    $on deploy/component.sh ${sup_args[$key]} 2>>"$log.log" > >(tee -a "$log.out") &
   else
-    deploy/component.sh ${sup_args[$key]} >>"$log.out" 2>>"$log.log" &
+    $on deploy/component.sh ${sup_args[$key]} >>"$log.out" 2>>"$log.log" &
   fi
   sup_key_of[$!]=$key
 }
