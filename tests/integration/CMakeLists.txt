@@ -27,9 +27,9 @@ vtol_gtest(test_supervision_policy
 vtol_gtest(test_hil_partition
   SOURCES test_hil_partition.cpp
   DEPS vtol_test_support
-  LABELS common integration
+  LABELS common integration hil
   TIMEOUT 120)
-add_dependencies(test_hil_partition vtol-bus-peer)
+add_dependencies(test_hil_partition vtol-bus-peer vtol-partition)
 
 vtol_gtest(test_allocator_node
   SOURCES test_allocator_node.cpp
@@ -92,4 +92,17 @@ if(VTOL_BUILD_SIM)
     TIMEOUT 300)
   add_dependencies(test_restarts vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision)
   vtol_run_serial(test_restarts)
+endif()
+
+if(VTOL_BUILD_SIM)
+  # A whole flight across two network namespaces (deploy/run.sh --partition): in lockstep
+  # (~1-3 min, by load) and realtime over a lossy, delayed link (~40 s), so alone on the
+  # machine. Needs root.
+  vtol_gtest(test_hil_flight
+    SOURCES test_hil_flight.cpp
+    DEPS vtol_test_support
+    LABELS hil integration
+    TIMEOUT 600)
+  add_dependencies(test_hil_flight vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision vtol-partition)
+  vtol_run_serial(test_hil_flight)
 endif()
