@@ -19,10 +19,13 @@ SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& conf
       sensor_data_(participant, "SensorData"),
       signal_frame_(participant, "SignalFrame") {
   host_.join(actuator_state_, 0, bus::Await::kAlways);
-  // Setpoints pair the signals whenever they come; with expect_setpoints step k also waits for k-1's.
+  // Setpoints pair the signals whenever they come; with expect_setpoints step k also waits for
+  // k-1's, in lockstep only. In realtime that wait is a round trip to the controller within one
+  // control period: across a link of a few ms each way (deploy/run.sh --partition) it missed
+  // every other step, halving the control rate; the newest setpoint held pairs the signals.
   auto& setpoints =
       host_.input<vtol_msg_ControlSetpoint>("ControlSetpoint", [this](const vtol_msg_ControlSetpoint& s) { return on_setpoint(s); });
-  if (expect_setpoints) host_.join(setpoints, -1, bus::Await::kAlways);
+  if (expect_setpoints) host_.join(setpoints, -1, bus::Await::kLockstepOnly);
 }
 
 bool SensingNode::on_setpoint(const vtol_msg_ControlSetpoint& s) {
