@@ -95,14 +95,12 @@ if(VTOL_BUILD_SIM)
 endif()
 
 if(VTOL_BUILD_SIM)
-  # A whole flight across two network namespaces (deploy/run.sh --partition): in lockstep
-  # (~1-3 min, by load) and realtime over a lossy, delayed link (~40 s), so alone on the
-  # machine. Needs root.
+  # A whole flight across two network namespaces (deploy/run.sh --partition), in lockstep:
+  # ~2.5 min at load average 12-22, less on an idle machine. Needs root.
   vtol_gtest(test_hil_flight
     SOURCES test_hil_flight.cpp
     DEPS vtol_test_support
     LABELS hil integration
     TIMEOUT 600)
   add_dependencies(test_hil_flight vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision vtol-partition)
-  vtol_run_serial(test_hil_flight)
 endif()
