@@ -1,6 +1,8 @@
-// The restart policy of deploy/run.sh's supervisor (config/deploy/supervision.yaml).
+// The restart policy of deploy/run.sh's supervisor (config/deploy/supervision.yaml) and its
+// partition map (deploy/hil/*.yaml).
 #include <gtest/gtest.h>
 
+#include "vtol/supervision/partition.hpp"
 #include "vtol/supervision/restart_policy.hpp"
 
 namespace vtol::supervision {
@@ -56,6 +58,43 @@ TEST(RestartPolicy, AComponentLeftOutOrAWrongRestartIsAConfigErrorNamingTheField
   expect_error_naming(policy_without("", "{restart: on-failure, backoff_s: 0.5}"), "max_restarts");
   expect_error_naming(policy_without("", "{restart: never, max_restarts: 2}"), "restart");
   expect_error_naming(policy_without("") + "  planner: {restart: never}\n", "planner");
+}
+
+}  // namespace
+}  // namespace vtol::supervision
+
+// The partition map of deploy/run.sh --partition (deploy/hil/two_hosts.yaml).
+namespace vtol::supervision {
+namespace {
+
+std::string partition_error(const std::string& text) {
+  try {
+    parse_partition(ConfigNode::parse(text, "p.yaml"));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PartitionMap, TheRepositoryMapPutsEveryComponentOnExactlyOneHost) {
+  const auto hosts = load_partition(VTOL_SOURCE_DIR "/deploy/hil/two_hosts.yaml");
+  ASSERT_EQ(hosts.size(), 2u);
+  EXPECT_EQ(hosts[0].name, "sim");
+  EXPECT_EQ(hosts[0].address, "10.77.0.1");
+  EXPECT_EQ(hosts[0].components, (std::vector<std::string>{"plant", "sensing", "scenario", "recorder"}));
+  EXPECT_EQ(hosts[1].components, (std::vector<std::string>{"controller", "allocator", "detector", "identifier"}));
+}
+
+TEST(PartitionMap, AComponentOnNoHostABadAddressOrAnUnknownNameIsAnErrorNamingTheField) {
+  const std::string all = "[plant, sensing, scenario, recorder, controller, allocator, detector]";
+  EXPECT_NE(partition_error("hosts:\n  a: {address: 10.0.0.1, components: " + all + "}\n").find("no host runs 'identifier'"),
+            std::string::npos);
+  EXPECT_NE(partition_error("hosts:\n  a: {address: 10.0.0.256, components: [plant]}\n").find("hosts.a.address"), std::string::npos);
+  EXPECT_NE(partition_error("hosts:\n  a: {address: 10.0.0.1, components: [planet]}\n").find("unknown component 'planet'"),
+            std::string::npos);
+  EXPECT_NE(partition_error("hosts:\n  a: {address: 10.0.0.1, components: [plant]}\n  b: {address: 10.0.0.1, components: [sensing]}\n")
+                .find("host a's address too"),
+            std::string::npos);
 }
 
 }  // namespace
