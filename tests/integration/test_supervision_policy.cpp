@@ -42,14 +42,20 @@ TEST(RestartPolicy, TheBackOffDoublesForEachRestart) {
   EXPECT_DOUBLE_EQ(backoff_before_restart_s(allocator, 3), 2.0);
 }
 
-void expect_error_naming(const std::string& text, const std::string& field) {
+// PARSE of TEXT (read as FILE) must throw a ConfigError naming FILE and saying WHAT.
+template <typename Parse>
+void expect_config_error(Parse parse, const std::string& text, const std::string& file, const std::string& what) {
   try {
-    parse_restart_policies(ConfigNode::parse(text, "supervision.yaml"));
+    parse(ConfigNode::parse(text, file));
     FAIL() << "accepted:\n" << text;
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("supervision.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
   }
+}
+
+void expect_error_naming(const std::string& text, const std::string& field) {
+  expect_config_error(parse_restart_policies, text, "supervision.yaml", field);
 }
 
 TEST(RestartPolicy, AComponentLeftOutOrAWrongRestartIsAConfigErrorNamingTheField) {
@@ -67,13 +73,8 @@ TEST(RestartPolicy, AComponentLeftOutOrAWrongRestartIsAConfigErrorNamingTheField
 namespace vtol::supervision {
 namespace {
 
-std::string partition_error(const std::string& text) {
-  try {
-    parse_partition(ConfigNode::parse(text, "p.yaml"));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+void expect_partition_error(const std::string& text, const std::string& what) {
+  expect_config_error(parse_partition, text, "p.yaml", what);
 }
 
 TEST(PartitionMap, TheRepositoryMapPutsEveryComponentOnExactlyOneHost) {
@@ -87,14 +88,11 @@ TEST(PartitionMap, TheRepositoryMapPutsEveryComponentOnExactlyOneHost) {
 
 TEST(PartitionMap, AComponentOnNoHostABadAddressOrAnUnknownNameIsAnErrorNamingTheField) {
   const std::string all = "[plant, sensing, scenario, recorder, controller, allocator, detector]";
-  EXPECT_NE(partition_error("hosts:\n  a: {address: 10.0.0.1, components: " + all + "}\n").find("no host runs 'identifier'"),
-            std::string::npos);
-  EXPECT_NE(partition_error("hosts:\n  a: {address: 10.0.0.256, components: [plant]}\n").find("hosts.a.address"), std::string::npos);
-  EXPECT_NE(partition_error("hosts:\n  a: {address: 10.0.0.1, components: [planet]}\n").find("unknown component 'planet'"),
-            std::string::npos);
-  EXPECT_NE(partition_error("hosts:\n  a: {address: 10.0.0.1, components: [plant]}\n  b: {address: 10.0.0.1, components: [sensing]}\n")
-                .find("host a's address too"),
-            std::string::npos);
+  expect_partition_error("hosts:\n  a: {address: 10.0.0.1, components: " + all + "}\n", "no host runs 'identifier'");
+  expect_partition_error("hosts:\n  a: {address: 10.0.0.256, components: [plant]}\n", "hosts.a.address");
+  expect_partition_error("hosts:\n  a: {address: 10.0.0.1, components: [planet]}\n", "unknown component 'planet'");
+  expect_partition_error("hosts:\n  a: {address: 10.0.0.1, components: [plant]}\n  b: {address: 10.0.0.1, components: [sensing]}\n",
+                         "host a's address too");
 }
 
 }  // namespace
