@@ -96,7 +96,7 @@ endif()
 
 if(VTOL_BUILD_SIM)
   # A whole flight across two network namespaces (deploy/run.sh --partition), in lockstep:
-  # ~2.5 min at load average 12-22, less on an idle machine. Needs root.
+  # 145-193 s at load average 12-32, less on an idle machine. Needs root.
   vtol_gtest(test_hil_flight
     SOURCES test_hil_flight.cpp
     DEPS vtol_test_support
