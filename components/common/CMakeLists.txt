@@ -14,6 +14,6 @@ vtol_library(vtol_common_util
   DEPS vtol_common_config)
 vtol_library(vtol_common_dds
   SOURCES src/qos.cpp src/participant.cpp src/endpoint.cpp src/waitset.cpp src/shutdown.cpp
-          src/sample_format.cpp src/lockstep.cpp src/component_host.cpp src/idl_enums.cpp
+          src/sample_format.cpp src/lockstep.cpp src/component_host.cpp src/step_trace.cpp src/idl_enums.cpp
           src/signal_frame_message.cpp src/control_setpoint_message.cpp
   DEPS vtol_common_util vtol_idl_reflection CycloneDDS::ddsc Threads::Threads)

@@ -61,10 +61,11 @@ struct PlantNode::Impl {
         control_period_ns(std::llround(control_dt_s * 1e9)), last_step(static_cast<std::uint64_t>(std::llround(options.duration_s / control_dt_s))),
         command(p, "ActuatorCommand"), injection(p, "FaultInjection"), vehicle_state(p, "VehicleState"),
         actuator_state(p, "ActuatorState"), sim_step(p, "SimStep"), status(p, "ComponentStatus"), command_waitset(p),
-        command_loss(options.command_loss, plant.vehicle()) {
+        command_loss(options.command_loss, plant.vehicle()), trace(options.id) {
     command_waitset.attach(command);
     if (options.mode == ClockMode::kLockstep && !(options.lockstep_components.empty() && options.lockstep_observers.empty())) {
       barrier.emplace(p, options.lockstep_components, options.lockstep_observers);
+      barrier->trace_acks(&trace);
     }
   }
 
@@ -85,6 +86,7 @@ struct PlantNode::Impl {
   std::optional<bus::LockstepBarrier> barrier;
   bus::WaitSet command_waitset;
   CommandLossGuard command_loss;
+  bus::StepTrace trace;  // $VTOL_STEP_TRACE: publish, published, ack:<component>, released, stepped
 
   vtol_msg_VehicleState vehicle_msg{};
   vtol_msg_ActuatorState actuator_msg{};
@@ -299,7 +301,9 @@ int PlantNode::Impl::run() {
     }
     const bool final_step = is_final();
     if (options.mode == ClockMode::kRealtime) pace_realtime(start);
+    trace.mark(step, "publish");
     publish_step(final_step);
+    trace.mark(step, "published");
     if (time_s() + 1e-9 >= next_status_time_s) {
       publish_status(vtol_msg_COMPONENT_RUNNING);
       while (next_status_time_s <= time_s() + 1e-9) next_status_time_s += options.config.status_period_s;
@@ -312,6 +316,7 @@ int PlantNode::Impl::run() {
         return 1;
       }
       if (outcome == StepOutcome::kShutdown) break;
+      trace.mark(step, "released");
       if (!final_step) apply(command_msg);
     } else {
       apply_newest_command();
@@ -322,6 +327,7 @@ int PlantNode::Impl::run() {
       break;
     }
     plant.step_control_period();
+    trace.mark(step, "stepped");
     ++step;
     if (options.mode == ClockMode::kRealtime && Clock::now() > start + std::chrono::nanoseconds(stamp_ns() + control_period_ns)) {
       ++realtime_overruns;

@@ -3,9 +3,15 @@
 // the test plays plant and upstream with real writers and reads the StepAcks and
 // ComponentStatus the host writes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <map>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -244,6 +250,55 @@ TEST_F(ComponentHost, RefusedSamplesAreCountedInComponentStatusOnSimulationTime)
   EXPECT_EQ(got[0].header.step, 1u);
   EXPECT_EQ(got[1].header.step, 11u);
   EXPECT_EQ(got[2].header.step, 21u);
+}
+
+// The step trace (VTOL_STEP_TRACE) of a hosted component: for every computed step, when its
+// trigger was written (the sample's source timestamp), the wake-up, begin, end and ack, in
+// that order on one clock, in DIR/<id>.csv; nothing written when the variable is unset.
+TEST_F(ComponentHost, ATracedHostRecordsEachStepsWriteWakeBeginEndAndAckInOrder) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("vtol_step_trace_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ::setenv("VTOL_STEP_TRACE", dir.c_str(), 1);
+  make(true);
+  ::unsetenv("VTOL_STEP_TRACE");
+  for (uint64_t k = 0; k < 3; ++k) {
+    wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(k));
+    sensors.write(sample_of<vtol_msg_SensorData>(k));
+    ASSERT_TRUE(spin_until([&] { return computed_count() == k + 1; }));
+  }
+  host.reset();  // the trace is written when the host ends
+  std::ifstream csv(dir / "host-under-test.csv");
+  ASSERT_TRUE(csv.good()) << "no trace file written";
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "step,event,t_ns");
+  std::map<uint64_t, std::vector<std::pair<std::string, long long>>> events;
+  while (std::getline(csv, line)) {
+    std::istringstream fields(line);
+    std::string step, event, t_ns;
+    std::getline(fields, step, ',');
+    std::getline(fields, event, ',');
+    std::getline(fields, t_ns);
+    events[std::stoull(step)].push_back({event, std::stoll(t_ns)});
+  }
+  ASSERT_EQ(events.size(), 3u);
+  for (const auto& [step, list] : events) {
+    ASSERT_EQ(list.size(), 5u) << "step " << step;
+    const char* order[] = {"written", "wake", "begin", "end", "acked"};
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      EXPECT_EQ(list[i].first, order[i]) << "step " << step;
+      EXPECT_GT(list[i].second, 0) << "step " << step << " " << list[i].first;
+      if (i > 0) EXPECT_LE(list[i - 1].second, list[i].second) << "step " << step << " " << list[i].first << " before " << order[i - 1];
+    }
+  }
+  // Untraced (the variable unset when the host was made): no file.
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  make(true);
+  host.reset();
+  EXPECT_FALSE(std::filesystem::exists(dir / "host-under-test.csv"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -36,7 +36,8 @@ ComponentHost::ComponentHost(Participant& p, HostOptions options)
       log_(options_.id),
       sim_step_(p, "SimStep"),
       status_writer_(p, "ComponentStatus"),
-      final_step_(options_.final_grace_s) {
+      final_step_(options_.final_grace_s),
+      trace_(options_.id) {
   if (options_.lockstep_id.empty()) options_.lockstep_id = options_.id;
 }
 
@@ -75,11 +76,16 @@ void ComponentHost::publish_status_now() { publish_status(vtol_msg_COMPONENT_RUN
 
 void ComponentHost::compute(StepComponent& component, uint64_t step) {
   const StepContext ctx{step, trigger_->stamp_of(step)};
+  trace_.mark_at(step, "written", trigger_->written_ns(step));  // by the trigger's writer
+  trace_.mark_at(step, "wake", woke_ns_);
+  trace_.mark(step, "begin");
   component.step(ctx);
+  trace_.mark(step, "end");
   ++counters_.steps;
   last_step_ = step;
   last_stamp_ns_ = ctx.stamp_ns;
   if (ack_) ack_->ack(step);
+  trace_.mark(step, "acked");
   const double t_s = ctx.time_s();
   if (!last_status_time_s_ || t_s - *last_status_time_s_ >= options_.status_period_s - 1e-9) {
     last_status_time_s_ = t_s;
@@ -127,6 +133,7 @@ void ComponentHost::make_ack_when_heard() {
 }
 
 void ComponentHost::spin_once(StepComponent& component) {
+  if (trace_.enabled()) woke_ns_ = StepTrace::now_ns();  // run() calls this as its waitset returns
   component_ = &component;
   make_ack_when_heard();
   // Side inputs and joins first: step k's partners are then in when its trigger is seen.

@@ -31,6 +31,11 @@ LockstepBarrier::LockstepBarrier(Participant& p, std::vector<std::string> expect
 void LockstepBarrier::drain() {
   reader_.take_each([&](const vtol_msg_StepAck& a, const dds_sample_info_t& info) {
     acks_[a.header.step].insert(a.component);
+    if (trace_ && trace_->enabled()) {
+      const char*& event = ack_event_[a.component];
+      if (event == nullptr) event = trace_->intern(std::string("ack:") + a.component);
+      trace_->mark(a.header.step, event);
+    }
     if (observers_.count(a.component)) writer_of_[a.component] = info.publication_handle;
   });
 }

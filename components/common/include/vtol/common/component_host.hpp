@@ -30,6 +30,7 @@
 #include "vtol/common/endpoint.hpp"
 #include "vtol/common/lockstep.hpp"
 #include "vtol/common/log.hpp"
+#include "vtol/common/step_trace.hpp"
 
 namespace vtol::bus {
 
@@ -107,21 +108,21 @@ class StepInput final : public HostInput {
   // The sample of exactly this step, if held.
   const T* at(uint64_t step) const {
     const auto it = held_.find(step);
-    return it == held_.end() ? nullptr : &it->second;
+    return it == held_.end() ? nullptr : &it->second.sample;
   }
   // The newest held sample, if any.
-  const T* newest() const { return held_.empty() ? nullptr : &held_.rbegin()->second; }
+  const T* newest() const { return held_.empty() ? nullptr : &held_.rbegin()->second.sample; }
   // The newest held sample of a step <= `step`, if any.
   const T* newest_up_to(uint64_t step) const {
     auto it = held_.upper_bound(step);
-    return it == held_.begin() ? nullptr : &std::prev(it)->second;
+    return it == held_.begin() ? nullptr : &std::prev(it)->second.sample;
   }
   ReaderStatus status() const { return reader_.status(); }
 
   void drain() override {
-    reader_.take_each([&](const T& s) {
+    reader_.take_each([&](const T& s, const dds_sample_info_t& info) {
       if (on_sample_ && !on_sample_(s)) return;
-      held_[s.header.step] = s;
+      held_[s.header.step] = {s, info.source_timestamp};
       arrived_.push_back(s.header.step);
     });
   }
@@ -146,12 +147,18 @@ class StepInput final : public HostInput {
     return it == held_.end() ? std::nullopt : std::optional<uint64_t>(it->first);
   }
   bool holds_after(uint64_t step) const { return held_.upper_bound(step) != held_.end(); }
-  int64_t stamp_of(uint64_t step) const { return held_.at(step).header.stamp_ns; }
+  int64_t stamp_of(uint64_t step) const { return held_.at(step).sample.header.stamp_ns; }
+  // When its writer wrote the held sample of `step` (DDS source timestamp, CLOCK_REALTIME).
+  int64_t written_ns(uint64_t step) const { return held_.at(step).source_timestamp_ns; }
 
  private:
+  struct Held {
+    T sample;
+    int64_t source_timestamp_ns;
+  };
   Reader<T> reader_;
   std::function<bool(const T&)> on_sample_;
-  std::map<uint64_t, T> held_;
+  std::map<uint64_t, Held> held_;
   std::vector<uint64_t> arrived_;
 };
 
@@ -233,6 +240,7 @@ class ComponentHost {
     virtual std::optional<uint64_t> first_after(std::optional<uint64_t> step) const = 0;
     virtual bool holds_after(uint64_t step) const = 0;
     virtual int64_t stamp_of(uint64_t step) const = 0;
+    virtual int64_t written_ns(uint64_t step) const = 0;
     virtual const HostInput& input() const = 0;
     virtual void forget_before(uint64_t step) = 0;
   };
@@ -244,6 +252,7 @@ class ComponentHost {
     std::optional<uint64_t> first_after(std::optional<uint64_t> step) const override { return in_.first_after(step); }
     bool holds_after(uint64_t step) const override { return in_.holds_after(step); }
     int64_t stamp_of(uint64_t step) const override { return in_.stamp_of(step); }
+    int64_t written_ns(uint64_t step) const override { return in_.written_ns(step); }
     const HostInput& input() const override { return in_; }
     void forget_before(uint64_t step) override { in_.forget_before(step); }
 
@@ -274,6 +283,8 @@ class ComponentHost {
   Writer<vtol_msg_ComponentStatus> status_writer_;
   std::optional<StepAcknowledger> ack_;
   FinalStepWatch final_step_;
+  StepTrace trace_;                      // $VTOL_STEP_TRACE: written, wake, begin, end, acked per step
+  int64_t woke_ns_ = 0;                  // when the last pass of the loop began (traced runs only)
   StepComponent* component_ = nullptr;   // while run() or spin_once() is on the stack
   std::optional<uint64_t> last_step_;
   int64_t last_stamp_ns_ = 0;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "vtol/common/endpoint.hpp"
+#include "vtol/common/step_trace.hpp"
 #include "vtol/common/waitset.hpp"
 
 namespace vtol::bus {
@@ -89,6 +90,8 @@ class LockstepBarrier {
   const std::vector<std::string>& expected() const { return expected_; }
   // Observers dropped since the last call, for the caller's log.
   std::vector<std::string> take_dropped();
+  // Marks `ack:<component>` in `trace` when each StepAck is taken (nullptr: not traced).
+  void trace_acks(StepTrace* trace) { trace_ = trace; }
 
  private:
   void drain();
@@ -100,6 +103,8 @@ class LockstepBarrier {
   Reader<vtol_msg_StepAck> reader_;
   WaitSet waitset_;
   std::map<uint64_t, std::set<std::string>> acks_;
+  StepTrace* trace_ = nullptr;
+  std::map<std::string, const char*> ack_event_;  // component -> its interned trace event
 };
 
 }  // namespace vtol::bus
