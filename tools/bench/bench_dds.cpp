@@ -2,7 +2,7 @@
 //  - in-process write + take of an ActuatorCommand through our Writer/Reader vs the raw
 //    Cyclone C API with the same QoS;
 //  - cross-process round trip (SimStep -> StepAck through a `vtol-bus-peer pong` process)
-//    through our layer; tools/bench.d/common.sh runs `ddsperf ping/pong` beside it.
+//    through our layer; tools/bench.d/loop.sh runs `ddsperf ping/pong` beside it.
 #include <benchmark/benchmark.h>
 #include <signal.h>
 #include <sys/wait.h>

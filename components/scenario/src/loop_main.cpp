@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     }
     const auto opt = [](const std::optional<double>& v) { return v ? *v : -1.0; };
     std::printf("%s %s: %s crashed=%d att=%.2fdeg alt_loss=%.2fm xtrack=%.2fm final=%.2fm recovery=%.2fs "
-                "(cmd %.2f, att %.2f) mission=%d/%d ctrl_complete=%d sim=%.1fs wall=%.1fs (x%.0f)\n",
+                "(cmd %.2f, att %.2f) mission=%d/%d ctrl_complete=%d sim=%.1fs wall=%.3fs (x%.2f)\n",
                 setup.definition.name.c_str(), mode.c_str(), s.passed ? "PASSED" : "FAILED", s.crashed, s.max_attitude_error_deg,
                 s.altitude_loss_m, s.max_cross_track_m, s.final_position_error_m, opt(s.recovery_time_s),
                 opt(s.command_settle_time_s), opt(s.attitude_settle_time_s), s.waypoints_reached, s.waypoint_count,
