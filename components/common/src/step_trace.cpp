@@ -8,9 +8,9 @@
 namespace vtol::bus {
 
 namespace {
-// 30 s of 250 Hz steps with a dozen events each, reserved so tracing does not reallocate
-// inside the handshake it measures.
-constexpr std::size_t kReservedEvents = 7500 * 12;
+// 30 s of 250 Hz steps at the plant's ~20 events per step (a StepAck per component),
+// reserved so tracing does not reallocate inside the handshake it measures.
+constexpr std::size_t kReservedEvents = 7500 * 20;
 }  // namespace
 
 StepTrace::StepTrace(std::string process) : process_(std::move(process)) {
