@@ -72,20 +72,36 @@ TEST_F(MainJob, MotorLostInHoverIsSurvivedWhenTheIdentifierNamesIt) {
   EXPECT_EQ(json_value(summary, "false_alarms"), "0") << summary;
   ASSERT_NE(json_value(summary, "first_alarm_s"), "null") << summary;
   EXPECT_LT(std::stod(json_value(summary, "first_alarm_s")), 7.0) << summary;
-  // The only FaultReport is the identifier's: the front-right motor, lost, soon after 5 s.
+  // Every FaultReport is the identifier's and names the front-right motor, lost: first from
+  // its ESC feedback soon after 5 s, then the same set once a detector pair's alarm
+  // corroborates it (evidence bits: feedback 1, detector alarm 4).
   std::istringstream reports(read_file(dir + "/recording/FaultReport.csv"));
   std::string line;
   std::getline(reports, line);  // column names
-  int rows = 0;
+  const auto columns = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string c; std::getline(in, c, ',');) out.push_back(c);
+    return out;
+  };
+  const std::vector<std::string> names = columns(line);
+  const auto evidence_at = std::find(names.begin(), names.end(), "faults[0].evidence") - names.begin();
+  ASSERT_LT(static_cast<std::size_t>(evidence_at), names.size()) << line;
+  std::vector<std::pair<long long, std::string>> rows;  // step, evidence
   while (std::getline(reports, line)) {
-    ++rows;
     EXPECT_NE(line.find(",identifier,"), std::string::npos) << line;
     EXPECT_NE(line.find(",1,0,FAULT_LOSS,0,"), std::string::npos) << line;  // count 1, actuator 0, LOSS 0
-    const long long step = std::stoll(line.substr(0, line.find(',')));
-    EXPECT_GE(step, 1250);  // onset at 5 s = step 1250
-    EXPECT_LE(step, 1265);
+    const std::vector<std::string> c = columns(line);
+    ASSERT_GT(c.size(), static_cast<std::size_t>(evidence_at)) << line;
+    rows.emplace_back(std::stoll(c[0]), c[static_cast<std::size_t>(evidence_at)]);
   }
-  EXPECT_EQ(rows, 1);
+  ASSERT_EQ(rows.size(), 2u) << "the report, then its corroboration";
+  EXPECT_GE(rows[0].first, 1250);  // onset at 5 s = step 1250
+  EXPECT_LE(rows[0].first, 1265);
+  EXPECT_EQ(rows[0].second, "1");
+  EXPECT_GT(rows[1].first, rows[0].first);
+  EXPECT_LE(rows[1].first, 1250 + 500) << "a pair alarms within 2 s of the onset";
+  EXPECT_EQ(rows[1].second, "5");
 }
 
 TEST_F(MainJob, PacedOnTheWallClockTheStackKeepsFlying) {
