@@ -76,8 +76,10 @@ void ComponentHost::publish_status_now() { publish_status(vtol_msg_COMPONENT_RUN
 
 void ComponentHost::compute(StepComponent& component, uint64_t step) {
   const StepContext ctx{step, trigger_->stamp_of(step)};
-  trace_.mark_at(step, "written", trigger_->written_ns(step));  // by the trigger's writer
-  trace_.mark_at(step, "wake", woke_ns_);
+  if (trace_.enabled()) {  // the written time is a lookup: not paid untraced
+    trace_.mark_at(step, "written", trigger_->written_ns(step));  // by the trigger's writer
+    trace_.mark_at(step, "wake", woke_ns_);
+  }
   trace_.mark(step, "begin");
   component.step(ctx);
   trace_.mark(step, "end");
