@@ -43,6 +43,9 @@ residual:
   lock_range_margin_rad: 0.05         # a fitted stuck angle this far outside travel is no fit
   loss_efficiency_margin: 0.1         # a fitted efficiency this far outside [0, 1] is no fit
   rearm_hold_s: 1.0                   # after a dropped trigger or a report, wait this long
+  wind_hypotheses: true               # an unseen gust (air velocity along body y, z that GNSS
+                                      # and pitot do not show) competes with every actuator:
+                                      # a change a gust explains better names nothing
 
 # The same residual rotor-borne (hover, slow legs), for rotors and tilts without feedback:
 # in hover the surfaces move no air, so they are no candidates there. A lost or weakened
@@ -72,6 +75,7 @@ hover_residual:
   lock_range_margin_rad: 0.05
   loss_efficiency_margin: 0.1
   rearm_hold_s: 0.3
+  wind_hypotheses: true
   # After a report the value is refitted (a stuck tilt still slewing to where it stuck, no
   # faster than its slew limit; a rotor still spinning down) and re-reported when it moved
   # this much.

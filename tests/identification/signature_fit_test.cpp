@@ -119,6 +119,85 @@ TEST(SignatureFit, AChangeNoActuatorExplainsIsNotAccepted) {
   EXPECT_FALSE(fit.decide().accepted);
 }
 
+// The residual's wind columns in level cruise at 18 m/s, flying north.
+WindColumns cruise_wind_columns() {
+  const vehicle::EffectivenessModel model(tiltrotor());
+  const WrenchResidual residual(tiltrotor(), model, repository_config().residual, "test", kDtS);
+  sensing::SensorSample sample;
+  sample.velocity_ned_mps = Eigen::Vector3d(18.0, 0.0, 0.0);
+  sample.airspeed_valid = true;
+  sample.airspeed_mps = 18.0;
+  return residual.wind_columns(sample);
+}
+
+// 25 samples of an unseen gust of `gust_mps` along body y (column 0) or z (column 1), the
+// actuators healthy and their commands moving as the controller answers it.
+FitDecision fit_gust(Synthetic& s, int axis, double gust_mps, const ResidualConfig& config) {
+  const WindColumns wind = cruise_wind_columns();
+  SignatureFit fit(tiltrotor(), config);
+  fit.start(kAll);
+  for (int k = 0; k < 25; ++k) {
+    ActuatorVector u = cruise_state();
+    u[11] += 0.05 * std::sin(0.3 * k);
+    u[10] += 0.03 * std::sin(0.2 * k);
+    fit.add(wind.col(axis) * gust_mps + s.noise(), s.model.matrix(u, s.q_pa), u, s.weights, wind);
+  }
+  return fit.decide();
+}
+
+TEST(SignatureFit, ASideGustLoadsTheFinAsTheRudderDoes) {
+  // Why the wind competes: a lateral gust's columns lie almost along the rudder's (both act
+  // through the fin), so without the wind hypotheses the gust is taken for a stuck rudder.
+  Synthetic s;
+  const vehicle::EffectivenessMatrix b = s.model.matrix(cruise_state(), s.q_pa);
+  const Wrench rudder = b.col(11).cwiseProduct(s.weights.cwiseSqrt());
+  const Wrench side_gust = cruise_wind_columns().col(0).cwiseProduct(s.weights.cwiseSqrt());
+  EXPECT_GT(std::abs(rudder.normalized().dot(side_gust.normalized())), 0.9);
+
+  ResidualConfig without = repository_config().residual;
+  without.wind_hypotheses = false;
+  const FitDecision taken = fit_gust(s, 0, 2.0, without);
+  EXPECT_TRUE(taken.accepted);
+  EXPECT_EQ(taken.actuator, 11);
+}
+
+TEST(SignatureFit, AnUnseenGustNamesNothing) {
+  Synthetic s;
+  ASSERT_TRUE(repository_config().residual.wind_hypotheses);
+  for (int axis = 0; axis < 2; ++axis) {
+    for (double gust_mps : {-2.0, 1.0, 3.0}) {
+      SCOPED_TRACE("axis " + std::to_string(axis) + ", gust " + std::to_string(gust_mps) + " m/s");
+      const FitDecision d = fit_gust(s, axis, gust_mps, repository_config().residual);
+      EXPECT_FALSE(d.accepted);
+      EXPECT_TRUE(d.wind_explained);
+    }
+  }
+}
+
+TEST(SignatureFit, EveryStuckSurfaceIsStillNamedWhileTheWindCompetes) {
+  // A lock's residual follows its command (b (c - u)), a gust does not: with the command
+  // moving as the controller moves it, each surface lock still beats both wind hypotheses.
+  Synthetic s;
+  const WindColumns wind = cruise_wind_columns();
+  for (int surface = 8; surface < 12; ++surface) {
+    SCOPED_TRACE(tiltrotor().actuators[static_cast<std::size_t>(surface)].name);
+    const double stuck_rad = surface % 2 == 0 ? 0.26 : -0.2;
+    SignatureFit fit(tiltrotor(), repository_config());
+    fit.start(kAll);
+    for (int k = 0; k < 25; ++k) {
+      ActuatorVector u = cruise_state();
+      u[surface] += 0.05 * std::sin(0.3 * k);
+      const vehicle::EffectivenessMatrix b = s.model.matrix(u, s.q_pa);
+      fit.add(b.col(surface) * (stuck_rad - u[surface]) + s.noise(), b, u, s.weights, wind);
+    }
+    const FitDecision d = fit.decide();
+    EXPECT_TRUE(d.accepted);
+    EXPECT_FALSE(d.wind_explained);
+    EXPECT_EQ(d.actuator, surface);
+    EXPECT_NEAR(d.value, stuck_rad, 0.02);
+  }
+}
+
 }  // namespace
 }  // namespace vtol::identification::test
 

@@ -243,7 +243,8 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   diagnostics_.fitting = p.fitting;
   if (!p.fitting) return;
 
-  p.fit.add(p.trigger.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, p.trigger.weights());
+  p.fit.add(p.trigger.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, p.trigger.weights(),
+            p.fit.wind_hypotheses() ? p.residual.wind_columns(s) : WindColumns::Zero());
   const double elapsed_s = time_s - p.fit_start_s;
   if (elapsed_s + 0.5 * dt_s_ < p.config.fit_window_s) return;
   // A corroborated fit is accepted on the path's own thresholds: accepted on lower ones
@@ -271,6 +272,7 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
     }
   } else {
     ++diagnostics_.dropped_fits;
+    if (d.wind_explained) ++diagnostics_.wind_explained_fits;
   }
   p.hold_until_s = time_s + p.config.rearm_hold_s;
   p.trigger.restart();

@@ -73,6 +73,7 @@ SignatureFit::SignatureFit(const vehicle::VehicleDescription& vehicle, const Res
       range_margin_rad_(config.lock_range_margin_rad),
       efficiency_margin_(config.loss_efficiency_margin),
       max_loss_efficiency_(config.max_loss_efficiency),
+      wind_hypotheses_(config.wind_hypotheses),
       tilts_(vehicle) {
   for (int i = 0; i < kActuatorCount; ++i) {
     const vehicle::ActuatorInfo& a = vehicle.actuators.at(static_cast<std::size_t>(i));
@@ -93,13 +94,22 @@ void SignatureFit::start(std::uint32_t candidate_mask) {
   latest_.fill(Sums());
   first_.fill(Sums());
   tilt_sums_.fill(TiltSums());
+  wind_sums_.fill(Sums());
   rr_ = 0.0;
   samples_ = 0;
 }
 
 void SignatureFit::add(const Wrench& r, const vehicle::EffectivenessMatrix& matrix, const ActuatorVector& expected,
-                       const Eigen::Matrix<double, 6, 1>& w) {
+                       const Eigen::Matrix<double, 6, 1>& w, const WindColumns& wind) {
   rr_ += r.cwiseProduct(w).dot(r);
+  if (wind_hypotheses_) {
+    for (int axis = 0; axis < 2; ++axis) {
+      const Wrench d = wind.col(axis);
+      Sums& s = wind_sums_[static_cast<std::size_t>(axis)];
+      s.bb += d.cwiseProduct(w).dot(d);
+      s.by += d.cwiseProduct(w).dot(r);
+    }
+  }
   for (int i = 0; i < kActuatorCount; ++i) {
     if (!(candidates_ & (1u << i))) continue;
     Sums& s = sums_[static_cast<std::size_t>(i)];
@@ -183,6 +193,17 @@ FitDecision SignatureFit::decide() const {
     }
   }
   if (d.actuator < 0) return d;
+  // The best unseen wind: no fault, and a competitor of the best actuator.
+  double wind_sse = std::numeric_limits<double>::infinity();
+  for (const Sums& s : wind_sums_) {
+    if (s.bb > 0.0) wind_sse = std::min(wind_sse, std::max(0.0, rr_ - s.by * s.by / s.bb));
+  }
+  if (wind_sse <= best_sse) {
+    d.wind_explained = true;
+    d.explained_fraction = 1.0 - wind_sse / rr_;
+    return d;
+  }
+  second_sse = std::min(second_sse, wind_sse);
   d.value = best_value;
   d.explained_fraction = 1.0 - best_sse / rr_;
   d.confidence = std::isfinite(second_sse) && second_sse > 0.0 ? 1.0 - best_sse / second_sse : 1.0;

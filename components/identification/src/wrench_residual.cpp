@@ -26,11 +26,35 @@ void WrenchResidual::reset() {
   sum_.setZero();
 }
 
+namespace {
+// The body's velocity through the air as the estimate assumes it: the GNSS velocity.
+Eigen::Vector3d velocity_body_mps(const sensing::SensorSample& s) {
+  return s.attitude_body_to_ned.conjugate() * s.velocity_ned_mps;
+}
+double airspeed_mps(const sensing::SensorSample& s) { return s.airspeed_valid ? s.airspeed_mps : s.velocity_ned_mps.norm(); }
+}  // namespace
+
+WindColumns WrenchResidual::wind_columns(const sensing::SensorSample& s) const {
+  // 0.5 m/s: small beside cruise speed (the estimate is linear there, 1.6 deg of flow), large
+  // beside the GNSS velocity's noise.
+  constexpr double kStepMps = 0.5;
+  const Eigen::Vector3d v = velocity_body_mps(s);
+  const double airspeed = airspeed_mps(s);
+  WindColumns columns;
+  for (int axis = 0; axis < 2; ++axis) {
+    const Eigen::Vector3d dv = kStepMps * Eigen::Vector3d::Unit(axis + 1);
+    // An unseen wind w changes the air velocity by -w.
+    const control::AeroWrench ahead = aero_.estimate(v - dv, airspeed, s.gyro_body_radps);
+    const control::AeroWrench behind = aero_.estimate(v + dv, airspeed, s.gyro_body_radps);
+    columns.col(axis) << (ahead.force_body_n - behind.force_body_n) / (2.0 * kStepMps),
+        (ahead.moment_body_nm - behind.moment_body_nm) / (2.0 * kStepMps);
+  }
+  return columns;
+}
+
 bool WrenchResidual::update(const sensing::SensorSample& s, const ActuatorVector& actuator_state, double dynamic_pressure_pa) {
   actuator_wrench_ = model_.wrench(actuator_state, dynamic_pressure_pa);
-  const Eigen::Vector3d velocity_body_mps = s.attitude_body_to_ned.conjugate() * s.velocity_ned_mps;
-  const double airspeed_mps = s.airspeed_valid ? s.airspeed_mps : s.velocity_ned_mps.norm();
-  const control::AeroWrench aero = aero_.estimate(velocity_body_mps, airspeed_mps, s.gyro_body_radps);
+  const control::AeroWrench aero = aero_.estimate(velocity_body_mps(s), airspeed_mps(s), s.gyro_body_radps);
   const Eigen::Vector3d& w = s.gyro_body_radps;
 
   // Per-sample terms whose window mean enters the residual; the angular acceleration term

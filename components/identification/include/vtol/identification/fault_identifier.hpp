@@ -46,6 +46,7 @@ struct IdentifierDiagnostics {
   int triggers = 0;                 // how often the residual trigger fired
   int alarm_starts = 0;             // ... of them, fits an alarm's raise started below the threshold
   int dropped_fits = 0;             // triggers no hypothesis explained
+  int wind_explained_fits = 0;      // ... of them, fits an unseen wind change explained best
   FitDecision last_decision;        // of the latest finished fit
   std::uint64_t rejected_samples = 0;
 };

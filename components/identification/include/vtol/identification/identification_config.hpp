@@ -43,6 +43,7 @@ struct ResidualConfig {
   double lock_range_margin_rad;
   double loss_efficiency_margin;
   double rearm_hold_s;
+  bool wind_hypotheses = false;     // an unseen gust competes with the actuators (signature_fit.hpp)
   // A fitted loss leaving more than this is no loss (feedback.rotor_loss.max_thrust_ratio:
   // what the feedback path cannot see either; a fit of a gust as "efficiency 1" is none).
   double max_loss_efficiency = 1.0;

@@ -19,12 +19,21 @@
 // is still identified (c comes from the offset itself); two actuators with parallel columns
 // (the ailerons in roll) are told apart by the axes where their columns differ (heave
 // force and pitch moment), which is why the force residual is part of the fit.
+//
+// Unseen wind competes with the actuators (config `wind_hypotheses`): a gust along body y
+// or z, constant over the fit, r_k = d_k w (d_k the residual's wind column at sample k,
+// WrenchResidual::wind_columns). Such a change is no fault: when a wind hypothesis fits
+// best the decision names nothing (wind_explained), and the best actuator's confidence is
+// taken against the better of its runner-up and the best wind. A lateral gust and a rudder
+// lock load the same fin; they part only where the command moves the rudder and the gust
+// does not follow it.
 #pragma once
 
 #include <array>
 
 #include "vtol/identification/identification_config.hpp"
 #include "vtol/identification/identification_types.hpp"
+#include "vtol/identification/wrench_residual.hpp"
 #include "vtol/vehicle/effectiveness.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
@@ -61,6 +70,7 @@ struct FitDecision {
   double confidence = 0.0;
   double explained_fraction = 0.0;
   int runner_up = -1;   // actuator of the second-best hypothesis, -1 when none
+  bool wind_explained = false;  // an unseen wind change fits better than every actuator
 };
 
 class SignatureFit {
@@ -73,9 +83,11 @@ class SignatureFit {
   // Start a new fit over the given candidates (bit i: actuator i may be the failed one).
   void start(std::uint32_t candidate_mask);
   // One sample: the residual change, the effectiveness matrix at the sample's state and the
-  // expected healthy actuator values; weights 1/scale^2 per axis.
+  // expected healthy actuator values; weights 1/scale^2 per axis; the residual's wind
+  // columns at the sample (used when the config's wind_hypotheses is on).
   void add(const Wrench& change, const vehicle::EffectivenessMatrix& matrix, const ActuatorVector& expected,
-           const Eigen::Matrix<double, 6, 1>& weights);
+           const Eigen::Matrix<double, 6, 1>& weights, const WindColumns& wind = WindColumns::Zero());
+  bool wind_hypotheses() const { return wind_hypotheses_; }
   FitDecision decide() const;
   int samples() const { return samples_; }
   // A rotor hypothesis' efficiency where its spin-down ends: a rotor still spinning down
@@ -99,12 +111,14 @@ class SignatureFit {
   double range_margin_rad_ = 0.0;
   double efficiency_margin_ = 0.0;
   double max_loss_efficiency_ = 1.0;
+  bool wind_hypotheses_ = false;
   std::uint32_t candidates_ = 0;
   std::array<Sums, kActuatorCount> sums_{};
   std::array<Sums, kActuatorCount> latest_{};  // a rotor's sums of the latest sample only
   std::array<Sums, kActuatorCount> first_{};   // ... of the fit's first sample
   std::array<double, kActuatorCount> spin_down_decay_{};  // per step, 0: no correction
   std::array<TiltSums, vehicle::kRotorCount> tilt_sums_{};
+  std::array<Sums, 2> wind_sums_{};  // body y, body z (y of the sums: the change itself)
   TiltSignature tilts_;
   double rr_ = 0.0;
   int samples_ = 0;

@@ -9,6 +9,13 @@
 // aerodynamics is control::AirframeAeroEstimate (no wind: flow from the GNSS velocity);
 // its error is the residual's slowly varying part, which the trigger's baseline removes.
 // Ring buffers are fixed (kMaxWindowSteps); no allocation per step.
+//
+// What the no-wind assumption hides: a gust across the track or a vertical one turns the
+// flow (sideslip, angle of attack) without the GNSS velocity or the pitot's airspeed
+// showing it, and the airframe's response lands in the residual. wind_columns() is that
+// response per m/s of unseen air velocity along body y and z (central differences of the
+// same estimate), so the fit can ask whether a wind change explains a change as well as an
+// actuator does (a lateral gust and a rudder act through the same fin).
 #pragma once
 
 #include <array>
@@ -19,6 +26,10 @@
 #include "vtol/vehicle/effectiveness.hpp"
 
 namespace vtol::identification {
+
+// The airframe's aerodynamic wrench per m/s of air velocity along body y (column 0) and
+// body z (column 1) that neither the GNSS velocity nor the airspeed sees.
+using WindColumns = Eigen::Matrix<double, 6, 2>;
 
 class WrenchResidual {
  public:
@@ -34,6 +45,8 @@ class WrenchResidual {
   const Wrench& residual() const { return residual_; }
   // The explained actuator wrench of the latest sample (tests, diagnostics).
   const Wrench& actuator_wrench() const { return actuator_wrench_; }
+  // At this sample's flow (zero where the estimate is faded out).
+  WindColumns wind_columns(const sensing::SensorSample& sample) const;
   void reset();
 
  private:
