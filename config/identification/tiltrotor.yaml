@@ -42,7 +42,10 @@ residual:
   min_confidence: 0.2                 # 1 - SSE_best / SSE_runner_up
   lock_range_margin_rad: 0.05         # a fitted stuck angle this far outside travel is no fit
   loss_efficiency_margin: 0.1         # a fitted efficiency this far outside [0, 1] is no fit
-  rearm_hold_s: 1.0                   # after a dropped trigger or a report, wait this long
+  rearm_hold_s: 1.0                   # after a report (or a dropped fit), wait this long
+  resume_after_dropped_fit: true      # a fit that named nothing re-arms at once, from the
+                                      # residual as it is (gusts trigger every 1-3 s: a hold
+                                      # and warm-up after each left the path deaf 2.2 s in 3)
   wind_hypotheses: true               # an unseen gust (air velocity along body y, z that GNSS
                                       # and pitot do not show) competes with every actuator:
                                       # a change a gust explains better names nothing
@@ -75,6 +78,8 @@ hover_residual:
   lock_range_margin_rad: 0.05
   loss_efficiency_margin: 0.1
   rearm_hold_s: 0.3
+  resume_after_dropped_fit: false     # resumed, the gusty hover's extra fits named a healthy
+                                      # tilt 20 s after the right report (seeds 5 and 7)
   wind_hypotheses: true
   # After a report the value is refitted (a stuck tilt still slewing to where it stuck, no
   # faster than its slew limit; a rotor still spinning down) and re-reported when it moved

@@ -24,11 +24,15 @@ class SyntheticCruise {
   }
   const ActuatorVector& trim() const { return trim_; }
 
-  // Advances one step with the actuators physically at `actual`; returns the sample.
-  const sensing::SensorSample& step(const ActuatorVector& actual, double airspeed_mps) {
+  // Advances one step with the actuators physically at `actual` in an unseen wind (body
+  // frame; the GNSS velocity does not show it, the airspeed shows its magnitude); returns
+  // the sample.
+  const sensing::SensorSample& step(const ActuatorVector& actual, double airspeed_mps,
+                                    const Eigen::Vector3d& wind_body_mps = Eigen::Vector3d::Zero()) {
     const double q_pa = model_.dynamic_pressure_pa(airspeed_mps);
     const Eigen::Vector3d v_body(airspeed_mps, 0.0, 0.0);
-    const control::AeroWrench a = aero_.estimate(v_body, airspeed_mps, omega_);
+    const Eigen::Vector3d air_body = v_body - wind_body_mps;
+    const control::AeroWrench a = aero_.estimate(air_body, air_body.norm(), omega_);
     const Wrench w = model_.wrench(actual, q_pa);
     const Eigen::Matrix3d& J = tiltrotor().inertia_kgm2;
     const Eigen::Vector3d moment = w.tail<3>() + a.moment_body_nm - omega_.cross(J * omega_);
@@ -41,7 +45,7 @@ class SyntheticCruise {
     sample_.accel_body_mps2 = force / tiltrotor().mass_kg + Eigen::Vector3d(accel(rng_), accel(rng_), accel(rng_));
     sample_.gyro_body_radps = omega_ + Eigen::Vector3d(gyro(rng_), gyro(rng_), gyro(rng_));
     sample_.airspeed_valid = true;
-    sample_.airspeed_mps = airspeed_mps;
+    sample_.airspeed_mps = air_body.norm();
     sample_.gnss_valid = true;
     sample_.velocity_ned_mps = v_body;
     sample_.actuator_count = tiltrotor().actuator_count();
@@ -83,9 +87,20 @@ struct HeardAlarm {
   double onset_s = 0.0;
 };
 
+// A 1-cosine gust across the track (body y), unseen by GNSS.
+struct SideGust {
+  double start_s = 0.0;
+  double duration_s = 0.0;  // 0: none
+  double amplitude_mps = 0.0;
+  Eigen::Vector3d at(double time_s) const {
+    if (duration_s <= 0.0 || time_s < start_s || time_s > start_s + duration_s) return Eigen::Vector3d::Zero();
+    return Eigen::Vector3d(0.0, 0.5 * amplitude_mps * (1.0 - std::cos(2.0 * M_PI * (time_s - start_s) / duration_s)), 0.0);
+  }
+};
+
 // Flies `duration_s`; from `onset_s` on, actuator `stuck` stays at `stuck_rad`.
 Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset_s = 0.0, double stuck_rad = 0.0,
-            HeardAlarm alarm = {}, const IdentificationConfig& config = repository_config()) {
+            HeardAlarm alarm = {}, const IdentificationConfig& config = repository_config(), SideGust gust = {}) {
   SyntheticCruise plant;
   FaultIdentifier identifier(tiltrotor(), config, kDtS);
   identifier.reset(plant.trim());
@@ -96,7 +111,7 @@ Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset
   for (int k = 1; k <= steps; ++k) {
     ActuatorVector actual = servos.step(command);
     if (stuck >= 0 && k * kDtS >= onset_s) actual[stuck] = stuck_rad;
-    const sensing::SensorSample& s = plant.step(actual, airspeed_mps);
+    const sensing::SensorSample& s = plant.step(actual, airspeed_mps, gust.at(k * kDtS));
     if (alarm.heard_s >= 0.0 && std::abs(s.time_s - alarm.heard_s) < 0.5 * kDtS) identifier.on_alarm("roll_rate", true, alarm.onset_s);
     identifier.update({&s, command, plant.dynamic_pressure_pa(airspeed_mps)});
     command = plant.command(s.time_s);
@@ -182,6 +197,27 @@ TEST(FaultIdentifier, AnAlarmSoonAfterAReportCorroboratesIt) {
   const Outcome later = fly(8.0, 18.0, 8, 4.0, 0.26, {7.5, 7.4});
   ASSERT_EQ(later.faults.count, 1);
   EXPECT_EQ(later.faults.faults[0].evidence, kEvidenceWrenchResidual);
+}
+
+TEST(FaultIdentifier, AGustNamesNothingAndTheIdentifierListensOnAtOnce) {
+  // A 3 m/s side gust over 1 s turns the flow through the fin as the rudder would: the fit
+  // takes it for wind, and a stuck aileron 0.6 s after the gust is named at its onset
+  // (with a baseline warm-up after the dropped fit the identifier was deaf until ~5 s).
+  const SideGust gust{2.0, 1.0, 3.0};
+  const Outcome calm = fly(6.0, 18.0, -1, 0.0, 0.0, {}, repository_config(), gust);
+  EXPECT_EQ(calm.faults.count, 0);
+  EXPECT_GE(calm.diagnostics.wind_explained_fits, 1);
+  IdentificationConfig no_wind = repository_config();
+  no_wind.residual.wind_hypotheses = false;
+  EXPECT_EQ(fly(6.0, 18.0, -1, 0.0, 0.0, {}, no_wind, gust).faults.count, 1) << "without the wind hypotheses the gust is a fault";
+
+  const Outcome o = fly(6.0, 18.0, 8, 3.6, 0.2, {}, repository_config(), gust);
+  ASSERT_EQ(o.faults.count, 1);
+  const IdentifiedFault& f = o.faults.faults[0];
+  EXPECT_EQ(f.actuator, 8);
+  EXPECT_EQ(f.kind, FaultKind::kLock);
+  EXPECT_NEAR(f.value, 0.2, 0.02);
+  EXPECT_LT(f.detected_time_s - 3.6, 0.3);
 }
 
 TEST(FaultIdentifier, AnAlarmAloneNamesNothing) {

@@ -252,7 +252,9 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   const FitDecision d = p.fit.decide();
   const bool corroborated = p.fit_by_alarm || alarms_.corroborates(time_s);
   const bool out_of_time = elapsed_s + 0.5 * dt_s_ >= p.config.max_fit_window_s;
-  if (!d.accepted && !out_of_time) return;
+  // A change an unseen gust explains best is dropped at once: fitted on, a healthy surface
+  // the controller drives against the gust takes the gust's time course and looks stuck.
+  if (!d.accepted && !out_of_time && !d.wind_explained) return;
   diagnostics_.last_decision = d;
   p.fitting = false;
   diagnostics_.fitting = false;
@@ -273,6 +275,10 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   } else {
     ++diagnostics_.dropped_fits;
     if (d.wind_explained) ++diagnostics_.wind_explained_fits;
+    if (p.config.resume_after_dropped_fit) {
+      p.trigger.resume();  // no fault: listen again at once, from the residual as it is now
+      return;
+    }
   }
   p.hold_until_s = time_s + p.config.rearm_hold_s;
   p.trigger.restart();

@@ -14,7 +14,7 @@ ResidualConfig parse_residual(const ConfigNode& r, const std::string& block, std
   std::vector<std::string> keys = {"window_s", "force_scale_n", "moment_scale_nm", "baseline_time_constant_s",
                                    "baseline_delay_s", "trigger_threshold", "trigger_persistence_s", "fit_window_s",
                                    "max_fit_window_s", "min_explained_fraction", "min_confidence",
-                                   "lock_range_margin_rad", "loss_efficiency_margin", "rearm_hold_s", "wind_hypotheses"};
+                                   "lock_range_margin_rad", "loss_efficiency_margin", "rearm_hold_s", "wind_hypotheses", "resume_after_dropped_fit"};
   keys.insert(keys.end(), extra.begin(), extra.end());
   r.allow_only(keys);
   ResidualConfig rc;
@@ -38,6 +38,7 @@ ResidualConfig parse_residual(const ConfigNode& r, const std::string& block, std
   rc.loss_efficiency_margin = r.get_double_in("loss_efficiency_margin", 0.0, 1.0);
   rc.rearm_hold_s = r.get_double_in("rearm_hold_s", 0.0, 60.0);
   rc.wind_hypotheses = r.get_bool("wind_hypotheses");
+  rc.resume_after_dropped_fit = r.get_bool("resume_after_dropped_fit");
   return rc;
 }
 

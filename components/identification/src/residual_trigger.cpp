@@ -1,6 +1,7 @@
 // When the wrench residual changed (see residual_trigger.hpp).
 #include "vtol/identification/residual_trigger.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -27,7 +28,19 @@ void ResidualTrigger::restart() {
   change_norm_ = 0.0;
 }
 
+void ResidualTrigger::resume() {
+  if (seen_ == 0) return;  // nothing seen yet: the next update starts the baseline anyway
+  baseline_ = baseline_used_ = latest_;
+  delayed_.fill(latest_);
+  head_ = 0;
+  seen_ = std::max(seen_, warmup_steps_);
+  above_ = 0;
+  fired_ = false;
+  change_norm_ = 0.0;
+}
+
 bool ResidualTrigger::update(const Wrench& residual) {
+  latest_ = residual;
   if (fired_) {
     const Wrench d = residual - baseline_used_;
     change_norm_ = std::sqrt(d.cwiseProduct(d).dot(weights_));

@@ -2,6 +2,7 @@
 // signature_fit.hpp).
 #include "vtol/identification/signature_fit.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -94,7 +95,7 @@ void SignatureFit::start(std::uint32_t candidate_mask) {
   latest_.fill(Sums());
   first_.fill(Sums());
   tilt_sums_.fill(TiltSums());
-  wind_sums_.fill(Sums());
+  wind_sums_.fill(WindSums());
   rr_ = 0.0;
   samples_ = 0;
 }
@@ -103,11 +104,13 @@ void SignatureFit::add(const Wrench& r, const vehicle::EffectivenessMatrix& matr
                        const Eigen::Matrix<double, 6, 1>& w, const WindColumns& wind) {
   rr_ += r.cwiseProduct(w).dot(r);
   if (wind_hypotheses_) {
+    // The gust's speed changes along the fit: w0 + w1 t (t in units of 100 steps).
+    const Eigen::Vector2d basis(1.0, 0.01 * samples_);
     for (int axis = 0; axis < 2; ++axis) {
       const Wrench d = wind.col(axis);
-      Sums& s = wind_sums_[static_cast<std::size_t>(axis)];
-      s.bb += d.cwiseProduct(w).dot(d);
-      s.by += d.cwiseProduct(w).dot(r);
+      WindSums& s = wind_sums_[static_cast<std::size_t>(axis)];
+      s.dd += d.cwiseProduct(w).dot(d) * basis * basis.transpose();
+      s.dr += d.cwiseProduct(w).dot(r) * basis;
     }
   }
   for (int i = 0; i < kActuatorCount; ++i) {
@@ -195,8 +198,11 @@ FitDecision SignatureFit::decide() const {
   if (d.actuator < 0) return d;
   // The best unseen wind: no fault, and a competitor of the best actuator.
   double wind_sse = std::numeric_limits<double>::infinity();
-  for (const Sums& s : wind_sums_) {
-    if (s.bb > 0.0) wind_sse = std::min(wind_sse, std::max(0.0, rr_ - s.by * s.by / s.bb));
+  for (const WindSums& s : wind_sums_) {
+    if (!(s.dd(0, 0) > 0.0)) continue;
+    // One sample fixes no trend: the constant gust alone.
+    const double explained = samples_ < 2 ? s.dr(0) * s.dr(0) / s.dd(0, 0) : s.dr.dot(s.dd.ldlt().solve(s.dr));
+    wind_sse = std::min(wind_sse, std::max(0.0, rr_ - explained));
   }
   if (wind_sse <= best_sse) {
     d.wind_explained = true;

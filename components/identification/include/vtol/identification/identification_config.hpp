@@ -44,6 +44,8 @@ struct ResidualConfig {
   double loss_efficiency_margin;
   double rearm_hold_s;
   bool wind_hypotheses = false;     // an unseen gust competes with the actuators (signature_fit.hpp)
+  bool resume_after_dropped_fit = false;  // re-arm at once from the residual as it is (else
+                                          // rearm_hold_s and a baseline warm-up)
   // A fitted loss leaving more than this is no loss (feedback.rotor_loss.max_thrust_ratio:
   // what the feedback path cannot see either; a fit of a gust as "efficiency 1" is none).
   double max_loss_efficiency = 1.0;

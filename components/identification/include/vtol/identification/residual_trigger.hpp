@@ -5,7 +5,10 @@
 // The trigger fires when the weighted norm of the change stays above trigger_threshold
 // for trigger_persistence_s; it then freezes the baseline (the fit measures the change
 // against it) until re-armed. It arms only after the baseline has warmed up (one time
-// constant plus the delay) from a start or a re-arm.
+// constant plus the delay) from a start or a restart; resume() re-arms at once from the
+// latest residual (after a fit that found no fault: in gusts a warm-up after every dropped
+// fit left the identifier deaf for 2.2 s in every 3, and a lock falling into that gap was
+// named late, against a baseline that had absorbed it, with the wrong sign).
 #pragma once
 
 #include <array>
@@ -36,6 +39,9 @@ class ResidualTrigger {
   double change_norm() const { return change_norm_; }
   // Forget everything: the next residual starts a new baseline (warm-up again).
   void restart();
+  // Armed again at once, the baseline restarted at the latest residual (the change the
+  // last fit judged no fault is the new normal).
+  void resume();
   const Eigen::Matrix<double, 6, 1>& weights() const { return weights_; }
 
  private:
@@ -52,6 +58,7 @@ class ResidualTrigger {
   double change_norm_ = 0.0;
   Wrench baseline_ = Wrench::Zero();
   Wrench baseline_used_ = Wrench::Zero();
+  Wrench latest_ = Wrench::Zero();
   std::array<Wrench, kMaxDelaySteps + 1> delayed_{};
 };
 

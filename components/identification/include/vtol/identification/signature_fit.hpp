@@ -21,12 +21,13 @@
 // force and pitch moment), which is why the force residual is part of the fit.
 //
 // Unseen wind competes with the actuators (config `wind_hypotheses`): a gust along body y
-// or z, constant over the fit, r_k = d_k w (d_k the residual's wind column at sample k,
-// WrenchResidual::wind_columns). Such a change is no fault: when a wind hypothesis fits
-// best the decision names nothing (wind_explained), and the best actuator's confidence is
-// taken against the better of its runner-up and the best wind. A lateral gust and a rudder
-// lock load the same fin; they part only where the command moves the rudder and the gust
-// does not follow it.
+// or z whose speed may ramp over the fit, r_k = d_k (w0 + w1 t_k) (d_k the residual's wind
+// column at sample k, WrenchResidual::wind_columns; two unknowns, as a gust rises or falls
+// through a 0.1 s fit). Such a change is no fault: when a wind hypothesis fits best the
+// decision names nothing (wind_explained), and the best actuator's confidence is taken
+// against the better of its runner-up and the best wind. A lateral gust and a rudder lock
+// load the same fin; they part where the command moves the rudder and the gust does not
+// follow it.
 #pragma once
 
 #include <array>
@@ -118,7 +119,12 @@ class SignatureFit {
   std::array<Sums, kActuatorCount> first_{};   // ... of the fit's first sample
   std::array<double, kActuatorCount> spin_down_decay_{};  // per step, 0: no correction
   std::array<TiltSums, vehicle::kRotorCount> tilt_sums_{};
-  std::array<Sums, 2> wind_sums_{};  // body y, body z (y of the sums: the change itself)
+  // A gust's least-squares sums over the basis (1, t): its speed may ramp along the fit.
+  struct WindSums {
+    Eigen::Matrix2d dd = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d dr = Eigen::Vector2d::Zero();
+  };
+  std::array<WindSums, 2> wind_sums_{};  // body y, body z
   TiltSignature tilts_;
   double rr_ = 0.0;
   int samples_ = 0;
