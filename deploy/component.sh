@@ -25,6 +25,10 @@
 #   VTOL_BIN          directory of the executables (default: found on PATH)
 #   VTOL_SCENARIO_DESCRIPTION  `describe`'s output for SCENARIO, when the caller has it
 #                     (deploy/run.sh): saves loading the scenario at every start
+#   VTOL_SECURITY     a directory made by deploy/security/make_security.sh: the component joins
+#                     a DDS Security domain with its own identity (IDENTITY/cyclonedds.xml
+#                     appended to CYCLONEDDS_URI, default config/dds/cyclonedds.xml); exit 2
+#                     when the identity's files are missing
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -64,6 +68,17 @@ run_label=$knowledge
 [[ "$(field failure)" == yes ]] || run_label=nominal
 run_dir=${RUN_DIR:-out/$name/$run_label}
 
+# With VTOL_SECURITY: this process's identity (docs/DEPLOYMENT.md, "DDS Security").
+secure_as() {
+  [[ -n "${VTOL_SECURITY:-}" ]] || return 0
+  local dir f
+  dir=$(cd "$VTOL_SECURITY" 2>/dev/null && pwd) || die "VTOL_SECURITY: no directory '$VTOL_SECURITY' (make it with deploy/security/make_security.sh DIR)"
+  for f in "$1/cyclonedds.xml" "$1/cert.pem" "$1/key.pem" "$1/permissions.p7s" governance.p7s ca/ca_cert.pem; do
+    [[ -r "$dir/$f" ]] || die "VTOL_SECURITY: no $dir/$f for identity '$1' (deploy/security/make_security.sh $dir makes it)"
+  done
+  export VTOL_SECURITY=$dir CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$PWD/config/dds/cyclonedds.xml},file://$dir/$1/cyclonedds.xml"
+}
+
 detector_ids() { "$(exe vtol-detector)" --config "$detection_file" --list-processes | cut -d' ' -f1; }
 join_ids() { local out="" id; for id in "$@"; do out+="${out:+,}$id"; done; echo "$out"; }
 
@@ -73,10 +88,12 @@ case "$component" in
     echo "run_dir=$run_dir"
     ;;
   recorder)
+    secure_as recorder
     mkdir -p "$run_dir/recording"
     exec "$(exe vtol-topic)" record --all --until-final-step --out "$run_dir/recording"
     ;;
   allocator)
+    secure_as allocator
     flags=("${host[@]}")
     [[ -n "${SOLVER:-}" ]] && flags+=(--solver "$SOLVER")
     # Lockstep runs are deterministic: no wall-clock solve deadline either.
@@ -84,6 +101,7 @@ case "$component" in
     exec "$(exe vtol-allocator)" --config "$(field allocation_file)" --vehicle "$vehicle_file" "${flags[@]}"
     ;;
   controller)
+    secure_as controller
     # Mission progress survives a restart in the run's state/ (deploy/run.sh starts each run
     # with an empty directory; a file of a later plant time than the start is ignored).
     mkdir -p "$run_dir/state"
@@ -91,13 +109,16 @@ case "$component" in
       --allocation-feedback --mission-progress "$run_dir/state/controller_mission.yaml" "${host[@]}"
     ;;
   sensing)
+    secure_as sensing
     exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints "${host[@]}"
     ;;
   identifier)
+    secure_as identifier
     exec "$(exe vtol-identifier)" --config "$(field identification_file)" --vehicle "$vehicle_file" \
       --controller "$(field controller_file)" "${host[@]}"
     ;;
   detector)
+    secure_as detector
     id=${2:?usage: deploy/component.sh detector ID}
     exec "$(exe vtol-detector)" --config "$detection_file" --process "$id" "${host[@]}"
     ;;
@@ -105,6 +126,7 @@ case "$component" in
     detector_ids
     ;;
   detectors)
+    secure_as detector
     mapfile -t ids < <(detector_ids)
     pids=()
     trap 'kill "${pids[@]}" 2>/dev/null || true' INT TERM
@@ -117,12 +139,14 @@ case "$component" in
     exit $status
     ;;
   scenario)
+    secure_as scenario
     mkdir -p "$run_dir"
     told=$knowledge
     [[ "$run_label" == nominal ]] && told=unaware
     exec "$(exe vtol-scenario)" --scenario "$scenario_file" --knowledge "$told" --summary "$run_dir/summary.json" "${host[@]}"
     ;;
   plant)
+    secure_as plant
     flags=(--mode "$mode")
     if [[ "$mode" == lockstep ]]; then
       lockstep=sensing,controller,allocator,scenario

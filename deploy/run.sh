@@ -3,7 +3,8 @@
 # DDS, records every topic, prints progress and a verdict, draws the figures.
 #
 #   deploy/run.sh SCENARIO [--knowledge known|unaware|identified|both|all] [--realtime] [--solver NAME]
-#                 [--sensors FILE] [--supervision FILE] [--partition MAP [--netem ARGS]] [--out DIR]
+#                 [--sensors FILE] [--supervision FILE] [--partition MAP [--netem ARGS]] [--security DIR]
+#                 [--out DIR]
 #
 #   SCENARIO     a name under config/scenarios/ (hover_nominal, mission_nominal,
 #                hover_motor_loss, hover_tilt_lock, cruise_motor_loss, cruise_elevator_lock,
@@ -30,6 +31,10 @@
 #                Ctrl-C. Needs root. Across two real machines see docs/DEPLOYMENT.md.
 #   --netem      tc netem arguments for both ends of that link, e.g. "loss 5% delay 20ms"
 #                (each direction loses and delays by that much)
+#   --security   DDS Security: DIR made by deploy/security/make_security.sh DIR; every
+#                process joins with its own identity and permissions (authenticated,
+#                access-controlled, encrypted; docs/DEPLOYMENT.md "DDS Security"). The
+#                material is checked first (deploy/security/check_security.sh): exit 2 if bad
 #
 # Every process reads the files the scenario names (vehicle, plant, sensors, controller,
 # allocation, identification), as the in-process loop does. Writes out/SCENARIO/KNOWLEDGE/
@@ -42,7 +47,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,45p' "$0" | sed 's/^# \{0,1\}//'; }
 [[ $# -ge 1 ]] || { usage >&2; exit 2; }
 case "$1" in -h|--help) usage; exit 0 ;; esac
 scenario=$1
@@ -55,6 +60,7 @@ sensors_override=""
 supervision_file=config/deploy/supervision.yaml
 partition_file=""
 netem=""
+security_dir=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --knowledge) knowledge=${2:?--knowledge needs known, unaware, identified, both or all}; shift 2 ;;
@@ -65,6 +71,7 @@ while [[ $# -gt 0 ]]; do
     --supervision) supervision_file=${2:?--supervision needs a file}; shift 2 ;;
     --partition) partition_file=${2:?--partition needs a map file}; shift 2 ;;
     --netem) netem=${2:?--netem needs tc netem arguments}; shift 2 ;;
+    --security) security_dir=${2:?--security needs a directory made by deploy/security/make_security.sh}; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -115,6 +122,13 @@ fi
 # One DDS domain per run of this script, so parallel runs never meet.
 export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$(( (RANDOM % 200) + 20 ))}
 
+# Every process of the run with its own identity (deploy/component.sh reads VTOL_SECURITY).
+if [[ -n "$security_dir" ]]; then
+  deploy/security/check_security.sh "$security_dir" plant sensing controller allocator identifier detector scenario recorder >/dev/null || exit 2
+  VTOL_SECURITY=$(cd "$security_dir" && pwd)
+  export VTOL_SECURITY
+fi
+
 sup_bin=$bin
 # shellcheck source=deploy/supervise.sh
 source deploy/supervise.sh
@@ -139,7 +153,7 @@ fly() {
   [[ "$run" == identified ]] && told=identified
   [[ "$run" == identified || ( "$run" == nominal && "$nominal_identified" == yes ) ]] && with_identifier=yes
   export KNOWLEDGE=$told IDENTIFIER=$with_identifier RUN_DIR=$dir
-  echo "run.sh: $name ($run, $mode), domain $VTOL_DOMAIN_ID -> $dir"
+  echo "run.sh: $name ($run, $mode), domain $VTOL_DOMAIN_ID${VTOL_SECURITY:+ secured by $VTOL_SECURITY} -> $dir"
 
   sup_run_dir=$dir
   local c

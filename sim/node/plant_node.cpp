@@ -12,6 +12,7 @@
 #include "vtol/common/lockstep.hpp"
 #include "vtol/common/log.hpp"
 #include "vtol/common/shutdown.hpp"
+#include "vtol/common/source_tally.hpp"
 #include "vtol/common/waitset.hpp"
 #include "truth_messages.hpp"
 
@@ -86,6 +87,7 @@ struct PlantNode::Impl {
   std::optional<bus::LockstepBarrier> barrier;
   bus::WaitSet command_waitset;
   CommandLossGuard command_loss;
+  bus::SourceTally command_sources;  // every ActuatorCommand taken, by header.source
   bus::StepTrace trace;  // $VTOL_STEP_TRACE: publish, published, ack:<component>, released, stepped
 
   vtol_msg_VehicleState vehicle_msg{};
@@ -107,6 +109,7 @@ struct PlantNode::Impl {
   void publish_step(bool final_step);
   void publish_status(vtol_msg_ComponentState state);
   void apply(const vtol_msg_ActuatorCommand& c);
+  void heard(const vtol_msg_ActuatorCommand& c);
   void apply_newest_command();
   void take_injections();
   bool wait_discovery();
@@ -161,10 +164,22 @@ void PlantNode::Impl::apply(const vtol_msg_ActuatorCommand& c) {
   }
 }
 
+// Who commands the actuators: the first command of each source is logged, and the count of
+// every source at the end.
+void PlantNode::Impl::heard(const vtol_msg_ActuatorCommand& c) {
+  if (command_sources.count(c.header.source)) {
+    log.info("step " + std::to_string(step) + ": first ActuatorCommand from '" + c.header.source + "'");
+  }
+}
+
 // Realtime (and free-running): the newest command, or the command-loss rule without one.
 void PlantNode::Impl::apply_newest_command() {
   const std::string at = "step " + std::to_string(step) + " (" + seconds_text(time_s()) + ")";
-  if (command.take_latest(command_msg)) {
+  const int taken = command.take_each([&](const vtol_msg_ActuatorCommand& c) {
+    heard(c);
+    command_msg = c;
+  });
+  if (taken > 0) {
     apply(command_msg);
     if (const auto lasted_s = command_loss.fresh(time_s())) {
       log.info(at + ": ActuatorCommands again after " + seconds_text(*lasted_s) + " without; stale " +
@@ -239,6 +254,7 @@ bool PlantNode::Impl::wait_command(double timeout_s) {
   for (;;) {
     bool found = false;
     command.take_each([&](const vtol_msg_ActuatorCommand& c) {
+      heard(c);
       if (c.header.step == step) {
         command_msg = c;
         found = true;
@@ -337,6 +353,7 @@ int PlantNode::Impl::run() {
     log.info("ActuatorCommands lost " + std::to_string(command_loss.losses()) + " time(s), longest " +
              seconds_text(command_loss.longest_loss_s()) + ", stale " + seconds_text(command_loss.stale_time_s()) + " in all");
   }
+  log.info("ActuatorCommands heard by source: " + command_sources.text());
   publish_status(vtol_msg_COMPONENT_STOPPING);
   return 0;
 }

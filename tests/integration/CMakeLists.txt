@@ -104,3 +104,15 @@ if(VTOL_BUILD_SIM)
     TIMEOUT 600)
   add_dependencies(test_hil_flight vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision vtol-partition)
 endif()
+
+if(VTOL_BUILD_SIM)
+  # DDS Security (deploy/security/): the rogue publisher, the material, short flights
+  # secured and open, and hover_motor_loss twice (~1-3 min at load, most of it).
+  vtol_executable(vtol-rogue SOURCES rogue_publisher.cpp DEPS vtol_common_dds)
+  vtol_gtest(test_security
+    SOURCES test_security.cpp
+    DEPS vtol_test_support
+    LABELS security integration
+    TIMEOUT 900)
+  add_dependencies(test_security vtol-rogue vtol-plant vtol-sensing vtol-controller vtol-allocator vtol-scenario vtol-identifier vtol-detector vtol-topic vtol-supervision)
+endif()

@@ -19,7 +19,10 @@ AllocatorNode::AllocatorNode(bus::Participant& participant, const vehicle::Vehic
       command_writer_(participant, "ActuatorCommand"),
       status_writer_(participant, "AllocationStatus") {
   host_.join(sensors_, 0, bus::Await::kAlways);
-  host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) { waiting_reports_.hold(r); });
+  host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) {
+    report_sources_.count(r.header.source);
+    waiting_reports_.hold(r);
+  });
   host_.log().info(std::string("solver ") + solver_name(allocator_.allocator().solver_kind()));
 }
 
@@ -99,6 +102,7 @@ int AllocatorNode::finish() {
   const AllocationStatus& a = allocator_.last().status;
   host_.log().info("deadline misses " + std::to_string(a.deadline_misses) + ", rejected requests " +
                    std::to_string(a.rejected_requests) + ", rejected fault reports " + std::to_string(rejected_reports_));
+  host_.log().info("FaultReports heard by source: " + report_sources_.text());
   return 0;
 }
 

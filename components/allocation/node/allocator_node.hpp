@@ -17,6 +17,7 @@
 
 #include "vtol/allocation/step_allocator.hpp"
 #include "vtol/common/component_host.hpp"
+#include "vtol/common/source_tally.hpp"
 
 namespace vtol::allocation {
 
@@ -48,6 +49,7 @@ class AllocatorNode final : public bus::StepComponent {
   bus::HeldEvents<vtol_msg_FaultReport> waiting_reports_;  // received, not yet due
   FaultSet faults_;
   uint64_t rejected_reports_ = 0;
+  bus::SourceTally report_sources_;  // every FaultReport heard, by header.source
 };
 
 }  // namespace vtol::allocation

@@ -33,8 +33,15 @@ Participant::Participant(const BusOptions& options)
     : domain_id_(options.domain_id >= 0 ? options.domain_id : domain_from_environment()),
       catalog_(QosCatalog::load(options.qos_file.empty() ? config_path("config/qos.yaml") : options.qos_file)) {
   point_cyclone_at_config(options.dds_config_file);
-  participant_ = check(dds_create_participant(static_cast<dds_domainid_t>(domain_id_), nullptr, nullptr),
-                       "create participant in domain " + std::to_string(domain_id_));
+  participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain_id_), nullptr, nullptr);
+  const char* security = std::getenv("VTOL_SECURITY");
+  if (participant_ < 0 && security && *security) {
+    // Cyclone has logged its reason (a file not found, a certificate that does not verify,
+    // a permissions document of another subject or CA): a bad input, not a crash.
+    throw ConfigError(security, 0, "", "DDS Security refused to create the participant in domain " + std::to_string(domain_id_) +
+                                           " (" + dds_strretcode(participant_) + "; Cyclone's reason is logged above)");
+  }
+  check(participant_, "create participant in domain " + std::to_string(domain_id_));
 }
 
 Participant::~Participant() { dds_delete(participant_); }
