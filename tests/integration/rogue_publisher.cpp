@@ -5,10 +5,12 @@
 //   vtol-rogue [--source NAME] [--rate HZ] [--duration S]
 //
 // Joins the domain as CYCLONEDDS_URI says (an identity of its own, or none). A writer that
-// DDS Security refuses locally is reported (`refused TOPIC: reason`) and the rest goes on.
+// DDS Security refuses locally is reported at the end (`TOPIC: refused: reason`); the rest
+// goes on.
 // Commands are one value long (the plant rejects and logs them, naming the source) and
 // stamped with a step no flight reaches, so a lockstep plant that hears them counts them
-// without applying them. Ends with `TOPIC: written N, matched readers at most M` per writer.
+// without applying them. Ends with `TOPIC: written N, matched readers at most M` per writer
+// (SIGTERM or --duration).
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -28,18 +30,18 @@ namespace {
 
 template <typename T>
 struct RogueWriter {
+  const std::string topic;
   std::unique_ptr<bus::Writer<T>> writer;
+  std::string refused;  // why DDS Security did not let us create the writer
   long written = 0;
   uint32_t matched_max = 0;
 
-  RogueWriter(bus::Participant& p, const std::string& topic) {
+  RogueWriter(bus::Participant& p, std::string topic_name) : topic(std::move(topic_name)) {
     try {
       writer = std::make_unique<bus::Writer<T>>(p, topic);
-      std::printf("created %s\n", topic.c_str());
     } catch (const bus::DdsError& e) {
-      std::printf("refused %s: %s\n", topic.c_str(), e.what());
+      refused = e.what();
     }
-    std::fflush(stdout);
   }
   void write(const T& sample) {
     if (!writer) return;
@@ -47,8 +49,12 @@ struct RogueWriter {
     ++written;
     matched_max = std::max(matched_max, writer->matched_readers());
   }
-  void report(const std::string& topic) const {
-    std::printf("%s: written %ld, matched readers at most %u\n", topic.c_str(), written, matched_max);
+  void report() const {
+    if (!writer) {
+      std::printf("%s: refused: %s\n", topic.c_str(), refused.c_str());
+    } else {
+      std::printf("%s: written %ld, matched readers at most %u\n", topic.c_str(), written, matched_max);
+    }
   }
 };
 
@@ -88,8 +94,8 @@ int main(int argc, char** argv) {
       reports.write(report);
       std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / rate_hz));
     }
-    commands.report("ActuatorCommand");
-    reports.report("FaultReport");
+    commands.report();
+    reports.report();
     return 0;
   });
 }

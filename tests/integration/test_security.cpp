@@ -87,22 +87,27 @@ class Security : public ::testing::Test {
 // and a second deployment's `foreign`.
 struct RogueFiles {
   std::string permitted_no_write;  // the monitor identity: subscribes to everything, publishes nothing
-  std::string self_signed;         // the same identity, with permissions to publish anything signed by its own CA
-  std::string foreign_ca;          // the allocator of another deployment (another CA)
+  std::string self_signed;         // that identity, with permissions to publish anything signed by another CA
+  std::string foreign_ca;          // another deployment's monitor, granted everything by its own CA
 };
 
-RogueFiles make_rogue_files(const std::string& sec, const std::string& foreign, const std::string& out) {
-  RogueFiles f{sec + "/monitor/cyclonedds.xml", out + "/self_signed.xml", foreign + "/allocator/cyclonedds.xml"};
-  // Forged: the monitor's real certificate and key, its permissions rewritten to publish
-  // everything and signed with the foreign CA, which this participant trusts for permissions.
-  const std::string forge =
-      "sed 's|<subscribe>|<publish><topics><topic>*</topic></topics></publish><subscribe>|' " + sec + "/monitor/permissions.xml > " +
-      out + "/forged.xml && openssl smime -sign -in " + out + "/forged.xml -text -out " + out + "/forged.p7s -signer " + foreign +
-      "/ca/ca_cert.pem -inkey " + foreign + "/ca/ca_key.pem && sed -e 's|<PermissionsCA>file:[^<]*|<PermissionsCA>file:" + foreign +
+// `fragment` with permissions rewritten from `permissions_xml` to publish everything, signed
+// by the foreign CA, which the forger trusts for permissions (and governance): written to OUT.
+std::string forge(const std::string& fragment, const std::string& permissions_xml, const std::string& foreign, const std::string& out) {
+  const std::string cmd =
+      "sed 's|<subscribe>|<publish><topics><topic>*</topic></topics></publish><subscribe>|' " + permissions_xml + " > " + out +
+      ".xml && openssl smime -sign -in " + out + ".xml -text -out " + out + ".p7s -signer " + foreign + "/ca/ca_cert.pem -inkey " +
+      foreign + "/ca/ca_key.pem && sed -e 's|<PermissionsCA>file:[^<]*|<PermissionsCA>file:" + foreign +
       "/ca/ca_cert.pem|' -e 's|<Governance>file:[^<]*|<Governance>file:" + foreign + "/governance.p7s|' -e 's|<Permissions>file:[^<]*|<Permissions>file:" +
-      out + "/forged.p7s|' " + sec + "/monitor/cyclonedds.xml > " + f.self_signed;
-  EXPECT_EQ(shell(forge), 0) << forge;
-  return f;
+      out + ".p7s|' " + fragment + " > " + out + "_cyclonedds.xml";
+  EXPECT_EQ(shell(cmd), 0) << cmd;
+  return out + "_cyclonedds.xml";
+}
+
+RogueFiles make_rogue_files(const std::string& sec, const std::string& foreign, const std::string& out) {
+  return {sec + "/monitor/cyclonedds.xml",
+          forge(sec + "/monitor/cyclonedds.xml", sec + "/monitor/permissions.xml", foreign, out + "/self_signed"),
+          forge(foreign + "/monitor/cyclonedds.xml", foreign + "/monitor/permissions.xml", foreign, out + "/foreign")};
 }
 
 }  // namespace
@@ -157,8 +162,10 @@ TEST_F(Security, AMissingOrBadFileIsOneClearErrorAndExitTwo) {
 // The same short flight with the same rogues, on an open domain and on a secured one.
 class SecuredFlight : public Security {
  protected:
+  // hover_nominal cut to 3 s (the mission is not finished: the verdict fails, the flight is flown).
   std::string short_hover() {
-    const std::string file = dir_ + "/hover_short.yaml";
+    std::filesystem::create_directories(dir_ + "/short");
+    const std::string file = dir_ + "/short/hover_nominal.yaml";
     EXPECT_EQ(shell("sed 's/^duration_s: 30.0/duration_s: 3.0/' config/scenarios/hover_nominal.yaml > " + file), 0);
     return file;
   }
@@ -202,11 +209,13 @@ TEST_F(SecuredFlight, SecuredNoRogueIsEverHeardByThePlantOrTheAllocator) {
   rogues.emplace_back("permitted_no_write", rogue("rogue_monitor", files.permitted_no_write));
   rogues.emplace_back("self_signed", rogue("rogue_forged", files.self_signed));
   rogues.emplace_back("foreign_ca", rogue("rogue_foreign", files.foreign_ca));
-  EXPECT_EQ(fly(short_hover(), "known", {"--security", sec_}), 0) << "the secured flight passes";
+  fly(short_hover(), "known", {"--security", sec_});
   std::map<std::string, std::string> said;
   for (auto& [name, p] : rogues) said[name] = stop(*p);
 
   const std::string run = dir_ + "/out/hover_nominal/nominal/";
+  EXPECT_EQ(json_value(read_file(run + "summary.json"), "crashed"), "false");
+  EXPECT_EQ(json_value(read_file(run + "summary.json"), "duration_s"), "3");
   // The plant heard the allocator only; the allocator no FaultReport at all (nominal).
   const std::string plant_heard = logged(run + "logs/plant.log", "ActuatorCommands heard by source: ");
   EXPECT_TRUE(std::regex_match(plant_heard, std::regex("allocator [0-9]+"))) << plant_heard;
@@ -219,7 +228,10 @@ TEST_F(SecuredFlight, SecuredNoRogueIsEverHeardByThePlantOrTheAllocator) {
   }
   // How each was kept out: the writes refused to the identity without the grant; the others
   // wrote and were matched by nobody.
-  EXPECT_NE(said["permitted_no_write"].find("refused"), std::string::npos) << said["permitted_no_write"];
+  EXPECT_NE(said["permitted_no_write"].find("ActuatorCommand: refused: create writer for ActuatorCommand: Not Allowed By Security"), std::string::npos)
+      << said["permitted_no_write"];
+  EXPECT_NE(said["permitted_no_write"].find("FaultReport: refused: create writer for FaultReport: Not Allowed By Security"), std::string::npos)
+      << said["permitted_no_write"];
   const std::regex unheard("ActuatorCommand: written [1-9][0-9]*, matched readers at most 0\n"
                            "FaultReport: written [1-9][0-9]*, matched readers at most 0\n");
   for (const char* name : {"unauthenticated", "self_signed", "foreign_ca"}) {
