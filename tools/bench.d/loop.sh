@@ -35,8 +35,8 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 detection=${DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
 duration=$("$bin/vtol-scenario" --scenario "config/scenarios/$scenario.yaml" --describe | sed -n 's/^duration_s=//p')
-ratio() { python3 -c "import sys; print(f'{float(sys.argv[1]) / float(sys.argv[2]):.3f}')" "$1" "$2"; }
-seconds_since() { python3 -c "import sys, time; print(time.time() - float(sys.argv[1]))" "$1"; }
+# shellcheck source=tools/bench.d/lockstep_flight.bash
+source tools/bench.d/lockstep_flight.bash
 
 # The transport's floor: ddsperf's own ping/pong, same host and Cyclone configuration.
 ddsperf -D 4 -i "$VTOL_DOMAIN_ID" pong >/dev/null 2>&1 &
@@ -73,20 +73,6 @@ groups = [pairs[i:i + size] for i in range(0, len(pairs), size)]
 print("\n".join(lines[:start + 1] + [f"  - {{id: detector_group{i}, pairs: [{', '.join(g)}]}}" for i, g in enumerate(groups)]))
 PY
 }
-# Flies the scenario in lockstep; prints the plant's flight wall time and the whole job's.
-fly_lockstep() {
-  local dir=$1
-  local t0
-  t0=$(date +%s.%N)
-  BUILD_DIR=$build deploy/run.sh "$scenario" --out "$dir" >"$dir.log" 2>&1 || true
-  local job_s
-  job_s=$(seconds_since "$t0")
-  local flight_s
-  flight_s=$(cat "$dir"/*/*/logs/plant.log 2>/dev/null | sed -n 's/.*final step [0-9]* at [0-9.]* s after \([0-9.]*\) s wall clock.*/\1/p' | tail -n 1)
-  [[ -n "$flight_s" ]] || { echo "loop.sh: the lockstep flight in $dir did not finish (see $dir.log)" >&2; exit 1; }
-  echo "$flight_s $job_s"
-}
-
 times=$(DETECTION_CONFIG=$detection fly_lockstep "$out/lockstep")
 read -r flight_s job_s <<<"$times"
 t0=$(date +%s.%N)

@@ -22,14 +22,14 @@ build=${BUILD_DIR:-build}
 bin=$build/bin
 scenario=${BENCH_SCENARIO:-hover_nominal}
 export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$((140 + $$ % 30))}
-base_uri=${CYCLONEDDS_URI:-file://$root/config/dds/cyclonedds.xml}
-unset CYCLONEDDS_URI VTOL_SECURITY
+export CYCLONEDDS_URI=${CYCLONEDDS_URI:-file://$root/config/dds/cyclonedds.xml}
+unset VTOL_SECURITY
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 deploy/security/make_security.sh "$out/security" >/dev/null
 duration=$("$bin/vtol-scenario" --scenario "config/scenarios/$scenario.yaml" --describe | sed -n 's/^duration_s=//p')
-ratio() { python3 -c "import sys; print(f'{float(sys.argv[1]) / float(sys.argv[2]):.3f}')" "$1" "$2"; }
-seconds_since() { python3 -c "import sys, time; print(time.time() - float(sys.argv[1]))" "$1"; }
+# shellcheck source=tools/bench.d/lockstep_flight.bash
+source tools/bench.d/lockstep_flight.bash
 
 # The round trip, plain then secured (the peer inherits the environment).
 roundtrip() {  # prints p50 p99
@@ -43,23 +43,13 @@ b = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b["name"].startswi
 print(f"{b['p50_us']:.1f} {b['p99_us']:.1f}")
 PY
 }
-read -r plain50 plain99 <<<"$(roundtrip "$out/plain.json" CYCLONEDDS_URI="$base_uri")"
-read -r sec50 sec99 <<<"$(roundtrip "$out/secured.json" CYCLONEDDS_URI="$base_uri,file://$out/security/bench/cyclonedds.xml" \
+read -r plain50 plain99 <<<"$(roundtrip "$out/plain.json")"
+read -r sec50 sec99 <<<"$(roundtrip "$out/secured.json" CYCLONEDDS_URI="$CYCLONEDDS_URI,file://$out/security/bench/cyclonedds.xml" \
   VTOL_SECURITY="$out/security")"
 printf 'security/roundtrip_p50_us\t%s\tus\tdds/roundtrip_p50_us\t%s\n' "$sec50" "$plain50"
 printf 'security/roundtrip_p99_us\t%s\tus\tdds/roundtrip_p99_us\t%s\n' "$sec99" "$plain99"
 
 # The closed loop in lockstep, plain then secured: the plant's flight time and the whole job's.
-fly_lockstep() {  # DIR [run.sh flags]: prints the flight's wall time and the job's
-  local dir=$1 t0 job_s flight_s
-  shift
-  t0=$(date +%s.%N)
-  CYCLONEDDS_URI=$base_uri BUILD_DIR=$build deploy/run.sh "$scenario" --out "$dir" "$@" >"$dir.log" 2>&1 || true
-  job_s=$(seconds_since "$t0")
-  flight_s=$(cat "$dir"/*/*/logs/plant.log 2>/dev/null | sed -n 's/.*final step [0-9]* at [0-9.]* s after \([0-9.]*\) s wall clock.*/\1/p' | tail -n 1)
-  [[ -n "$flight_s" ]] || { echo "security.sh: the lockstep flight in $dir did not finish (see $dir.log)" >&2; exit 1; }
-  echo "$flight_s $job_s"
-}
 read -r plain_flight plain_job <<<"$(fly_lockstep "$out/plain")"
 read -r sec_flight sec_job <<<"$(fly_lockstep "$out/secured" --security "$out/security")"
 cmp -s "$out"/plain/*/*/summary.json "$out"/secured/*/*/summary.json ||
