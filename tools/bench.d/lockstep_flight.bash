@@ -1,5 +1,14 @@
-# Shared by the loop and security suites (sourced; not a suite itself: bench.sh runs *.sh).
-# Needs $build (the build directory) and $scenario (a name under config/scenarios/).
+# Shared by the loop and security suites (sourced from the repository root, after the suite
+# chose its VTOL_DOMAIN_ID; not a suite itself: bench.sh runs *.sh). Sets what both start
+# with: $build and $bin, $scenario (BENCH_SCENARIO, a name under config/scenarios/), the
+# transport config, and $out, a scratch directory removed on exit.
+build=${BUILD_DIR:-build}
+# shellcheck disable=SC2034  # the suites use it
+bin=$build/bin
+scenario=${BENCH_SCENARIO:-hover_nominal}
+export CYCLONEDDS_URI=${CYCLONEDDS_URI:-file://$PWD/config/dds/cyclonedds.xml}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
 
 ratio() { python3 -c "import sys; print(f'{float(sys.argv[1]) / float(sys.argv[2]):.3f}')" "$1" "$2"; }
 seconds_since() { python3 -c "import sys, time; print(time.time() - float(sys.argv[1]))" "$1"; }

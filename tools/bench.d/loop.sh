@@ -26,17 +26,11 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
-build=${BUILD_DIR:-build}
-bin=$build/bin
-scenario=${BENCH_SCENARIO:-hover_nominal}
 export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$((170 + $$ % 30))}
-export CYCLONEDDS_URI=${CYCLONEDDS_URI:-file://$root/config/dds/cyclonedds.xml}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-detection=${DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
-duration=$("$bin/vtol-scenario" --scenario "config/scenarios/$scenario.yaml" --describe | sed -n 's/^duration_s=//p')
 # shellcheck source=tools/bench.d/lockstep_flight.bash
 source tools/bench.d/lockstep_flight.bash
+detection=${DETECTION_CONFIG:-config/detection/tiltrotor.yaml}
+duration=$("$bin/vtol-scenario" --scenario "config/scenarios/$scenario.yaml" --describe | sed -n 's/^duration_s=//p')
 
 # The transport's floor: ddsperf's own ping/pong, same host and Cyclone configuration.
 ddsperf -D 4 -i "$VTOL_DOMAIN_ID" pong >/dev/null 2>&1 &

@@ -18,18 +18,12 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
-build=${BUILD_DIR:-build}
-bin=$build/bin
-scenario=${BENCH_SCENARIO:-hover_nominal}
 export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$((140 + $$ % 30))}
-export CYCLONEDDS_URI=${CYCLONEDDS_URI:-file://$root/config/dds/cyclonedds.xml}
 unset VTOL_SECURITY
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-deploy/security/make_security.sh "$out/security" >/dev/null
-duration=$("$bin/vtol-scenario" --scenario "config/scenarios/$scenario.yaml" --describe | sed -n 's/^duration_s=//p')
 # shellcheck source=tools/bench.d/lockstep_flight.bash
 source tools/bench.d/lockstep_flight.bash
+deploy/security/make_security.sh "$out/security" >/dev/null
+duration=$("$bin/vtol-scenario" --scenario "config/scenarios/$scenario.yaml" --describe | sed -n 's/^duration_s=//p')
 
 # The round trip, plain then secured (the peer inherits the environment).
 roundtrip() {  # prints p50 p99
