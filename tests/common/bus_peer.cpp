@@ -50,6 +50,10 @@ int publish(bus::Participant& p, const std::string& topic, const CommandLine& ar
   }
   std::printf("matched %u\n", writer.matched_readers());
   std::fflush(stdout);
+  // The writer sees a reader before that reader has matched the writer, and a volatile
+  // reader drops what arrives in between (a recorder under load once missed step 0): give
+  // the other side of the match a moment.
+  if (wait_readers > 0) std::this_thread::sleep_for(std::chrono::milliseconds(250));
   for (long i = 0; (count == 0 || i < count) && !ShutdownSignal::requested(); ++i) {
     T s;
     fill(s, static_cast<uint64_t>(i));
