@@ -26,6 +26,15 @@ profiles:
     depth: 1
     deadline_ms: 100
     liveliness_lease_ms: 500
+  # The plant's command reader: a command from a second writer (a rogue's, a restarted
+  # allocator's first) is not overwritten unseen before the plant takes it. The plant still
+  # applies only the newest (realtime) or its own step's (lockstep).
+  command_every:
+    reliability: reliable
+    history: keep_last
+    depth: 16
+    deadline_ms: 100
+    liveliness_lease_ms: 500
   residual:
     reliability: reliable
     history: keep_last

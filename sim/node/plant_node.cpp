@@ -60,7 +60,7 @@ struct PlantNode::Impl {
   Impl(bus::Participant& p, TiltrotorPlant& pl, PlantNodeOptions o)
       : plant(pl), options(std::move(o)), log(options.id), control_dt_s(plant.control_period_s()),
         control_period_ns(std::llround(control_dt_s * 1e9)), last_step(static_cast<std::uint64_t>(std::llround(options.duration_s / control_dt_s))),
-        command(p, "ActuatorCommand"), injection(p, "FaultInjection"), vehicle_state(p, "VehicleState"),
+        command(p, "ActuatorCommand", "command_every"), injection(p, "FaultInjection"), vehicle_state(p, "VehicleState"),
         actuator_state(p, "ActuatorState"), sim_step(p, "SimStep"), status(p, "ComponentStatus"), command_waitset(p),
         command_loss(options.command_loss, plant.vehicle()), trace(options.id) {
     command_waitset.attach(command);

@@ -75,18 +75,24 @@ class Restarts : public ::testing::Test {
     ASSERT_EQ(restarts.size(), 1u) << summary;
     const Restart& r = restarts[0];
     EXPECT_EQ(r.component, component) << summary;
+    // Realtime: a dead allocator or controller stops the commands (the controller's setpoint
+    // triggers the allocator). When they went stale (older than the 0.1 s deadline) the gap
+    // is the plant's command gap; a restart quicker than that (0.08 s measured on a quiet
+    // machine) never left the plant without fresh commands, and its gap is the component's
+    // own status gap, to the 1 s status period.
+    const bool command_gap = r.gap_of == "ActuatorCommand";
     if (!realtime_) {
       EXPECT_EQ(r.gap_of, "ComponentStatus") << summary;
-    } else {
-      // Realtime: a dead allocator or controller stops the commands (the controller's
-      // setpoint triggers the allocator), whether the supervisor had it back before the
-      // commands went stale or after.
-      EXPECT_EQ(r.gap_of, "ActuatorCommand") << summary;
+    } else if (!command_gap) {
+      EXPECT_EQ(r.gap_of, "ComponentStatus") << summary;
+      const std::string plant = read_file(out_ + "/hover_motor_loss/known/logs/plant.log");
+      EXPECT_EQ(plant.find("no fresh ActuatorCommand"), std::string::npos)
+          << "the commands went stale, yet the summary reports no command gap:\n" << plant;
     }
-    EXPECT_GT(r.time_s, realtime_ ? 9.9 : 8.9) << summary;
+    EXPECT_GT(r.time_s, realtime_ ? (command_gap ? 9.9 : 8.9) : 8.9) << summary;
     EXPECT_LT(r.time_s, 10.5) << summary;
-    if (realtime_) {
-      EXPECT_GT(r.gap_s, 0.1) << "a restart without a gap? " << summary;
+    if (realtime_ && command_gap) {
+      EXPECT_GT(r.gap_s, 0.1) << "a command gap within the deadline? " << summary;
       EXPECT_LT(r.gap_s, 1.0) << "the plant's failsafe took over: " << summary;
     } else {
       EXPECT_GT(r.gap_s, 0.0) << summary;
