@@ -59,6 +59,11 @@ profiles:
     reliability: reliable
     history: keep_last
     depth: 16
+  run_end:          # the final step, once: every hosted component ends on it, a late joiner too
+    reliability: reliable
+    history: keep_last
+    depth: 1
+    durability: transient_local
   component_status:
     reliability: reliable
     history: keep_last
@@ -83,5 +88,6 @@ topics:
   AllocationStatus: {type: AllocationStatus, profile: feedback}
   FaultInjection:   {type: FaultInjection, profile: fault}
   SimStep:          {type: SimStep, profile: lockstep}
+  SimEnd:           {type: SimStep, profile: run_end}      # the final SimStep alone: hosts read it, not every step
   StepAck:          {type: StepAck, profile: lockstep}
   ComponentStatus:  {type: ComponentStatus, profile: component_status}

@@ -47,6 +47,12 @@ case "$mode" in lockstep|realtime) ;; *) die "MODE must be lockstep or realtime"
 # Paced on the wall clock nothing waits for lockstep-only inputs and nothing acknowledges.
 host=()
 [[ "$mode" == realtime ]] && host=(--no-lockstep)
+# In lockstep the plant waits for ActuatorCommand k, which the allocator makes of the
+# controller's WrenchSetpoint k, made of sensing's SensorData k: that command acknowledges
+# all three, who then acknowledge only their first and the final step (each still takes part
+# in the plant's discovery and its end).
+chain=("${host[@]}")
+[[ "$mode" == lockstep ]] && chain=(--acked-by-command)
 identifier=${IDENTIFIER:-$([[ "$knowledge" == identified ]] && echo yes || echo no)}
 
 # What the scenario is. deploy/run.sh hands its own reading down (VTOL_SCENARIO_DESCRIPTION):
@@ -94,7 +100,7 @@ case "$component" in
     ;;
   allocator)
     secure_as allocator
-    flags=("${host[@]}")
+    flags=("${chain[@]}")
     [[ -n "${SOLVER:-}" ]] && flags+=(--solver "$SOLVER")
     # Lockstep runs are deterministic: no wall-clock solve deadline either.
     [[ "$mode" == lockstep ]] && flags+=(--no-deadline)
@@ -106,11 +112,11 @@ case "$component" in
     # with an empty directory; a file of a later plant time than the start is ignored).
     mkdir -p "$run_dir/state"
     exec "$(exe vtol-controller)" --mission "$scenario_file" --config "$(field controller_file)" --vehicle "$vehicle_file" \
-      --allocation-feedback --mission-progress "$run_dir/state/controller_mission.yaml" "${host[@]}"
+      --allocation-feedback --mission-progress "$run_dir/state/controller_mission.yaml" "${chain[@]}"
     ;;
   sensing)
     secure_as sensing
-    exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints "${host[@]}"
+    exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints "${chain[@]}"
     ;;
   identifier)
     secure_as identifier

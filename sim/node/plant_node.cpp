@@ -61,7 +61,7 @@ struct PlantNode::Impl {
       : plant(pl), options(std::move(o)), log(options.id), control_dt_s(plant.control_period_s()),
         control_period_ns(std::llround(control_dt_s * 1e9)), last_step(static_cast<std::uint64_t>(std::llround(options.duration_s / control_dt_s))),
         command(p, "ActuatorCommand", "command_every"), injection(p, "FaultInjection"), vehicle_state(p, "VehicleState"),
-        actuator_state(p, "ActuatorState"), sim_step(p, "SimStep"), status(p, "ComponentStatus"), command_waitset(p),
+        actuator_state(p, "ActuatorState"), sim_step(p, "SimStep"), sim_end(p, "SimEnd"), status(p, "ComponentStatus"), command_waitset(p),
         command_loss(options.command_loss, plant.vehicle()), trace(options.id) {
     command_waitset.attach(command);
     if (options.mode == ClockMode::kLockstep && !(options.lockstep_components.empty() && options.lockstep_observers.empty())) {
@@ -83,12 +83,13 @@ struct PlantNode::Impl {
   bus::Writer<vtol_msg_VehicleState> vehicle_state;
   bus::Writer<vtol_msg_ActuatorState> actuator_state;
   bus::Writer<vtol_msg_SimStep> sim_step;
+  bus::Writer<vtol_msg_SimStep> sim_end;  // the final SimStep again, alone: what hosted components end on
   bus::Writer<vtol_msg_ComponentStatus> status;
   std::optional<bus::LockstepBarrier> barrier;
   bus::WaitSet command_waitset;
   CommandLossGuard command_loss;
   bus::SourceTally command_sources;  // every ActuatorCommand taken, by header.source
-  bus::StepTrace trace;  // $VTOL_STEP_TRACE: publish, published, ack:<component>, released, stepped
+  bus::StepTrace trace;  // $VTOL_STEP_TRACE: publish, published, ack:<component>, command, released, stepped
 
   vtol_msg_VehicleState vehicle_msg{};
   vtol_msg_ActuatorState actuator_msg{};
@@ -130,6 +131,7 @@ void PlantNode::Impl::publish_step(bool final_step) {
   vehicle_state.write(vehicle_msg);
   actuator_state.write(actuator_msg);
   sim_step.write(step_msg);
+  if (final_step) sim_end.write(step_msg);
 }
 
 void PlantNode::Impl::publish_status(vtol_msg_ComponentState state) {
@@ -226,7 +228,10 @@ bool PlantNode::Impl::wait_discovery() {
   while (!ShutdownSignal::requested()) {
     const bool acks = !barrier || barrier->wait_discovered(kWaitSlice_s);
     const bool commander = !barrier || command.status().matched_writers > 0;
-    const bool observed = vehicle_state.matched_readers() >= readers && sim_step.matched_readers() >= readers;
+    // Its truth's readers (sensing, the judge, the recorder), and as many of the step: hosted
+    // components read SimEnd, the recorder and a test's commander SimStep.
+    const bool observed =
+        vehicle_state.matched_readers() >= readers && sim_step.matched_readers() + sim_end.matched_readers() >= readers;
     if (acks && commander && observed) {
       if (readers > 0) {
         const auto settled = Clock::now();
@@ -240,7 +245,7 @@ bool PlantNode::Impl::wait_discovery() {
       std::string what;
       if (!acks) what += "StepAck writers of " + join(barrier->expected()) + " (not all found); ";
       if (!commander) what += "an ActuatorCommand writer; ";
-      if (!observed) what += std::to_string(readers) + " readers of VehicleState and SimStep; ";
+      if (!observed) what += std::to_string(readers) + " readers of VehicleState and of SimStep or SimEnd; ";
       log.error("not discovered after " + seconds_text(seconds_since(start)) + ": " + what.substr(0, what.size() - 2));
       return false;
     }
@@ -258,6 +263,7 @@ bool PlantNode::Impl::wait_command(double timeout_s) {
       if (c.header.step == step) {
         command_msg = c;
         found = true;
+        trace.mark(step, "command");
       }
     });
     if (found) return true;
@@ -273,7 +279,7 @@ PlantNode::Impl::StepOutcome PlantNode::Impl::await_step(bool final_step) {
     std::vector<std::string> missing;
     const auto attempt = Clock::now();
     do {
-      missing = barrier->wait_all(step, kWaitSlice_s);
+      missing = barrier->wait_all(step, kWaitSlice_s, final_step);
       for (const auto& lost : barrier->take_dropped()) {
         log.warn("step " + std::to_string(step) + ": lockstep observer " + lost + " is gone (its StepAck writer left); going on without it");
       }

@@ -168,6 +168,34 @@ TEST_F(Bus, LockstepBarrierWaitsForEveryComponentOfTheStep) {
   EXPECT_TRUE(barrier.wait_all(1, 2.0).empty());  // the early ack of step 1 was kept
 }
 
+TEST_F(Bus, LockstepBarrierWaitsForAComponentOnlyAtTheStepItNamedNextAndAtTheFinalStep) {
+  vtol::bus::Participant p;
+  vtol::bus::LockstepBarrier barrier(p, {"sensing"}, {"detector_roll"});
+  vtol::bus::StepAcknowledger sensing(p, "sensing");
+  vtol::bus::StepAcknowledger detector(p, "detector_roll");
+  ASSERT_TRUE(barrier.wait_discovered(5.0));
+  // Before its first ack a component is waited for at every step.
+  sensing.ack(0);
+  EXPECT_EQ(barrier.wait_all(0, 0.2), std::vector<std::string>{"detector_roll"});
+  detector.ack(0, 5);  // its next frame to use is that of step 5
+  EXPECT_TRUE(barrier.wait_all(0, 2.0).empty());
+  for (uint64_t k = 1; k < 5; ++k) {
+    sensing.ack(k);
+    EXPECT_TRUE(barrier.wait_all(k, 2.0).empty()) << "step " << k << " waited for a component that consumes nothing of it";
+  }
+  sensing.ack(5);
+  EXPECT_EQ(barrier.wait_all(5, 0.2), std::vector<std::string>{"detector_roll"});
+  detector.ack(5, vtol::bus::kNextStepFinal);  // only the final step from now on
+  EXPECT_TRUE(barrier.wait_all(5, 2.0).empty());
+  sensing.ack(6);
+  EXPECT_TRUE(barrier.wait_all(6, 2.0).empty());
+  // The final step waits for everyone, whatever they said.
+  sensing.ack(7);
+  EXPECT_EQ(barrier.wait_all(7, 0.2, true), std::vector<std::string>{"detector_roll"});
+  detector.ack(7);
+  EXPECT_TRUE(barrier.wait_all(7, 2.0, true).empty());
+}
+
 TEST_F(Bus, LockstepBarrierDropsAnObserverWhoseWriterIsGoneAndOnlyThen) {
   vtol::bus::Participant p;
   vtol::bus::LockstepBarrier barrier(p, {"sensing"}, {"detector_roll"});

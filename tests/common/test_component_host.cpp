@@ -30,6 +30,9 @@ class Recorder final : public bus::StepComponent {
   explicit Recorder(bus::ComponentHost& host) : host_(host) {}
   void step(const bus::StepContext& ctx) override { computed.push_back(ctx.step); }
   void resend(const bus::StepContext& ctx) override { resent.push_back(ctx.step); }
+  // Consumes the steps that are multiples of `every` (a detector at a fifth of the rate).
+  uint64_t next_consumed_step(const bus::StepContext& ctx) const override { return (ctx.step / every + 1) * every; }
+  uint64_t every = 1;
   bus::ComponentHealth health() const override {
     bus::ComponentHealth h;
     h.rejected_samples = rejected;
@@ -60,10 +63,12 @@ class ComponentHost : public ::testing::Test {
   // Builds the host: SensorData triggers, WrenchSetpoint k is joined (always awaited); with
   // previous_join AllocationStatus k-1 is joined with `previous_await`. Samples whose
   // header.source is "bad" are refused and counted by the component.
-  void make(bool lockstep, bool previous_join = false, bus::Await previous_await = bus::Await::kAlways) {
+  void make(bool lockstep, bool previous_join = false, bus::Await previous_await = bus::Await::kAlways,
+            bool acked_by_command = false) {
     bus::HostOptions o;
     o.id = "host-under-test";
     o.lockstep = lockstep;
+    o.acked_by_command = acked_by_command;
     o.final_grace_s = 0.3;
     host = std::make_unique<bus::ComponentHost>(participant, o);
     component = std::make_unique<Recorder>(*host);
@@ -105,7 +110,7 @@ class ComponentHost : public ::testing::Test {
   bus::Writer<vtol_msg_SensorData> sensors{participant, "SensorData"};
   bus::Writer<vtol_msg_WrenchSetpoint> wrenches{participant, "WrenchSetpoint"};
   bus::Writer<vtol_msg_AllocationStatus> statuses{participant, "AllocationStatus"};
-  bus::Writer<vtol_msg_SimStep> sim_steps{participant, "SimStep"};
+  bus::Writer<vtol_msg_SimStep> sim_steps{participant, "SimEnd"};  // the final step
   bus::Reader<vtol_msg_StepAck> acks{participant, "StepAck"};
   bus::Reader<vtol_msg_ComponentStatus> component_status{participant, "ComponentStatus"};
   std::vector<uint64_t> acked_steps;
@@ -223,6 +228,46 @@ TEST_F(ComponentHost, AFinalStepWhoseInputsNeverComeEndsTheRunAfterTheGrace) {
   EXPECT_TRUE(spin_until([&] { return host->finished(); }, 2000ms)) << "an upstream that died must not keep it running";
 }
 
+// Feeds steps first..last (trigger and join), each computed before the next is written.
+#define VTOL_FEED(first, last)                                                                    \
+  for (uint64_t k = (first); k <= (last); ++k) {                                                  \
+    wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(k));                                        \
+    sensors.write(sample_of<vtol_msg_SensorData>(k));                                             \
+    ASSERT_TRUE(spin_until([&] { return !component->computed.empty() && component->computed.back() == k; })) << "step " << k; \
+  }
+
+TEST_F(ComponentHost, OnlyTheStepsAComponentConsumesAndTheFinalStepAreAcknowledged) {
+  make(true);
+  component->every = 5;
+  ASSERT_TRUE(spin_until([&] { return wrenches.matched_readers() > 0 && sensors.matched_readers() > 0; }));
+  VTOL_FEED(0, 12);
+  spin_for(100ms);
+  acked(0);
+  EXPECT_EQ(acked_steps, (std::vector<uint64_t>{0, 5, 10})) << "every step computed, only the consumed ones acknowledged";
+  EXPECT_EQ(computed_count(), 13u);
+  // The final step is acknowledged wherever it falls, here announced after it was computed.
+  vtol_msg_SimStep final_step = sample_of<vtol_msg_SimStep>(12);
+  final_step.final_step = true;
+  sim_steps.write(final_step);
+  EXPECT_TRUE(spin_until([&] { return acked(12); })) << "the final step, between two consumed ones, not acknowledged";
+  EXPECT_TRUE(host->finished());
+}
+
+TEST_F(ComponentHost, AComponentAcknowledgedByTheCommandAcknowledgesItsFirstAndTheFinalStepOnly) {
+  make(true, false, bus::Await::kAlways, true);
+  ASSERT_TRUE(spin_until([&] { return wrenches.matched_readers() > 0 && sensors.matched_readers() > 0; }));
+  // The final step announced first: acknowledged as it is computed.
+  vtol_msg_SimStep final_step = sample_of<vtol_msg_SimStep>(6);
+  final_step.final_step = true;
+  sim_steps.write(final_step);
+  VTOL_FEED(0, 6);
+  spin_for(100ms);
+  acked(0);
+  EXPECT_EQ(acked_steps, (std::vector<uint64_t>{0, 6}));
+  EXPECT_TRUE(host->finished());
+}
+#undef VTOL_FEED
+
 TEST_F(ComponentHost, RefusedSamplesAreCountedInComponentStatusOnSimulationTime) {
   make(true);
   vtol_msg_SensorData bad = sample_of<vtol_msg_SensorData>(0);
@@ -250,6 +295,36 @@ TEST_F(ComponentHost, RefusedSamplesAreCountedInComponentStatusOnSimulationTime)
   EXPECT_EQ(got[0].header.step, 1u);
   EXPECT_EQ(got[1].header.step, 11u);
   EXPECT_EQ(got[2].header.step, 21u);
+}
+
+// The gate on a host's trigger: a waitset wakes for a sample of a step from the threshold
+// on, or of the step answered last (a re-send), not for the steps between; those are still
+// there to take with the next one (SignalFrame keeps 64: a detector's trigger).
+TEST(StepGate, WakesOnlyForAStepFromItsThresholdOrTheOneAnsweredLast) {
+  vtol::testing::isolate_dds_domain();
+  bus::Participant p;
+  bus::Writer<vtol_msg_SignalFrame> w(p, "SignalFrame");
+  bus::Reader<vtol_msg_SignalFrame> r(p, "SignalFrame");
+  bus::StepGate<vtol_msg_SignalFrame> gate;
+  ASSERT_TRUE(gate.available());
+  bus::WaitSet ws(p);
+  ws.attach(r, gate.filter());
+  gate.open(5, 2);
+  std::vector<uint64_t> taken;
+  const auto take = [&] { r.take_each([&](const vtol_msg_SignalFrame& s) { taken.push_back(s.header.step); }); };
+  w.write(sample_of<vtol_msg_SignalFrame>(3));
+  w.write(sample_of<vtol_msg_SignalFrame>(4));
+  EXPECT_FALSE(ws.wait(0.2)) << "woken for a step before the threshold";
+  w.write(sample_of<vtol_msg_SignalFrame>(2));
+  EXPECT_TRUE(ws.wait(2.0)) << "not woken for the step answered last";
+  take();
+  w.write(sample_of<vtol_msg_SignalFrame>(6));
+  EXPECT_TRUE(ws.wait(2.0));
+  take();
+  EXPECT_EQ(taken, (std::vector<uint64_t>{3, 4, 2, 6})) << "the samples it slept through are taken, in order";
+  gate.open(0, 0);  // everything wakes it again
+  w.write(sample_of<vtol_msg_SignalFrame>(1));
+  EXPECT_TRUE(ws.wait(2.0));
 }
 
 // The step trace (VTOL_STEP_TRACE) of a hosted component: for every computed step, when its

@@ -144,7 +144,7 @@ struct SideforceDetector {
   vtol::bus::Reader<vtol_msg_ComponentStatus> status{participant, "ComponentStatus"};
   vtol::bus::Reader<vtol_msg_PairResidual> residuals{participant, "PairResidual"};
   vtol::bus::Writer<vtol_msg_SignalFrame> frames{participant, "SignalFrame"};
-  vtol::bus::Writer<vtol_msg_SimStep> steps{participant, "SimStep"};
+  vtol::bus::Writer<vtol_msg_SimStep> steps{participant, "SimEnd"};  // the final step
   vtol::bus::LockstepBarrier barrier{participant, {"det"}};
   ChildProcess process{{bin_path("vtol-detector"), "--config", kConfig, "--pairs", "sideforce", "--lockstep-id", "det"}};
   vtol::SignalFrame frame;
@@ -245,10 +245,13 @@ TEST_F(DetectorProcess, StopsOnSigtermAndRefusesBadFlags) {
 
 }  // namespace
 
-TEST_F(DetectorProcess, FramesFasterThanTheConfiguredRateAreAcknowledgedButNotUsed) {
-  // The models are fitted per sample at the config's rate (alfa.yaml: 20 Hz); frames at
-  // 100 Hz (10 ms apart) are all acknowledged, and one in five is stepped.
+TEST_F(DetectorProcess, FramesFasterThanTheConfiguredRateAreUsedAtItsRateAndWaitedForOnlyThere) {
+  // The models are fitted per sample at the config's rate (alfa.yaml: 20 Hz); of frames at
+  // 100 Hz (10 ms apart) one in five is stepped. Once the frames' clock is known (two equal
+  // spacings, at step 2) the detector acknowledges only the frames it uses, each StepAck
+  // naming the next, and the final step.
   SideforceDetector d;
+  vtol::bus::Reader<vtol_msg_StepAck> acks(d.participant, "StepAck");
   ASSERT_TRUE(d.started());
   auto& [participant, status, residuals, frames, steps, barrier, det, f, m] = d;
   constexpr std::uint64_t kFrames = 20;
@@ -264,4 +267,8 @@ TEST_F(DetectorProcess, FramesFasterThanTheConfiguredRateAreAcknowledgedButNotUs
   EXPECT_EQ(field_of(*summary, "accepted"), 4) << *summary;  // stamps 0, 50, 100, 150 ms
   EXPECT_EQ(field_of(*summary, "decimated"), 16) << *summary;
   EXPECT_EQ(field_of(*summary, "rejected"), 0) << *summary;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> acked;  // step, next_step
+  acks.take_each([&](const vtol_msg_StepAck& a) { acked.emplace_back(a.header.step, a.next_step); });
+  const std::vector<std::pair<std::uint64_t, std::uint64_t>> expected{{0, 1}, {1, 2}, {2, 5}, {5, 10}, {10, 15}, {15, 20}, {19, 20}};
+  EXPECT_EQ(acked, expected);
 }

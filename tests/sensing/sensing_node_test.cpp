@@ -35,7 +35,7 @@ constexpr std::int64_t kPeriod_ns = 4000000;  // 250 Hz
 class FakePlant {
  public:
   explicit FakePlant(bus::Participant& p)
-      : vehicle_state_(p, "VehicleState"), actuator_state_(p, "ActuatorState"), sim_step_(p, "SimStep"),
+      : vehicle_state_(p, "VehicleState"), actuator_state_(p, "ActuatorState"), sim_step_(p, "SimStep"), sim_end_(p, "SimEnd"),
         setpoint_(p, "ControlSetpoint"), sensor_data_(p, "SensorData"), signal_frame_(p, "SignalFrame"),
         status_(p, "ComponentStatus"), barrier_(p, {"sensing"}) {}
 
@@ -70,6 +70,7 @@ class FakePlant {
     vehicle_state_.write(vs);
     actuator_state_.write(as);
     sim_step_.write(s);
+    if (final_step) sim_end_.write(s);
   }
 
   // Writes step k (again every 0.5 s, as the plant re-sends) until sensing acks it.
@@ -121,6 +122,7 @@ class FakePlant {
   bus::Writer<vtol_msg_VehicleState> vehicle_state_;
   bus::Writer<vtol_msg_ActuatorState> actuator_state_;
   bus::Writer<vtol_msg_SimStep> sim_step_;
+  bus::Writer<vtol_msg_SimStep> sim_end_;
   bus::Writer<vtol_msg_ControlSetpoint> setpoint_;
   bus::Reader<vtol_msg_SensorData> sensor_data_;
   bus::Reader<vtol_msg_SignalFrame> signal_frame_;

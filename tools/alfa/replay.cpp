@@ -82,6 +82,7 @@ int run_replay(const ReplayOptions& o) {
   bus::Participant participant;
   bus::Writer<vtol_msg_SignalFrame> frame_writer(participant, "SignalFrame");
   bus::Writer<vtol_msg_SimStep> step_writer(participant, "SimStep");
+  bus::Writer<vtol_msg_SimStep> end_writer(participant, "SimEnd");  // the final step, what the detectors end on
   std::unique_ptr<bus::LockstepBarrier> barrier;
   if (!o.lockstep.empty()) barrier = std::make_unique<bus::LockstepBarrier>(participant, o.lockstep);
 
@@ -90,8 +91,8 @@ int run_replay(const ReplayOptions& o) {
   if (barrier && !barrier->wait_discovered(o.discovery_timeout_s)) {
     throw std::runtime_error("lockstep components not discovered within " + std::to_string(o.discovery_timeout_s) + " s");
   }
-  if (!wait_matched(frame_writer, readers, discovery_deadline) || !wait_matched(step_writer, readers, discovery_deadline)) {
-    throw std::runtime_error("fewer than " + std::to_string(readers) + " SignalFrame/SimStep readers matched within " +
+  if (!wait_matched(frame_writer, readers, discovery_deadline) || !wait_matched(end_writer, readers, discovery_deadline)) {
+    throw std::runtime_error("fewer than " + std::to_string(readers) + " SignalFrame/SimEnd readers matched within " +
                              std::to_string(o.discovery_timeout_s) + " s");
   }
 
@@ -132,11 +133,13 @@ int run_replay(const ReplayOptions& o) {
   step.final_step = true;
   step.header.step = sent == 0 ? 0 : sent - 1;
   step_writer.write(step);
+  end_writer.write(step);
   // Reliable delivery of the last samples before the writers go away with the process,
   // bounded by the time one frame may take to be acknowledged with all its re-sends.
   const auto delivery_ns = static_cast<dds_duration_t>(1e9 * o.ack_timeout_s * static_cast<double>(o.max_resends + 1));
   dds_wait_for_acks(frame_writer.handle(), delivery_ns);
   dds_wait_for_acks(step_writer.handle(), delivery_ns);
+  dds_wait_for_acks(end_writer.handle(), delivery_ns);
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   std::printf("replayed %zu of %zu frames of %s in %.2f s (resends %ld)\n", sent, frames.size(), o.sequence.c_str(),
               wall_s, resends);

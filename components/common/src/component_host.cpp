@@ -1,5 +1,6 @@
 #include "vtol/common/component_host.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "vtol/common/shutdown.hpp"
@@ -13,7 +14,7 @@ std::set<std::string> with_host_value_flags(std::set<std::string> flags) {
 }
 
 std::set<std::string> with_host_switch_flags(std::set<std::string> flags) {
-  flags.insert("no-lockstep");
+  flags.insert({"no-lockstep", "acked-by-command"});
   return flags;
 }
 
@@ -22,6 +23,7 @@ HostOptions host_options(const CommandLine& args, const std::string& default_id)
   o.id = args.get("id", default_id);
   o.lockstep_id = args.get("lockstep-id", o.id);
   o.lockstep = !args.has("no-lockstep");
+  o.acked_by_command = args.has("acked-by-command");
   o.status_period_s = args.get_double("status-period", o.status_period_s);
   o.final_grace_s = args.get_double("final-grace", o.final_grace_s);
   if (o.id.empty()) throw UsageError("--id must not be empty");
@@ -34,7 +36,7 @@ ComponentHost::ComponentHost(Participant& p, HostOptions options)
     : participant_(p),
       options_(std::move(options)),
       log_(options_.id),
-      sim_step_(p, "SimStep"),
+      sim_end_(p, "SimEnd"),
       status_writer_(p, "ComponentStatus"),
       final_step_(options_.final_grace_s),
       trace_(options_.id) {
@@ -76,7 +78,11 @@ void ComponentHost::publish_status_now() { publish_status(vtol_msg_COMPONENT_RUN
 
 void ComponentHost::compute(StepComponent& component, uint64_t step) {
   const StepContext ctx{step, trigger_->stamp_of(step)};
-  if (trace_.enabled()) {  // the written time is a lookup: not paid untraced
+  // Delivery and wake-up are traced for the steps the plant waits for (all, for a component
+  // acknowledged by the command): a detector's frames between its ticks wait, unwoken, for
+  // the next one it uses.
+  const bool awaited = options_.acked_by_command || !ack_due_ || step >= *ack_due_ || is_final(step);
+  if (trace_.enabled() && awaited) {  // the written time is a lookup: not paid untraced
     trace_.mark_at(step, "written", trigger_->written_ns(step));  // by the trigger's writer
     trace_.mark_at(step, "wake", woke_ns_);
   }
@@ -86,8 +92,12 @@ void ComponentHost::compute(StepComponent& component, uint64_t step) {
   ++counters_.steps;
   last_step_ = step;
   last_stamp_ns_ = ctx.stamp_ns;
-  if (ack_) ack_->ack(step);
-  trace_.mark(step, "acked");
+  // A detector between its frame rate's ticks, or a component acknowledged by the command:
+  // the plant waits for it next at `next_step_`. A prediction revised earlier is said at once.
+  consumes_from_ = std::max(component.next_consumed_step(ctx), step + 1);
+  next_step_ = options_.acked_by_command ? kNextStepFinal : consumes_from_;
+  acknowledge(step, ack_due_ && next_step_ < *ack_due_);
+  open_trigger();
   const double t_s = ctx.time_s();
   if (!last_status_time_s_ || t_s - *last_status_time_s_ >= options_.status_period_s - 1e-9) {
     last_status_time_s_ = t_s;
@@ -104,8 +114,28 @@ void ComponentHost::answer_repeats(StepComponent& component) {
     // The plant re-sent the step answered last (it missed the answer): answer again.
     component.resend({step, last_stamp_ns_});
     ++counters_.repeated;
-    if (ack_) ack_->ack(step);
+    // Answered again where the plant waits for it: where it was acknowledged, or the final step.
+    if (last_acked_ == step || is_final(step)) acknowledge(step, true);
   }
+}
+
+void ComponentHost::open_trigger() {
+  // In lockstep the plant releases a step only after this one's answers: frames before the
+  // next consumed step wait, unwoken, for it (or for the final step, whichever comes first).
+  if (!options_.lockstep || !last_step_) return;
+  uint64_t from = consumes_from_;
+  if (final_step_.seen()) from = std::min(from, final_step_.step());
+  trigger_->open(from, *last_step_);
+}
+
+void ComponentHost::acknowledge(uint64_t step, bool always) {
+  if (!ack_) return;
+  if (!always && ack_due_ && step < *ack_due_ && !is_final(step)) return;
+  ack_->ack(step, next_step_);
+  ++counters_.acked;
+  trace_.mark(step, "acked");
+  last_acked_ = step;
+  ack_due_ = next_step_;
 }
 
 void ComponentHost::advance(StepComponent& component) {
@@ -142,7 +172,12 @@ void ComponentHost::spin_once(StepComponent& component) {
   for (auto& in : inputs_) in->drain();
   answer_repeats(component);
   advance(component);
-  sim_step_.take_each([&](const vtol_msg_SimStep& s) { final_step_.note(s); });
+  sim_end_.take_each([&](const vtol_msg_SimStep& s) {
+    final_step_.note(s);
+    open_trigger();
+  });
+  // The final step computed before it was announced: the plant waits for everyone there.
+  if (last_step_ && is_final(*last_step_) && last_acked_ != last_step_) acknowledge(*last_step_, true);
 }
 
 bool ComponentHost::finished() const { return final_step_.done(last_step_.has_value(), last_step_.value_or(0)); }
@@ -151,8 +186,14 @@ int ComponentHost::run(StepComponent& component) {
   if (!trigger_) throw std::logic_error("component '" + options_.id + "' declared no trigger input");
   component_ = &component;
   WaitSet ws(participant_);
-  for (const auto& in : inputs_) ws.attach(in->endpoint());
-  ws.attach(sim_step_);
+  for (const auto& in : inputs_) {
+    if (&trigger_->input() == in.get()) {
+      trigger_->attach_gated(ws);
+    } else {
+      ws.attach(in->endpoint());
+    }
+  }
+  ws.attach(sim_end_);
   publish_status(vtol_msg_COMPONENT_STARTING);
   std::printf("ready\n");
   std::fflush(stdout);
@@ -164,7 +205,7 @@ int ComponentHost::run(StepComponent& component) {
   const HostCounters& c = counters_;
   log_.info("stopped after " + (last_step_ ? "step " + std::to_string(*last_step_) : std::string("no step")) + ": " +
             std::to_string(c.steps) + " computed, " + std::to_string(c.repeated) + " answered again, " +
-            std::to_string(c.skipped) + " skipped");
+            std::to_string(c.skipped) + " skipped, " + std::to_string(c.acked) + " acknowledged");
   const int code = component.finish();
   component_ = nullptr;
   return code;

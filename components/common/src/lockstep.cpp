@@ -13,8 +13,9 @@ StepAcknowledger::StepAcknowledger(Participant& p, std::string component)
   std::snprintf(sample_.header.source, sizeof sample_.header.source, "%s", component_.c_str());
 }
 
-void StepAcknowledger::ack(uint64_t step) {
+void StepAcknowledger::ack(uint64_t step, uint64_t next_step) {
   sample_.header.step = step;
+  sample_.next_step = next_step > step ? next_step : step + 1;
   writer_.write(sample_);
 }
 
@@ -31,6 +32,11 @@ LockstepBarrier::LockstepBarrier(Participant& p, std::vector<std::string> expect
 void LockstepBarrier::drain() {
   reader_.take_each([&](const vtol_msg_StepAck& a, const dds_sample_info_t& info) {
     acks_[a.header.step].insert(a.component);
+    // The newest ack says when to wait next (a re-sent older step's answer changes nothing).
+    const auto known = excused_.find(a.component);
+    if (known == excused_.end() || a.header.step >= known->second.after) {
+      excused_[a.component] = {a.header.step, std::max(a.next_step, a.header.step + 1)};
+    }
     if (trace_ && trace_->enabled()) {
       const char*& event = ack_event_[a.component];
       if (event == nullptr) event = trace_->intern(std::string("ack:") + a.component);
@@ -63,7 +69,7 @@ std::vector<std::string> LockstepBarrier::take_dropped() {
   return d;
 }
 
-std::vector<std::string> LockstepBarrier::wait_all(uint64_t step, double timeout_s) {
+std::vector<std::string> LockstepBarrier::wait_all(uint64_t step, double timeout_s, bool final_step) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
   std::vector<std::string> missing;
@@ -73,7 +79,9 @@ std::vector<std::string> LockstepBarrier::wait_all(uint64_t step, double timeout
     drop_lost_observers();
     const auto& got = acks_[step];
     for (const auto& c : expected_) {
-      if (!got.count(c)) missing.push_back(c);
+      if (got.count(c)) continue;
+      const auto e = excused_.find(c);
+      if (final_step || e == excused_.end() || step <= e->second.after || step >= e->second.until) missing.push_back(c);
     }
     if (missing.empty()) {
       // Older steps can no longer matter.

@@ -25,6 +25,13 @@ void WaitSet::attach(const Endpoint& reader) {
   check(dds_waitset_attach(waitset_, cond, cond), "attach reader " + reader.topic_name());
 }
 
+void WaitSet::attach(const Endpoint& reader, dds_querycondition_filter_fn filter) {
+  const dds_entity_t cond = check(dds_create_querycondition(reader.handle(), DDS_ANY_STATE, filter),
+                                  "create query condition for " + reader.topic_name());
+  conditions_.push_back(cond);
+  check(dds_waitset_attach(waitset_, cond, cond), "attach reader " + reader.topic_name());
+}
+
 bool WaitSet::wait(double timeout_s) {
   dds_attach_t triggered[8];
   const dds_duration_t timeout = timeout_s < 0 ? DDS_INFINITY : static_cast<dds_duration_t>(timeout_s * 1e9);

@@ -102,9 +102,22 @@ void DetectorNode::resend(const bus::StepContext& ctx) {
   for (std::size_t i = 0; i < alarm_count_; ++i) alarm_writer_.write(alarms_[i]);
 }
 
+std::uint64_t DetectorNode::next_consumed_step(const bus::StepContext& ctx) const {
+  // Far enough for any rate a detector is fitted at (frames every 4 ms, a tick every 4 s).
+  constexpr int kLookahead = 1000;
+  if (regular_spacing_ns_ <= 0) return ctx.step + 1;
+  return ctx.step + static_cast<std::uint64_t>(bank_.frames_until_use(ctx.stamp_ns, regular_spacing_ns_, kLookahead));
+}
+
 void DetectorNode::step(const bus::StepContext& ctx) {
   const vtol_msg_SignalFrame& message = *frames_.at(ctx.step);
   const std::uint64_t step = ctx.step;
+  // One frame per step at the spacing of the two steps before: the clock the next use is
+  // foreseen on. A gap or a change of spacing: every next frame is waited for until it holds.
+  const std::int64_t spacing_ns = clock_any_ && step == last_step_ + 1 ? message.header.stamp_ns - last_stamp_ns_ : 0;
+  regular_spacing_ns_ = spacing_ns > 0 && spacing_ns == clock_spacing_ns_ ? spacing_ns : 0;
+  clock_spacing_ns_ = spacing_ns;
+  clock_any_ = true;
   if (handled_any_ && step > last_step_ + 1) counters_.missed_steps += static_cast<long>(step - last_step_ - 1);
   handled_any_ = true;
   last_step_ = step;

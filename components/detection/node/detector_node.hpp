@@ -8,7 +8,10 @@
 //   period of simulation time, and at stop
 //
 // Bad frames (pair count or name malformed, a non-finite number in a valid pair, a stamp that
-// does not increase) are rejected, counted, logged and acknowledged, never stepped. A
+// does not increase) are rejected, counted, logged and acknowledged, never stepped. Frames
+// between the ticks of the configuration's frame rate are skipped (RateLimitedBank) and, on
+// the plant's clock, not acknowledged: each StepAck names the step of the next frame to use
+// (next_consumed_step), the plant waits for the detector there only. A
 // re-sent frame (the producer's barrier timed out) has its outputs written again, nothing
 // recomputed. Gaps in header.step (frames lost before they reached us) are counted.
 #pragma once
@@ -47,6 +50,9 @@ class DetectorNode final : public bus::StepComponent {
 
   void step(const bus::StepContext& ctx) override;
   void resend(const bus::StepContext& ctx) override;
+  // The step of the next frame the bank will use, when frames come one per step at a constant
+  // spacing (the plant's clock); else the next step. The plant waits for it only there.
+  std::uint64_t next_consumed_step(const bus::StepContext& ctx) const override;
   bus::ComponentHealth health() const override;
 
   const DetectorNodeCounters& counters() const { return counters_; }
@@ -72,6 +78,10 @@ class DetectorNode final : public bus::StepComponent {
   bool handled_any_ = false;
   std::uint64_t last_step_ = 0;
   std::int64_t last_stamp_ns_ = 0;
+  // The frames' clock: spacing of the last two steps, and whether the two before agreed.
+  bool clock_any_ = false;
+  std::int64_t clock_spacing_ns_ = 0;
+  std::int64_t regular_spacing_ns_ = 0;  // 0: not one frame per step at a constant spacing
   DetectorNodeCounters counters_;
 };
 

@@ -16,6 +16,7 @@
 // which in lockstep it does not), a step still missing a join is skipped (counted).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <iterator>
@@ -41,10 +42,15 @@ struct HostOptions {
   double status_period_s = 1.0;   // ComponentStatus period, simulation time (sample stamps)
   double final_grace_s = 2.0;     // stop this long after the final step is announced, answered or not
   double poll_s = 0.5;            // wake-up period for shutdown and the final-step grace
+  // The component's step k ends before the ActuatorCommand k the plant waits for anyway
+  // (sensing, controller, allocator: the command is made of their outputs), so that command
+  // is its acknowledgement: it acknowledges the first step it computes (and each re-sent
+  // one of those) and the final step, no other (`--acked-by-command`).
+  bool acked_by_command = false;
 };
 
 // The flags every node takes, the same everywhere: --id NAME, --lockstep-id NAME,
-// --status-period S, --final-grace S (values) and --no-lockstep (a switch).
+// --status-period S, --final-grace S (values), --no-lockstep and --acked-by-command (switches).
 std::set<std::string> with_host_value_flags(std::set<std::string> flags);
 std::set<std::string> with_host_switch_flags(std::set<std::string> flags);
 // Reads them from a CommandLine built with the lists above; UsageError on a bad value.
@@ -79,6 +85,13 @@ class StepComponent {
   virtual void step(const StepContext& ctx) = 0;
   // The plant re-sent the step last computed: write its outputs again (no recompute).
   virtual void resend(const StepContext& ctx) = 0;
+  // After step(ctx): the first later step whose trigger this component may use (a detector
+  // fitted at a lower rate than its frames come: its frame rate's next tick). The plant
+  // waits for it next at that step; the steps between are computed and not acknowledged, so
+  // it must never be later than a step whose outputs anyone needs by the step after it. The
+  // host is not woken for the triggers between (taken with the next one), so the trigger's
+  // history must hold them (SignalFrame keeps 64).
+  virtual uint64_t next_consumed_step(const StepContext& ctx) const { return ctx.step + 1; }
   virtual ComponentHealth health() const = 0;
   // After the loop ends: log what the run did; the process's exit code.
   virtual int finish() { return 0; }
@@ -162,6 +175,48 @@ class StepInput final : public HostInput {
   std::vector<uint64_t> arrived_;
 };
 
+// What wakes a host's loop for its trigger: a sample of a step >= `from` (the next step the
+// component consumes: a detector sleeps through the frames between its frame rate's ticks,
+// taken in order with the next one it wakes for), or of step `again` (the step computed last,
+// which the plant may re-send). Cyclone's query-condition filter takes no argument, so the
+// two steps live in one of kSlots static slots per sample type; without a free slot the
+// host wakes for every sample (available() false).
+template <typename T>
+class StepGate {
+ public:
+  static constexpr int kSlots = 8;
+  StepGate() {
+    for (int i = 0; i < kSlots && slot_ < 0; ++i) {
+      if (!used_[i].exchange(true)) slot_ = i;
+    }
+    if (slot_ >= 0) open(0, 0);
+  }
+  ~StepGate() {
+    if (slot_ >= 0) used_[slot_].store(false);
+  }
+  StepGate(const StepGate&) = delete;
+  StepGate& operator=(const StepGate&) = delete;
+  bool available() const { return slot_ >= 0; }
+  dds_querycondition_filter_fn filter() const { return kFilters[slot_]; }
+  void open(uint64_t from, uint64_t again) {
+    again_[slot_].store(again, std::memory_order_relaxed);
+    from_[slot_].store(from, std::memory_order_relaxed);
+  }
+
+ private:
+  template <int S>
+  static bool pass(const void* sample) {
+    const uint64_t step = static_cast<const T*>(sample)->header.step;
+    return step >= from_[S].load(std::memory_order_relaxed) || step == again_[S].load(std::memory_order_relaxed);
+  }
+  static constexpr dds_querycondition_filter_fn kFilters[kSlots] = {&pass<0>, &pass<1>, &pass<2>, &pass<3>,
+                                                                    &pass<4>, &pass<5>, &pass<6>, &pass<7>};
+  inline static std::atomic<uint64_t> from_[kSlots]{};
+  inline static std::atomic<uint64_t> again_[kSlots]{};
+  inline static std::atomic<bool> used_[kSlots]{};
+  int slot_ = -1;
+};
+
 // A topic whose every sample goes to a callback, in arrival order, before the step inputs
 // are looked at (fault reports, alarms, allocation feedback).
 template <typename T>
@@ -207,6 +262,7 @@ struct HostCounters {
   uint64_t steps = 0;        // computed
   uint64_t repeated = 0;     // answered again
   uint64_t skipped = 0;      // dropped, a join missing, once a newer step was held
+  uint64_t acked = 0;        // StepAcks written (re-sent steps' included)
 };
 
 class ComponentHost {
@@ -268,6 +324,9 @@ class ComponentHost {
     virtual int64_t written_ns(uint64_t step) const = 0;
     virtual const HostInput& input() const = 0;
     virtual void forget_before(uint64_t step) = 0;
+    // Attaches the trigger to `ws`, waking only as open() says where a gate is free.
+    virtual void attach_gated(WaitSet& ws) = 0;
+    virtual void open(uint64_t from, uint64_t again) = 0;
   };
   template <typename T>
   class TriggerView final : public Trigger {
@@ -280,9 +339,21 @@ class ComponentHost {
     int64_t written_ns(uint64_t step) const override { return in_.written_ns(step); }
     const HostInput& input() const override { return in_; }
     void forget_before(uint64_t step) override { in_.forget_before(step); }
+    void attach_gated(WaitSet& ws) override {
+      gate_ = std::make_unique<StepGate<T>>();
+      if (gate_->available()) {
+        ws.attach(in_.endpoint(), gate_->filter());
+      } else {
+        ws.attach(in_.endpoint());
+      }
+    }
+    void open(uint64_t from, uint64_t again) override {
+      if (gate_ && gate_->available()) gate_->open(from, again);
+    }
 
    private:
     StepInput<T>& in_;
+    std::unique_ptr<StepGate<T>> gate_;
   };
 
   template <typename In>
@@ -296,6 +367,10 @@ class ComponentHost {
   void advance(StepComponent& component);
   void answer_repeats(StepComponent& component);
   void make_ack_when_heard();
+  void open_trigger();
+  // Acknowledges `step` if the plant waits for this component there (or `always`).
+  void acknowledge(uint64_t step, bool always);
+  bool is_final(uint64_t step) const { return final_step_.seen() && step == final_step_.step(); }
   void publish_status(int state);
 
   Participant& participant_;
@@ -304,7 +379,7 @@ class ComponentHost {
   std::vector<std::unique_ptr<HostInput>> inputs_;
   std::unique_ptr<Trigger> trigger_;
   std::vector<Join> joins_;
-  Reader<vtol_msg_SimStep> sim_step_;
+  Reader<vtol_msg_SimStep> sim_end_;     // SimEnd: the final step, once (not every SimStep: no wake-up per step)
   Writer<vtol_msg_ComponentStatus> status_writer_;
   std::optional<StepAcknowledger> ack_;
   FinalStepWatch final_step_;
@@ -312,6 +387,10 @@ class ComponentHost {
   int64_t woke_ns_ = 0;                  // when the last pass of the loop began (traced runs only)
   StepComponent* component_ = nullptr;   // while run() or spin_once() is on the stack
   std::optional<uint64_t> last_step_;
+  std::optional<uint64_t> ack_due_;      // the next step the plant waits for us at (none: every step)
+  std::optional<uint64_t> last_acked_;
+  uint64_t next_step_ = 0;               // what the last computed step said of the next one
+  uint64_t consumes_from_ = 0;           // the component's next consumed step (the trigger's gate)
   int64_t last_stamp_ns_ = 0;
   std::optional<double> last_status_time_s_;
   HostCounters counters_;

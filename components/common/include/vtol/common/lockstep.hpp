@@ -51,6 +51,7 @@ class FinalStepWatch {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - seen_at_).count() > grace_s_;
   }
   bool seen() const { return seen_; }
+  uint64_t step() const { return step_; }  // the final step, once seen()
 
  private:
   double grace_s_;
@@ -59,10 +60,16 @@ class FinalStepWatch {
   std::chrono::steady_clock::time_point seen_at_{};
 };
 
+// What a StepAck's next_step says when the plant need not wait for the component again
+// before the final step (its outputs reach the plant in what the plant consumes).
+constexpr uint64_t kNextStepFinal = UINT64_MAX;
+
 class StepAcknowledger {
  public:
   StepAcknowledger(Participant& p, std::string component);
-  void ack(uint64_t step);
+  // Done with `step`; the plant waits for this component next at `next_step` (<= step: at
+  // step + 1; kNextStepFinal: at the final step only).
+  void ack(uint64_t step, uint64_t next_step = 0);
   const std::string& component() const { return component_; }
 
  private:
@@ -71,6 +78,10 @@ class StepAcknowledger {
   vtol_msg_StepAck sample_{};
 };
 
+// A component is waited for at the steps it asked for: every step, unless its last StepAck
+// named a later next_step (a detector between the ticks of its frame rate; a component whose
+// outputs reach the plant in the ActuatorCommand it waits for anyway); every component at
+// the final step. Until its first StepAck, at every step.
 // Observers (the per-pair detectors) are waited for like every other component while their
 // StepAck writer lives; one whose writer is gone (its process ended, or died and its lease
 // expired) is dropped for the rest of the run, so a lost observer cannot stall the loop
@@ -81,9 +92,10 @@ class LockstepBarrier {
   LockstepBarrier(Participant& p, std::vector<std::string> expected_components,
                   std::vector<std::string> observers = {});
 
-  // Blocks until every expected component has acknowledged `step`, or the timeout passes.
-  // Returns the components still missing (empty on success). Acks for other steps are kept.
-  std::vector<std::string> wait_all(uint64_t step, double timeout_s);
+  // Blocks until every expected component due at `step` (every one at a final step) has
+  // acknowledged it, or the timeout passes. Returns the components still missing (empty on
+  // success). Acks for other steps are kept.
+  std::vector<std::string> wait_all(uint64_t step, double timeout_s, bool final_step = false);
   // Blocks until a StepAck writer of every expected component is matched (discovery done).
   bool wait_discovered(double timeout_s);
   // Everyone waited for now: the components, and the observers not dropped.
@@ -103,6 +115,11 @@ class LockstepBarrier {
   Reader<vtol_msg_StepAck> reader_;
   WaitSet waitset_;
   std::map<uint64_t, std::set<std::string>> acks_;
+  struct Excused {
+    uint64_t after = 0;   // its newest acknowledged step
+    uint64_t until = 0;   // the next step it asked to be waited for at: not waited for between
+  };
+  std::map<std::string, Excused> excused_;
   StepTrace* trace_ = nullptr;
   std::map<std::string, const char*> ack_event_;  // component -> its interned trace event
 };

@@ -20,6 +20,9 @@ class WaitSet {
 
   // Wakes when `reader` holds any sample.
   void attach(const Endpoint& reader);
+  // Wakes when `reader` holds a sample `filter` passes (a query condition: the filter runs
+  // on Cyclone's receive thread as each sample arrives).
+  void attach(const Endpoint& reader, dds_querycondition_filter_fn filter);
   // Blocks until data, wake() or timeout. Returns false on timeout or wake, true on data.
   bool wait(double timeout_s);
   // Makes a current or the next wait() return at once (thread-safe).

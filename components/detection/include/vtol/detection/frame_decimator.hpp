@@ -29,6 +29,18 @@ class FrameDecimator {
     return difference_ns(stamp_ns, last_used_stamp_ns_) < period_ns_ - 0.5 * input_spacing_ns_;
   }
 
+  // How many frames after the one stamped `stamp_ns` the next one to use comes, if frames go
+  // on one every `spacing_ns` (exact for the plant's clock, one frame per control step): 1
+  // when the next frame is used; `limit` when none of the next `limit` would be. Nothing is
+  // changed: the decisions of skip() on those frames, made on a copy.
+  int frames_until_use(std::int64_t stamp_ns, std::int64_t spacing_ns, int limit) const {
+    FrameDecimator ahead = *this;
+    for (int i = 1; i < limit; ++i) {
+      if (!ahead.skip(stamp_ns + static_cast<std::int64_t>(i) * spacing_ns)) return i;
+    }
+    return limit;
+  }
+
   // The frame stamped `stamp_ns` went through the bank.
   void used(std::int64_t stamp_ns) {
     used_any_ = true;

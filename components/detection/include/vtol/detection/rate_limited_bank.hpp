@@ -26,6 +26,11 @@ class RateLimitedBank {
   // kStepped: result() holds this frame's residuals and alarm changes.
   FrameOutcome step(const SignalFrame& frame);
   const FrameResult& result() const { return *result_; }
+  // Frames after the one stamped `stamp_ns` until the next stepped one, if frames go on one
+  // every `spacing_ns` (FrameDecimator::frames_until_use).
+  int frames_until_use(std::int64_t stamp_ns, std::int64_t spacing_ns, int limit) const {
+    return decimator_.frames_until_use(stamp_ns, spacing_ns, limit);
+  }
   const DetectorBank& bank() const { return bank_; }
 
  private:
