@@ -3,7 +3,7 @@
 //   vtol-topic list [--wait S]                      discovered topics, types, endpoints
 //   vtol-topic echo TOPIC [--count N] [--timeout S] samples as `field: value unit`
 //   vtol-topic hz TOPIC [--window S] [--duration S] sample rate
-//   vtol-topic record --out DIR (TOPIC... | --all) [--duration S] [--until-final-step]
+//   vtol-topic record --out DIR (TOPIC... | --all) [--duration S] [--until-final-step] [--pass-ms MS]
 //
 // Common: --domain N (else $VTOL_DOMAIN_ID, else 0), --qos FILE (else config/qos.yaml).
 #include <cstdio>
@@ -14,7 +14,7 @@
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-topic", [&] {
-    const vtol::CommandLine args(argc, argv, {"domain", "qos", "wait", "count", "timeout", "window", "duration", "out", "drain"},
+    const vtol::CommandLine args(argc, argv, {"domain", "qos", "wait", "count", "timeout", "window", "duration", "out", "drain", "pass-ms"},
                                  {"all", "until-final-step", "help"});
     if (args.has("help") || args.positional().empty()) {
       std::printf("usage: vtol-topic list|echo TOPIC|hz TOPIC|record --out DIR (TOPIC...|--all) [options]\n");

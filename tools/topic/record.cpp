@@ -1,13 +1,19 @@
 // `vtol-topic record --out DIR [TOPIC... | --all]`: one CSV per topic, a header of field
 // names with units, one row per sample in arrival order. Stops on SIGINT/SIGTERM, after
 // --duration, or (with --until-final-step) once the plant announces the final lockstep
-// step and the remaining samples have drained. Files are flushed as samples arrive, so a
-// killed recorder loses at most the samples in flight.
+// step and the remaining samples have drained. Files are flushed after every pass, so a
+// killed recorder loses at most the samples in flight and those of one pass.
+//
+// A pass takes what every topic holds, at most one pass every --pass-ms (default 5 ms): the
+// readers keep all history, so nothing is lost between passes, and the recorder is not woken
+// for each of the ~20 samples of every lockstep step (it was, on the same 2 cores as the
+// loop it records: docs/BENCHMARKS.md, "Cutting the handshake").
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
@@ -34,6 +40,8 @@ int record_topics(bus::Participant& p, const CommandLine& args) {
   const double duration_s = args.get_double("duration", 0);
   const double drain_s = args.get_double("drain", 0.5);
   const bool until_final = args.has("until-final-step");
+  const double pass_s = args.get_double("pass-ms", 5.0) * 1e-3;
+  if (!(pass_s >= 0.0 && pass_s <= 1.0)) throw UsageError("--pass-ms must be in [0, 1000]");
   std::vector<std::string> topics(args.positional().begin() + 1, args.positional().end());
   if (args.has("all")) {
     if (!topics.empty()) throw UsageError("record takes TOPIC names or --all, not both");
@@ -61,8 +69,12 @@ int record_topics(bus::Participant& p, const CommandLine& args) {
   const auto start = Clock::now();
   Clock::time_point final_seen{};
   bool final_step = false;
+  Clock::time_point pass_began{};
   while (!ShutdownSignal::requested()) {
+    const auto next_pass = pass_began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(pass_s));
+    if (Clock::now() < next_pass) std::this_thread::sleep_until(next_pass);
     ws.wait(0.1);
+    pass_began = Clock::now();
     for (auto& r : recordings) {
       const bool is_step = r.reader->topic_name() == "SimStep";
       const int n = r.reader->take_each([&](const void* sample) {
