@@ -23,6 +23,7 @@
 #   DETECTION_CONFIG  detector bank and its processes in place of the scenario's files.detection
 #                     (default config/detection/tiltrotor.yaml)
 #   VTOL_BIN          directory of the executables (default: found on PATH)
+#   VTOL_PIN          1: pin the control chain to the last CPU, the rest to the others
 #   VTOL_SCENARIO_DESCRIPTION  `describe`'s output for SCENARIO, when the caller has it
 #                     (deploy/run.sh): saves loading the scenario at every start
 #   VTOL_SECURITY     a directory made by deploy/security/make_security.sh: the component joins
@@ -88,6 +89,20 @@ secure_as() {
 detector_ids() { "$(exe vtol-detector)" --config "$detection_file" --list-processes | cut -d' ' -f1; }
 join_ids() { local out="" id; for id in "$@"; do out+="${out:+,}$id"; done; echo "$out"; }
 
+# VTOL_PIN=1 (deploy/run.sh --pin): the control chain, one step's serial path (plant,
+# sensing, controller, allocator), on the last CPU, every other process on the others, so
+# the detectors, the judge and the recorder do not preempt it (docs/BENCHMARKS.md: 13 %
+# faster on the 2-core VM). Off by default: runs side by side (a test suite, a matrix)
+# would stack their chains on one CPU.
+if [[ "${VTOL_PIN:-0}" == 1 && "$component" != describe && "$component" != detector-ids ]] && command -v taskset >/dev/null; then
+  cpus=$(nproc)
+  if [[ $cpus -ge 2 ]]; then
+    case "$component" in
+      plant|sensing|controller|allocator) taskset -pc "$((cpus - 1))" $$ >/dev/null ;;
+      *) taskset -pc "0-$((cpus - 2))" $$ >/dev/null ;;
+    esac
+  fi
+fi
 case "$component" in
   describe)
     echo "$describe"

@@ -2,7 +2,7 @@
 # The main job: flies one scenario end to end with every component as its own process over
 # DDS, records every topic, prints progress and a verdict, draws the figures.
 #
-#   deploy/run.sh SCENARIO [--knowledge known|unaware|identified|both|all] [--realtime] [--solver NAME]
+#   deploy/run.sh SCENARIO [--knowledge known|unaware|identified|both|all] [--realtime] [--pin] [--solver NAME]
 #                 [--sensors FILE] [--supervision FILE] [--partition MAP [--netem ARGS]] [--security DIR]
 #                 [--out DIR]
 #
@@ -16,6 +16,9 @@
 #                and identified. Default known. A nominal scenario flies once, with the
 #                identifier on board when the choice is identified or all.
 #   --realtime   pace on the wall clock instead of lockstep
+#   --pin        the control chain (plant, sensing, controller, allocator) on the last CPU,
+#                every other process on the others (faster on a 2-core machine running one
+#                job; not for jobs side by side)
 #   --solver     allocator solver override (ipopt, pinv, ...)
 #   --sensors    sensor suite file in place of the scenario's (for example
 #                config/sensing/no_actuator_feedback.yaml)
@@ -47,7 +50,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-usage() { sed -n '2,45p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,48p' "$0" | sed 's/^# \{0,1\}//'; }
 [[ $# -ge 1 ]] || { usage >&2; exit 2; }
 case "$1" in -h|--help) usage; exit 0 ;; esac
 scenario=$1
@@ -65,6 +68,7 @@ while [[ $# -gt 0 ]]; do
   case "$1" in
     --knowledge) knowledge=${2:?--knowledge needs known, unaware, identified, both or all}; shift 2 ;;
     --realtime) mode=realtime; shift ;;
+    --pin) export VTOL_PIN=1; shift ;;
     --solver) solver=${2:?--solver needs a name}; shift 2 ;;
     --out) out_root=${2:?--out needs a directory}; shift 2 ;;
     --sensors) sensors_override=${2:?--sensors needs a file}; shift 2 ;;
