@@ -11,16 +11,22 @@ median and p99 over the steps of each hop:
                       wake-up, and queueing behind the other processes on the cores
   <c> take+join       wake -> step begins (samples taken, joins checked)
   <c> compute+write   step begins -> every output written
-  <c> ack write       outputs written -> its StepAck written
+  <c> ack write       outputs written -> its StepAck written (the steps it acknowledges:
+                      a detector those it uses, sensing, controller and allocator, whose
+                      step the ActuatorCommand acknowledges, only the first and the last)
   <c> ack delivery    StepAck written -> the plant takes it
-  plant published -> last ack   the plant waiting in its barrier
-  plant last ack -> release     the step's ActuatorCommand taken
+  allocator command delivery   the allocator's outputs written -> the plant takes the
+                      ActuatorCommand of the step
+  plant published -> last answer   the plant waiting for the StepAcks and the command
+  plant last answer -> release     the release after the last of them
   plant physics       the control period's physics steps
   plant loop          physics done -> the next step's publish begins
   step period         publish k -> publish k+1
 
 A consumer can wake on its trigger while the producer still writes its later outputs, so the
 hops of one chain overlap a little and do not add up to the step exactly.
+A component's delivery+wake counts the steps the plant waits for it at (a detector's frames
+between its ticks are taken, unwoken, with the next one it uses).
 The wake counted is the one of the pass that computed the step: for a component whose joins
 arrive after its trigger (the scenario's ActuatorCommand k, after its VehicleState k) its
 delivery+wake row holds the wait for those joins.
@@ -90,12 +96,16 @@ def breakdown(traces, skip_steps):
             hops.add(f"{c} compute+write", e.get("begin"), e.get("end"))
             hops.add(f"{c} ack write", e.get("end"), e.get("acked"))
             hops.add(f"{c} ack delivery", e.get("acked"), p.get("ack:" + c))
+        if "allocator" in traces:
+            hops.add("allocator command delivery", traces["allocator"].get(k, {}).get("end"), p.get("command"))
         acks = {ev[4:]: t for ev, t in p.items() if ev.startswith("ack:")}
+        if "command" in p:
+            acks["ActuatorCommand"] = p["command"]
         if acks:
             last = max(acks, key=acks.get)
             last_ack[last] += 1
-            hops.add("plant published -> last ack", p.get("published"), acks[last])
-            hops.add("plant last ack -> release", acks[last], p.get("released"))
+            hops.add("plant published -> last answer", p.get("published"), acks[last])
+            hops.add("plant last answer -> release", acks[last], p.get("released"))
         hops.add("plant physics", p.get("released"), p.get("stepped"))
         hops.add("plant loop", p.get("stepped"), plant[k + 1].get("publish"))
         hops.add("step period", p.get("publish"), plant[k + 1].get("publish"))
@@ -139,7 +149,7 @@ def main():
     for name, values in hops.us.items():
         p50 = statistics.median(values)
         print(f"{name:<40} {p50:8.1f} {percentile(values, 0.99):8.1f} {100.0 * p50 / period:17.0f}%")
-    print("last StepAck to arrive: " + ", ".join(f"{c} {100.0 * m / n:.0f}%" for c, m in sorted(last_ack.items(), key=lambda x: -x[1])))
+    print("last answer to arrive (a StepAck or the ActuatorCommand): " + ", ".join(f"{c} {100.0 * m / n:.0f}%" for c, m in sorted(last_ack.items(), key=lambda x: -x[1])))
 
 
 if __name__ == "__main__":
