@@ -8,7 +8,8 @@
 //
 // Lockstep: before step 0 it waits for the StepAck writer of every listed component and for
 // an ActuatorCommand writer (and, in either mode, for `wait_readers` readers of its truth). Per step k it writes the truth of k and SimStep k, waits for
-// every ack of k, then for the ActuatorCommand whose header.step is k, applies it and
+// the acks of k of every component due at k (each StepAck names the next step its component
+// is due at; every component at the final step), then for the ActuatorCommand whose header.step is k, applies it and
 // integrates one control period. Whenever the acks or the command are missing after
 // `resend_after_s` it logs who is missing and writes step k's samples again (components
 // answer a repeated step idempotently); after `give_up_after_s` on one step it stops with
@@ -21,7 +22,8 @@
 // is in ComponentStatus.
 //
 // The last step is the one at the scenario's duration, or `end_after_crash_s` after a
-// crash; it carries SimStep.final_step and is not integrated further. Commands pass the
+// crash; it carries SimStep.final_step, is written again alone on SimEnd (what hosted
+// components end on) and is not integrated further. Commands pass the
 // plant's own checks (NaN/Inf rejected, out of range clamped, both counted); a
 // FaultInjection is scheduled at its at_time_s or refused with a logged reason. Scenario
 // faults are the plant's already.
@@ -58,7 +60,7 @@ struct PlantNodeOptions {
   ClockMode mode = ClockMode::kLockstep;
   std::vector<std::string> lockstep_components;  // StepAck.component names to wait for
   std::vector<std::string> lockstep_observers;   // waited for while alive (bus::LockstepBarrier)
-  // Before step 0 (either mode): VehicleState and SimStep each have this many matched
+  // Before step 0 (either mode): VehicleState, and SimStep and SimEnd together, have this many matched
   // readers, so observers such as a recorder miss nothing of the run.
   int wait_readers = 0;
   double duration_s = 10.0;                     // simulated time of the last step

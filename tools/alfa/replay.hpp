@@ -2,7 +2,7 @@
 // the sensing path for recorded flights. The frames are exactly those `vtol-alfa eval`
 // assembles (frame_assembly.hpp, the `frames:` section of the config), with header.step =
 // frame index and header.stamp_ns = frame stamp; a SimStep of the same step follows each
-// frame, and a SimStep with final_step = true ends the flight.
+// frame, and a SimStep with final_step = true, written again on SimEnd, ends the flight.
 //
 // Pacing: --speed X replays at X times the recorded rate; --fast as fast as allowed. With
 // --lockstep ID1,ID2 the replay is the clock of the lockstep protocol: after frame k it
@@ -10,7 +10,7 @@
 // as the plant does), so no reader's keep-last history can overflow and no frame is lost.
 // Without --lockstep a fast replay can outrun a slow reader (SignalFrame is reliable keep-last
 // 64); the detector then counts the step gaps. Before the first frame it waits for the
-// SignalFrame and SimStep readers (and the StepAck writers) to be matched.
+// SignalFrame and SimEnd readers (and the StepAck writers) to be matched.
 #pragma once
 
 #include <string>

@@ -9,6 +9,8 @@
 #                                vtol-scenario-loop (its own wall time of the loop)
 #   loop/lockstep_rtf/detector_processes_N   the same with the pairs hosted by N detector
 #                                processes (the pairs, and so the work, unchanged)
+#   loop/lockstep_rtf/pinned     the same as loop/lockstep_rtf with deploy/run.sh --pin (the
+#                                control chain on one CPU, every other process on the others)
 #   loop/lockstep_job_rtf        the same over the whole run.sh (start, discovery, flight,
 #                                shutdown, figures) beside the whole vtol-scenario-loop process
 #   dds/roundtrip_p50_us, _p99_us            SimStep -> StepAck to a vtol-bus-peer process
@@ -20,6 +22,9 @@
 #                                beside the ddsperf round trip
 #   loop/step/<hop>_p50_us       one more lockstep flight with VTOL_STEP_TRACE set: each hop of
 #                                a step (tools/step_trace.py) beside the step period
+#   loop/step/wakeups_per_step, cpu_us_per_step   the same flight: threads woken per step
+#                                over every process (beside their number) and CPU time per step
+#                                (beside the in-process loop's time per step), tools/wakeups.py
 # Prints: name<TAB>value<TAB>unit<TAB>baseline_name<TAB>baseline_value
 #
 #   [BENCH_SCENARIO=hover_nominal] [BENCH_DETECTOR_PROCESSES="1 4"] tools/bench.d/loop.sh
@@ -84,6 +89,10 @@ for n in ${BENCH_DETECTOR_PROCESSES:-1 4}; do
   printf 'loop/lockstep_rtf/detector_processes_%s\t%s\tx\tloop/inprocess_rtf\t%s\n' "$n" "$(ratio "$duration" "$flight_s")" "$inprocess_rtf"
 done
 
+times=$(DETECTION_CONFIG=$detection fly_lockstep "$out/pinned" --pin)
+read -r flight_s _ <<<"$times"
+printf 'loop/lockstep_rtf/pinned\t%s\tx\tloop/inprocess_rtf\t%s\n' "$(ratio "$duration" "$flight_s")" "$inprocess_rtf"
+
 # Realtime: the same stack paced on the wall clock; latency measured while it flies.
 DETECTION_CONFIG=$detection BUILD_DIR=$build deploy/run.sh "$scenario" --realtime --out "$out/realtime" >/dev/null 2>&1 &
 job=$!
@@ -94,5 +103,9 @@ printf 'loop/realtime_p99_us\t%s\tus\tdds/ddsperf_p99_us\t%s\n' "$(sed -n 's/^p9
 
 # Where a lockstep step goes: one traced flight, each hop beside the step period.
 mkdir -p "$out/trace"
+python3 tools/wakeups.py "$VTOL_DOMAIN_ID" "$out/traced/*/*/logs/plant.log" --rows loop/step --inprocess-s "$loop_s" \
+  >"$out/wakeups.rows" &
+sampler=$!
 VTOL_STEP_TRACE=$out/trace DETECTION_CONFIG=$detection fly_lockstep "$out/traced" >/dev/null
+wait "$sampler" && cat "$out/wakeups.rows"
 python3 tools/step_trace.py "$out/trace" --rows loop/step

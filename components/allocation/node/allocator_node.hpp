@@ -9,7 +9,7 @@
 // then in every run: which step first knows a fault never depends on which sample the
 // network delivers first. It writes ActuatorCommand k and AllocationStatus k, then
 // acknowledges k. A repeated step is answered again without solving twice. Stops on
-// SimStep.final_step or SIGTERM.
+// the final step (SimEnd) or SIGTERM.
 #pragma once
 
 #include <optional>

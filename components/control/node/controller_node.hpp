@@ -2,7 +2,7 @@
 // is converted at the edge, fed to FlightController::step, and WrenchSetpoint k and
 // ControlSetpoint k are written, then k is acknowledged (lockstep). A repeated step (the
 // plant re-sends after a lost handshake) re-publishes the outputs of k without stepping the
-// controller again. Stops on SimStep.final_step or SIGTERM.
+// controller again. Stops on the final step (SimEnd) or SIGTERM.
 //
 // Saturation feedback (option allocation_feedback): the moment the allocator could not
 // deliver (AllocationStatus desired minus achieved) reaches the controller before its next

@@ -9,7 +9,7 @@
 // The detectors' Alarms are evidence too (FaultIdentifier::on_alarm): an Alarm of frame j
 // counts from step j+1 on, the same in every run (the in-process loop does the same); one
 // heard after that step was computed counts at once and is logged as late.
-// Stops on SimStep.final_step or SIGTERM.
+// Stops on the final step (SimEnd) or SIGTERM.
 #pragma once
 
 #include <string>

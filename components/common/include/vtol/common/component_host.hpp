@@ -8,8 +8,12 @@
 //   - joining: step k is computed once its trigger and every awaited join are held;
 //   - a repeated step (the plant re-sent it) is answered again, not computed twice;
 //   - the StepAck, made once the writers of the trigger and of every awaited join are
-//     matched (a plant that waits for the ack writer before step 0 is then heard);
-//   - the final-step watch, ComponentStatus (at the first step, then every
+//     matched (a plant that waits for the ack writer before step 0 is then heard), written
+//     at the steps the plant waits for it at: each names the next (next_consumed_step:
+//     a detector's frame rate's next tick; with acked_by_command the final step, the
+//     ActuatorCommand acknowledging the rest), and the final step;
+//   - waking for the trigger only from the next consumed step on (StepGate);
+//   - the final-step watch on SimEnd, ComponentStatus (at the first step, then every
 //     status_period_s of simulation time, and STOPPING at the end), the `ready` line and
 //     shutdown on SIGTERM.
 // Nothing stalls on a slow partner: once a newer trigger is held (the plant has moved on,

@@ -6,7 +6,8 @@
 // header.step = k, then acknowledges k on StepAck. In lockstep mode the plant integrates
 // step k -> k+1 only after every expected component has acknowledged k, so a run is
 // deterministic however slow the machine; in realtime mode it does not wait and the same
-// components simply keep up. SimStep announces each step (and the final one) for observers.
+// components simply keep up. SimStep announces each step for observers (the recorder); SimEnd,
+// the final step alone, is what every hosted component ends on.
 //
 // StepAcknowledger is the component side; LockstepBarrier the plant side.
 #pragma once
@@ -34,7 +35,7 @@ void stamp(T& sample, uint64_t step, int64_t stamp_ns, const std::string& source
 }
 
 // A component stops after it has answered the final step, not on hearing of it: the
-// SimStep announcing the final step can arrive before that step's inputs do. If the final
+// SimEnd announcing the final step can arrive before that step's inputs do. If the final
 // step's inputs never come (a component upstream died), it stops after a grace period.
 class FinalStepWatch {
  public:
