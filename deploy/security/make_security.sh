@@ -38,12 +38,12 @@ for p in auth ac crypto; do
 done
 
 # What each identity's process publishes and subscribes, from its node code. Every process on
-# the component host (components/common/src/component_host.cpp) reads SimStep and writes
-# StepAck and ComponentStatus. "*" is every topic.
+# the component host (components/common/src/component_host.cpp) reads SimEnd (the final
+# step) and writes StepAck and ComponentStatus. "*" is every topic.
 host_pub="StepAck ComponentStatus"
-host_sub="SimStep"
+host_sub="SimEnd"
 declare -A pub sub
-pub[plant]="VehicleState ActuatorState SimStep ComponentStatus"           # sim/node/plant_node.cpp
+pub[plant]="VehicleState ActuatorState SimStep SimEnd ComponentStatus"    # sim/node/plant_node.cpp
 sub[plant]="ActuatorCommand FaultInjection StepAck"
 pub[sensing]="SensorData SignalFrame $host_pub"                           # components/sensing/node
 sub[sensing]="VehicleState ActuatorState ControlSetpoint $host_sub"

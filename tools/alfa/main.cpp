@@ -10,7 +10,7 @@
 // eval: manifest -> per sequence: frames (frame_assembly) -> DetectorBank::step per frame ->
 // alarms -> protocol verdict -> table or JSON, per folder and pooled.
 // cv: cross-validation of the config's declared free parameters (cross_validation.hpp).
-// replay: one sequence's frames -> SignalFrame + SimStep topics (replay.hpp).
+// replay: one sequence's frames -> SignalFrame + SimStep topics, the last also on SimEnd (replay.hpp).
 // Data folders: --data (comma-separated), else $VTOL_ALFA_DIR, else ../shared/alfa; each
 // folder's manifest is <dir>/manifest.csv (--manifest overrides it for a single folder).
 // Bad flags, config or input: one line on stderr, exit 2.

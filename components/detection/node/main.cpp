@@ -7,7 +7,7 @@
 //   vtol-detector --config config/detection/X.yaml --list-processes
 //
 // config `detector:` -> DetectorBankConfig (the named pairs, else all) -> DetectorNode on the
-// component host -> "ready" on stdout -> run until SIGTERM/SIGINT or the final SimStep -> the
+// component host -> "ready" on stdout -> run until SIGTERM/SIGINT or the final step (SimEnd) -> the
 // node's counters as one line on stdout. --id defaults to the lockstep id, else "detector";
 // steps are acknowledged only with a lockstep id (--lockstep-id or --process).
 // --process ID: one entry of the config's `processes:` block (its pairs; id and lockstep id
