@@ -106,6 +106,9 @@ class ComponentHost : public ::testing::Test {
   }
   size_t computed_count() const { return component->computed.size(); }
 
+  // Before the participant, which takes its domain from the environment: tests run side by
+  // side (ctest -j) must not hear each other's samples.
+  const int domain_ = vtol::testing::isolate_dds_domain();
   bus::Participant participant;
   bus::Writer<vtol_msg_SensorData> sensors{participant, "SensorData"};
   bus::Writer<vtol_msg_WrenchSetpoint> wrenches{participant, "WrenchSetpoint"};
