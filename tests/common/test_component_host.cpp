@@ -367,7 +367,9 @@ TEST_F(ComponentHost, ATracedHostRecordsEachStepsWriteWakeBeginEndAndAckInOrder)
     for (std::size_t i = 0; i < list.size(); ++i) {
       EXPECT_EQ(list[i].first, order[i]) << "step " << step;
       EXPECT_GT(list[i].second, 0) << "step " << step << " " << list[i].first;
-      if (i > 0) EXPECT_LE(list[i - 1].second, list[i].second) << "step " << step << " " << list[i].first << " before " << order[i - 1];
+      if (i > 0) {
+        EXPECT_LE(list[i - 1].second, list[i].second) << "step " << step << " " << list[i].first << " before " << order[i - 1];
+      }
     }
   }
   // Untraced (the variable unset when the host was made): no file.

@@ -53,10 +53,10 @@ int main(int argc, char** argv) {
 
     ScenarioDefinition definition = load_scenario_definition(file);
     // A flag that replaces one of the scenario's files: the file must exist.
-    const auto override_file = [&](const char* flag, std::string& file) {
+    const auto override_file = [&](const char* flag, std::string& replaced) {
       if (!args.has(flag)) return;
-      file = args.get(flag);
-      if (!std::filesystem::is_regular_file(file)) throw vtol::UsageError(std::string("--") + flag + ": no file '" + file + "'");
+      replaced = args.get(flag);
+      if (!std::filesystem::is_regular_file(replaced)) throw vtol::UsageError(std::string("--") + flag + ": no file '" + replaced + "'");
     };
     override_file("sensors", definition.files.sensors);
     override_file("detection", definition.files.detection);
