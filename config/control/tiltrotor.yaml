@@ -104,6 +104,11 @@ fixed_wing:
   max_thrust_fraction: 0.5
   l1_period_s: 18.0
   l1_damping: 0.75
+  # A steady side force (a stuck rudder's fin load, sideslip in a crosswind with the heading
+  # on the ground course) is cancelled by the bank instead of leaving the line: L1's gain near
+  # the line, 0.12 m/s^2 per m, left 6 m for 0.8 m/s^2. Low-passed; at most this much.
+  side_force_time_constant_s: 0.5
+  max_side_force_compensation_mps2: 3.0
 
 # Airframe aerodynamic estimate, faded in between these airspeeds.
 aero_estimate:

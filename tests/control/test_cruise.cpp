@@ -141,5 +141,35 @@ TEST(Cruise, CapturesALineFrom40mOffsetAndTurnsCoordinated) {
   EXPECT_LT(max_altitude_error, 1.5);
 }
 
+// A steady side force (4 N east, 0.8 m/s^2: a stuck rudder's fin load at cruise) while
+// flying a line north. L1 alone has no integrator and leaves the line by a_side over its
+// gain near the line (~6 m here); the bank cancels the measured side specific force.
+double steady_cross_track_under_side_force(const ControllerConfig& config) {
+  const auto loop = std::make_unique<ClosedLoop>(
+      config, mission_from_yaml("acceptance_radius_m: 1\ncruise_acceptance_radius_m: 20\nwaypoints:\n"
+                                "  - {action: cruise, position_ned_m: [0, 0, -30], acceptance_radius_m: 100}\n"
+                                "  - {action: cruise, position_ned_m: [3000, 0, -30]}\n"),
+      test_wing(), state_at({0, 0, -30}, 0.0, 18.0));
+  loop->run_for(10.0);
+  loop->plant().set_disturbance_force_ned(Eigen::Vector3d(0.0, 4.0, 0.0));
+  loop->run_for(50.0);
+  double worst_m = 0.0;
+  for (const auto& row : loop->log()) {
+    if (row.time_s > 40.0) worst_m = std::max(worst_m, std::abs(row.truth.position_ned_m.y()));
+  }
+  return worst_m;
+}
+
+TEST(Cruise, ASteadySideForceIsCancelledByTheBankNotLeftAsAnOffset) {
+  ControllerConfig config = repository_controller_config();
+  const double compensated_m = steady_cross_track_under_side_force(config);
+  config.fixed_wing.side_force_time_constant_s = 0.0;
+  const double uncompensated_m = steady_cross_track_under_side_force(config);
+  std::cout << "4 N side force, 30-50 s after it: cross-track " << compensated_m << " m compensated, " << uncompensated_m
+            << " m without\n";
+  EXPECT_LT(compensated_m, 0.5);
+  EXPECT_GT(uncompensated_m, 3.0) << "without the compensation the offset should show: the test would prove nothing";
+}
+
 }  // namespace
 }  // namespace vtol::control::test

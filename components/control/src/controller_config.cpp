@@ -132,7 +132,8 @@ FixedWingConfig parse_fixed_wing(const ConfigNode& n) {
                           "max_airspeed_rate_mps2", "energy_rate_gain", "energy_rate_integral_gain_per_s",
                           "energy_rate_integral_limit", "balance_rate_gain_rad", "balance_rate_integral_gain_per_s",
                           "balance_rate_integral_limit_rad", "min_pitch_rad", "max_pitch_rad", "max_bank_rad",
-                          "max_thrust_fraction", "l1_period_s", "l1_damping"});
+                          "max_thrust_fraction", "l1_period_s", "l1_damping", "side_force_time_constant_s",
+                          "max_side_force_compensation_mps2"});
   FixedWingConfig c;
   c.altitude_gain_per_s = n.get_positive("altitude_gain_per_s");
   c.airspeed_gain_per_s = n.get_positive("airspeed_gain_per_s");
@@ -151,6 +152,8 @@ FixedWingConfig parse_fixed_wing(const ConfigNode& n) {
   c.max_thrust_fraction = n.get_double_in("max_thrust_fraction", 0.05, 1.0);
   c.l1_period_s = n.get_positive("l1_period_s");
   c.l1_damping = n.get_double_in("l1_damping", 0.3, 1.5);
+  c.side_force_time_constant_s = n.get_double_in("side_force_time_constant_s", 0.0, 10.0);
+  c.max_side_force_compensation_mps2 = n.get_double_in("max_side_force_compensation_mps2", 0.0, 10.0);
   return c;
 }
 

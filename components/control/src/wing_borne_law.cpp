@@ -33,8 +33,15 @@ EnergyInputs WingBorneLaw::energy_inputs(const FlightState& s, const MissionTarg
   return in;
 }
 
+// The side specific force the accelerometer feels (body y, gravity removed): zero in a
+// coordinated turn; a stuck rudder's fin load or sideslip in a crosswind shows here.
+double WingBorneLaw::side_specific_force_mps2(const FlightState& s) const {
+  return (s.body_to_ned.transpose() * (s.accel_ned_mps2 - Eigen::Vector3d(0.0, 0.0, gravity_mps2_))).y();
+}
+
 void WingBorneLaw::engage(const FlightState& s, const MissionTarget& target, double thrust_n) {
   reference_airspeed_mps_ = s.airspeed_mps;
+  side_force_mps2_ = side_specific_force_mps2(s);
   energy_.engage(energy_inputs(s, target, s.euler_rpy_rad.x()), thrust_n, s.euler_rpy_rad.y());
 }
 
@@ -42,14 +49,26 @@ PhaseCommand WingBorneLaw::update(const FlightState& s, const MissionTarget& tar
   PhaseCommand out;
   const LateralGuidance lateral = l1_lateral_guidance(config_, target.line_start_ned_m, target.position_ned_m,
                                                       s.position_ned_m, s.velocity_ned_mps);
-  const double bank = std::clamp(std::atan2(lateral.lateral_accel_mps2, gravity_mps2_), -config_.max_bank_rad,
-                                 config_.max_bank_rad);
+  // A steady side force F_y moves the vehicle sideways by F_y / m whatever the bank, and L1
+  // (no integrator) would leave the line by that over its gain: the bank cancels it instead,
+  // g tan(bank) = a_lat - F_y / m (small bank), so the lift's share makes up the rest.
+  double side_compensation = 0.0;
+  if (config_.side_force_time_constant_s > 0.0) {
+    const double measured = side_specific_force_mps2(s);
+    if (!side_force_mps2_) side_force_mps2_ = measured;
+    *side_force_mps2_ += std::min(1.0, dt_s / config_.side_force_time_constant_s) * (measured - *side_force_mps2_);
+    side_compensation =
+        std::clamp(*side_force_mps2_, -config_.max_side_force_compensation_mps2, config_.max_side_force_compensation_mps2);
+  }
+  const double bank = std::clamp(std::atan2(lateral.lateral_accel_mps2 - side_compensation, gravity_mps2_),
+                                 -config_.max_bank_rad, config_.max_bank_rad);
   const EnergyCommand energy = energy_.update(energy_inputs(s, target, bank), dt_s);
 
-  // Heading along the ground course; a coordinated turn's yaw rate g tan(bank) / V in body
-  // axes as feedforward (Euler kinematics with roll and pitch rates zero).
+  // Heading along the ground course; the turn's yaw rate in body axes as feedforward, the
+  // lateral acceleration the bank and the side force make over the airspeed (Euler
+  // kinematics with roll and pitch rates zero).
   const double course = s.ground_speed_mps() > 1.0 ? std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x()) : s.yaw_rad();
-  const double yaw_rate = gravity_mps2_ * std::tan(bank) / std::max(s.airspeed_mps, 1.0);
+  const double yaw_rate = (gravity_mps2_ * std::tan(bank) + side_compensation) / std::max(s.airspeed_mps, 1.0);
   const double roll = s.euler_rpy_rad.x(), pitch = s.euler_rpy_rad.y();
   if (!reference_airspeed_mps_) reference_airspeed_mps_ = s.airspeed_mps;
   const double max_step = config_.max_airspeed_rate_mps2 * dt_s;

@@ -96,6 +96,10 @@ struct FixedWingConfig {
   double max_thrust_fraction;               // of the rotors' total maximum thrust
   double l1_period_s;
   double l1_damping;
+  // Side-force compensation: the bank also cancels the measured side specific force (a stuck
+  // rudder, sideslip in a crosswind), low-passed with this time constant; 0 turns it off.
+  double side_force_time_constant_s;
+  double max_side_force_compensation_mps2;
 };
 
 // Airframe aerodynamic wrench estimate; faded in between these airspeeds, where the flow

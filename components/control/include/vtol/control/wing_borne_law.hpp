@@ -1,9 +1,10 @@
 // The fixed-wing phase law: L1 line following gives a bank angle (coordinated turn,
 // bank = atan(a_lat / g)), the total-energy controller gives thrust along body x and pitch,
-// heading follows the ground course (no sideslip, no wind) with the turn's yaw rate as
-// feedforward. The actuator force is (T, 0, 0): the wing carries the vehicle; T covers the
-// estimated drag plus the energy rate. Lift required in a level turn, m g / cos(bank),
-// sets the trim angle of attack.
+// heading follows the ground course with the turn's yaw rate as feedforward. The actuator
+// force is (T, 0, 0): the wing carries the vehicle; T covers the estimated drag plus the
+// energy rate. Lift required in a level turn, m g / cos(bank), sets the trim angle of
+// attack. The bank also cancels the measured side specific force
+// (side_force_time_constant_s), which the line would otherwise be left by.
 //
 // The published airspeed and velocity setpoints are the reference the energy loop drives
 // the vehicle along: the target airspeed approached at most at max_airspeed_rate_mps2 (the
@@ -33,6 +34,7 @@ class WingBorneLaw {
 
  private:
   EnergyInputs energy_inputs(const FlightState& state, const MissionTarget& target, double bank_rad) const;
+  double side_specific_force_mps2(const FlightState& state) const;
 
   FixedWingConfig config_;
   const AirframeAeroEstimate& aero_;
@@ -40,6 +42,7 @@ class WingBorneLaw {
   double gravity_mps2_;
   TotalEnergyController energy_;
   std::optional<double> reference_airspeed_mps_;   // from the first update or engage on
+  std::optional<double> side_force_mps2_;          // low-passed side specific force, body y
 };
 
 }  // namespace vtol::control
