@@ -83,11 +83,20 @@ void TiltrotorPlant::Impl::set_initial_condition(const Scenario& s) {
       trim = solve_hover_trim(model);
     } else {
       trim = solve_cruise_trim(model, ic.airspeed_mps, M_PI / 2);
-      euler = Eigen::Vector3d(0.0, trim.pitch_rad, ic.euler_rpy_rad.z());
-      const Eigen::Matrix3d body_to_ned = plant::attitude_from_euler_rpy(euler).toRotationMatrix();
+      // Flying the line in the mean wind as an aircraft arrives on it: air along the nose,
+      // the nose turned into the wind until the ground track points along the given yaw.
+      const double track_rad = ic.euler_rpy_rad.z();
       const Eigen::Vector3d air_velocity_body =
           ic.airspeed_mps * Eigen::Vector3d(std::cos(trim.angle_of_attack_rad), 0.0, std::sin(trim.angle_of_attack_rad));
-      velocity_ned = body_to_ned * air_velocity_body + s.wind.mean_ned_mps;
+      double yaw_rad = track_rad;
+      for (int i = 0; i < 20; ++i) {
+        euler = Eigen::Vector3d(0.0, trim.pitch_rad, yaw_rad);
+        velocity_ned = plant::attitude_from_euler_rpy(euler).toRotationMatrix() * air_velocity_body + s.wind.mean_ned_mps;
+        if (velocity_ned.head<2>().norm() < 1.0) break;  // a wind as fast as the air: no track to hold
+        const double off_track = std::remainder(std::atan2(velocity_ned.y(), velocity_ned.x()) - track_rad, 2.0 * M_PI);
+        if (std::abs(off_track) < 1e-9) break;
+        yaw_rad -= off_track;
+      }
     }
     if (!trim.converged) throw ConfigError(s.source_file, 0, "initial.trim", "no trim found for this vehicle");
     u = trim.actuators;

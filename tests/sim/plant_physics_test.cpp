@@ -151,6 +151,26 @@ TEST(PlantPhysics, GlideAtTrimSpeedLiftBalancesWeight) {
   ASSERT_LT(up_normal.z(), 0.0);  // the normal points up (NED z < 0)
 }
 
+// A cruise trim in a 3 m/s wind from the east on a northbound track: the ground velocity
+// points north (the track), the air flows along the nose (no sideslip), so the nose is
+// turned 9.5 deg into the wind; at rest the same trim points the nose north.
+TEST(PlantPhysics, CruiseTrimInACrosswindCrabsOntoTheTrack) {
+  const auto& v = tiltrotor();
+  Scenario s = test::resting_in_air(50.0);
+  s.initial.trim = InitialTrim::kCruise;
+  s.initial.airspeed_mps = 18.0;
+  s.wind.mean_ned_mps = Eigen::Vector3d(0.0, -3.0, 0.0);
+  TiltrotorPlant plant(v, plant_config(), s);
+  const auto& truth = plant.vehicle_state();
+  EXPECT_NEAR(std::atan2(truth.velocity_ned_mps.y(), truth.velocity_ned_mps.x()), 0.0, 1e-6);
+  EXPECT_NEAR(truth.sideslip_rad, 0.0, 1e-6);
+  EXPECT_NEAR(truth.airspeed_mps, 18.0, 1e-6);
+  EXPECT_NEAR(truth.euler_rpy_rad.z(), std::asin(3.0 / (18.0 * std::cos(truth.angle_of_attack_rad - truth.euler_rpy_rad.y()))), 2e-3);
+  s.wind.mean_ned_mps.setZero();
+  TiltrotorPlant still(v, plant_config(), s);
+  EXPECT_NEAR(still.vehicle_state().euler_rpy_rad.z(), 0.0, 1e-12);
+}
+
 // Two runs with the same scenario, seed and command sequence: identical states. A third
 // with another seed: different wind, different states.
 std::vector<plant::VehicleTruth> gusty_run(std::uint64_t seed) {

@@ -20,7 +20,8 @@ namespace vtol::sim {
 enum class InitialTrim {
   kNone,    // actuators as listed (unlisted ones 0), state as listed
   kHover,   // hover trim of all rotors; velocity and rates as listed (normally 0)
-  kCruise,  // level cruise trim at `airspeed_mps`, rotors tilted fully forward, heading = yaw
+  kCruise,  // level cruise trim at `airspeed_mps`, rotors tilted fully forward, the ground
+            // track along yaw: in a mean wind the nose crabs into it (no sideslip)
 };
 
 struct InitialCondition {
