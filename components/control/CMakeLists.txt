@@ -7,6 +7,7 @@ vtol_library(vtol_control
     src/controller_config.cpp
     src/controller_io.cpp
     src/flight_controller.cpp
+    src/wind_estimate.cpp
     src/l1_guidance.cpp
     src/mission.cpp
     src/mission_progress.cpp

@@ -84,6 +84,8 @@ transition:
   cross_track_gain_per_s: 0.5
   max_lateral_speed_mps: 3.0
   back_transition_end_speed_mps: 1.5
+  crab_zero_airspeed_mps: 6.0        # the crab into the wind (wind, below) faded in between
+  crab_full_airspeed_mps: 12.0       # these airspeeds; none in the rotor-borne phases
 
 # Wing-borne flight: total-energy speed/height control, L1 line following.
 fixed_wing:
@@ -125,3 +127,12 @@ navigation:
   velocity_time_constant_s: 1.0      # critically damped with the 2 s position constant
   acceleration_time_constant_s: 0.2
   airspeed_time_constant_s: 0.1
+
+# Horizontal wind: GNSS velocity less the pitot's airspeed along the nose, low-passed, while
+# the airspeed is above min_airspeed_mps (held below). The wing-borne and transition laws
+# point the nose along the air-relative course, a crab into the wind: in a 3 m/s crosswind
+# at 18 m/s that is 9.5 deg, flown otherwise as 9.5 deg of sideslip with the nose on the
+# ground course.
+wind:
+  time_constant_s: 5.0
+  min_airspeed_mps: 10.0

@@ -1,5 +1,6 @@
 // Unit checks of the smaller control laws: tilt schedule, thrust-vector saturation, L1
-// guidance signs and the total-energy controller's trim.
+// guidance signs, the total-energy controller's trim, the wind estimate and the heading
+// into it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,8 @@
 #include "vtol/control/thrust_vector.hpp"
 #include "vtol/control/tilt_schedule.hpp"
 #include "vtol/control/total_energy_controller.hpp"
+#include "vtol/control/wind_estimate.hpp"
+#include "vtol/control/wing_borne_law.hpp"
 
 namespace vtol::control {
 namespace {
@@ -73,6 +76,47 @@ TEST(L1Guidance, SteersTowardsTheLineFromEitherSide) {
   EXPECT_NEAR(l1_lateral_guidance(c, a, b, {100, 0, -30}, north).lateral_accel_mps2, 0.0, 1e-9);
   // Heading away from the line (flying east, on it): turn back left.
   EXPECT_LT(l1_lateral_guidance(c, a, b, {100, 0, -30}, {12, 12, 0}).lateral_accel_mps2, 0.0);
+}
+
+// Nose north at 18 m/s through the air, drifting west at 3 m/s: a 3 m/s wind toward the
+// west, at once on the first sample; held below the pitot's airspeed; followed with its
+// time constant after.
+TEST(WindEstimate, IsGroundVelocityLessThePitotAlongTheNose) {
+  WindEstimate wind({5.0, 10.0});
+  const Eigen::Vector3d north(1, 0, 0);
+  wind.update({5, 0, 0}, north, 5.0, 0.004);  // hover-slow: held at zero
+  EXPECT_EQ(wind.wind_ne_mps(), Eigen::Vector2d::Zero());
+  wind.update({18, -3, 0}, north, 18.0, 0.004);
+  EXPECT_NEAR((wind.wind_ne_mps() - Eigen::Vector2d(0, -3)).norm(), 0.0, 1e-12);
+  for (int i = 0; i < 1250; ++i) wind.update({18, 0, 0}, north, 18.0, 0.004);  // 5 s: 1/e left
+  EXPECT_NEAR(wind.wind_ne_mps().y(), -3.0 * std::exp(-1.0), 0.01);
+  wind.update({0, 0, 0}, north, 2.0, 0.004);  // slow again: held
+  EXPECT_NEAR(wind.wind_ne_mps().y(), -3.0 * std::exp(-1.0), 0.01);
+}
+
+// On a northbound line, the ground velocity north and a 3 m/s wind toward the west: the
+// nose points 9.5 deg right of the track, into the wind, with the air along it.
+TEST(WingBorneLaw, InACrosswindTheNoseCrabsIntoTheWind) {
+  const auto& vehicle = test::repository_vehicle();
+  const ControllerConfig config = test::repository_controller_config();
+  const AirframeAeroEstimate aero(vehicle, config.aero_estimate);
+  FlightState s;
+  s.position_ned_m = Eigen::Vector3d(100, 0, -30);
+  s.velocity_ned_mps = Eigen::Vector3d(18, 0, 0);
+  s.airspeed_mps = std::hypot(18.0, 3.0);
+  s.wind_ne_mps = Eigen::Vector2d(0, -3);
+  MissionTarget target;
+  target.phase = FlightPhase::kFixedWing;
+  target.line_start_ned_m = Eigen::Vector3d(0, 0, -30);
+  target.position_ned_m = Eigen::Vector3d(1000, 0, -30);
+  target.airspeed_mps = s.airspeed_mps;
+  WingBorneLaw law(config, vehicle, aero);
+  const PhaseCommand c = law.update(s, target, config.dt_s);
+  EXPECT_NEAR(euler_rpy_from_quaternion(c.attitude_setpoint).z(), std::atan2(3.0, 18.0), 1e-9);
+  EXPECT_NEAR(std::atan2(c.velocity_setpoint_ned_mps.y(), c.velocity_setpoint_ned_mps.x()), 0.0, 1e-9);  // the track
+  s.wind_ne_mps.setZero();  // still air: the nose on the ground course
+  EXPECT_NEAR(euler_rpy_from_quaternion(WingBorneLaw(config, vehicle, aero).update(s, target, config.dt_s).attitude_setpoint).z(),
+              0.0, 1e-9);
 }
 
 TEST(TotalEnergy, AtTrimItAsksForDragAndTheTrimPitch) {

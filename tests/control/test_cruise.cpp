@@ -164,6 +164,7 @@ TEST(Cruise, ASteadySideForceIsCancelledByTheBankNotLeftAsAnOffset) {
   ControllerConfig config = repository_controller_config();
   const double compensated_m = steady_cross_track_under_side_force(config);
   config.fixed_wing.side_force_time_constant_s = 0.0;
+  config.wind.time_constant_s = 0.0;  // the drift would read as wind and turn the nose into it
   const double uncompensated_m = steady_cross_track_under_side_force(config);
   std::cout << "4 N side force, 30-50 s after it: cross-track " << compensated_m << " m compensated, " << uncompensated_m
             << " m without\n";

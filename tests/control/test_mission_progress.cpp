@@ -28,7 +28,7 @@ FlightState at_rest_at(const Eigen::Vector3d& p) {
 double time_to_second_waypoint(MissionTracker& t) {
   const FlightState s = at_rest_at({0, 0, -10});
   for (int k = 0; k < 10000; ++k) {
-    if (t.update(s, 0.0, kDt_s).waypoint_index == 1) return k * kDt_s;
+    if (t.update(s, 0.0, 0.0, kDt_s).waypoint_index == 1) return k * kDt_s;
   }
   return 1e9;
 }
@@ -36,7 +36,7 @@ double time_to_second_waypoint(MissionTracker& t) {
 TEST(MissionProgress, AResumedTrackerHoldsOnlyWhatIsLeftOfTheHold) {
   MissionTracker dead(mission_from_yaml(kTwoHovers), repository_controller_config(), repository_vehicle());
   const FlightState s = at_rest_at({0, 0, -10});
-  for (int k = 0; k < 2500; ++k) dead.update(s, 0.0, kDt_s);  // 10 s of the 22 s hold
+  for (int k = 0; k < 2500; ++k) dead.update(s, 0.0, 0.0, kDt_s);  // 10 s of the 22 s hold
   const MissionProgress before = dead.progress(10.0);
   EXPECT_EQ(before.waypoint_index, 0u);
   EXPECT_TRUE(before.active);
@@ -58,7 +58,7 @@ TEST(MissionProgress, ACompletedMissionStaysComplete) {
   p.timer_s = 60.0;
   p.complete = true;
   t.resume(p);
-  const MissionTarget& target = t.update(at_rest_at({6, 0, -10}), 0.0, kDt_s);
+  const MissionTarget& target = t.update(at_rest_at({6, 0, -10}), 0.0, 0.0, kDt_s);
   EXPECT_TRUE(t.complete());
   EXPECT_EQ(target.waypoint_index, 1);
   EXPECT_DOUBLE_EQ(target.position_ned_m.x(), 6.0);
@@ -73,6 +73,23 @@ TEST(MissionProgress, AWaypointBeyondTheMissionIsAConfigErrorNamingTheField) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("waypoint_index"), std::string::npos) << e.what();
   }
+}
+
+// A back-transition in a 4 m/s wind: stopped over the ground, the airspeed stays 4 m/s, and
+// the tilt schedule's target with it (0.14 rad, not upright). It ends once the rotors are
+// where the airspeed asks; a tilt still moving towards that target does not end it.
+TEST(MissionTracker, ABackTransitionInAWindEndsWithTheRotorsWhereTheAirspeedAsks) {
+  const ControllerConfig config = repository_controller_config();
+  MissionTracker t(mission_from_yaml("acceptance_radius_m: 1\ncruise_acceptance_radius_m: 20\nwaypoints:\n"
+                                     "  - {action: back_transition, position_ned_m: [0, 0, -30]}\n"
+                                     "  - {action: hover, position_ned_m: [10, 0, -30], hold_s: 5}\n"),
+                   config, repository_vehicle());
+  FlightState s = at_rest_at({0, 0, -30});
+  s.airspeed_mps = 4.0;
+  const double target_rad = 0.14;
+  EXPECT_EQ(t.update(s, 1.0, target_rad, kDt_s).phase, FlightPhase::kTransitionToMultirotor);
+  EXPECT_EQ(t.update(s, target_rad + 0.1, target_rad, kDt_s).phase, FlightPhase::kTransitionToMultirotor);
+  EXPECT_EQ(t.update(s, target_rad, target_rad, kDt_s).phase, FlightPhase::kMultirotor);
 }
 
 }  // namespace

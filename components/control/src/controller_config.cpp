@@ -98,7 +98,7 @@ TransitionConfig parse_transition(const ConfigNode& n, const vehicle::VehicleDes
   n.allow_only({"tilt_schedule_start_airspeed_mps", "tilt_fixed_wing_rad", "tilt_complete_tolerance_rad",
                           "forward_accel_mps2", "decel_mps2", "max_horizontal_accel_mps2", "min_pitch_rad",
                           "max_pitch_rad", "lift_share_gain_per_s", "max_roll_rad", "cross_track_gain_per_s", "max_lateral_speed_mps",
-                          "back_transition_end_speed_mps"});
+                          "back_transition_end_speed_mps", "crab_zero_airspeed_mps", "crab_full_airspeed_mps"});
   TransitionConfig c;
   c.tilt_schedule_start_airspeed_mps = n.get_double_in("tilt_schedule_start_airspeed_mps", 0.0, 100.0);
   if (c.tilt_schedule_start_airspeed_mps >= v.envelope.transition_airspeed_mps) {
@@ -121,6 +121,11 @@ TransitionConfig parse_transition(const ConfigNode& n, const vehicle::VehicleDes
   c.cross_track_gain_per_s = n.get_positive("cross_track_gain_per_s");
   c.max_lateral_speed_mps = n.get_positive("max_lateral_speed_mps");
   c.back_transition_end_speed_mps = n.get_positive("back_transition_end_speed_mps");
+  c.crab_zero_airspeed_mps = n.get_double_in("crab_zero_airspeed_mps", 0.0, 50.0);
+  c.crab_full_airspeed_mps = n.get_double_in("crab_full_airspeed_mps", 0.0, 50.0);
+  if (c.crab_full_airspeed_mps <= c.crab_zero_airspeed_mps) {
+    n.fail("crab_full_airspeed_mps", "must be above crab_zero_airspeed_mps");
+  }
   if (c.back_transition_end_speed_mps >= c.tilt_schedule_start_airspeed_mps) {
     n.fail("back_transition_end_speed_mps", "must be below tilt_schedule_start_airspeed_mps (rotors upright at the end)");
   }
@@ -166,6 +171,14 @@ AeroEstimateConfig parse_aero_estimate(const ConfigNode& n) {
   return c;
 }
 
+WindEstimateConfig parse_wind(const ConfigNode& n) {
+  n.allow_only({"time_constant_s", "min_airspeed_mps"});
+  WindEstimateConfig c;
+  c.time_constant_s = n.get_double_in("time_constant_s", 0.0, 120.0);
+  c.min_airspeed_mps = n.get_double_in("min_airspeed_mps", 0.0, 50.0);
+  return c;
+}
+
 NavigationConfig parse_navigation(const ConfigNode& n) {
   n.allow_only({"position_time_constant_s", "velocity_time_constant_s", "acceleration_time_constant_s",
                           "airspeed_time_constant_s"});
@@ -182,7 +195,7 @@ NavigationConfig parse_navigation(const ConfigNode& n) {
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
   root.allow_only({"dt_s", "quaternion_norm_tolerance", "max_moment_body_nm", "moment_saturation_tolerance_nm", "attitude_multirotor",
                              "attitude_fixed_wing", "multirotor", "landing", "transition", "fixed_wing",
-                             "aero_estimate", "navigation"});
+                             "aero_estimate", "navigation", "wind"});
   ControllerConfig c;
   c.source_file = root.file();
   c.dt_s = root.get_double_in("dt_s", 1e-4, 0.1);
@@ -197,6 +210,7 @@ ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::
   c.fixed_wing = parse_fixed_wing(root["fixed_wing"]);
   c.aero_estimate = parse_aero_estimate(root["aero_estimate"]);
   c.navigation = parse_navigation(root["navigation"]);
+  c.wind = parse_wind(root["wind"]);
   return c;
 }
 

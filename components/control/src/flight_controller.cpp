@@ -14,6 +14,7 @@ FlightController::FlightController(const ControllerConfig& config, const vehicle
       gravity_mps2_(vehicle.gravity_mps2),
       aero_(vehicle, config.aero_estimate),
       navigation_(config.navigation),
+      wind_(config.wind),
       tracker_(std::move(mission), config, vehicle),
       rotor_borne_(config, vehicle, aero_),
       wing_borne_(config, vehicle, aero_),
@@ -38,6 +39,8 @@ void FlightController::derive_state(const SensorEstimate& sample) {
   s.velocity_ned_mps = navigation_.velocity_ned_mps();
   s.accel_ned_mps2 = navigation_.acceleration_ned_mps2();
   s.airspeed_mps = navigation_.airspeed_mps();
+  if (sample.airspeed_valid) wind_.update(s.velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps, config_.dt_s);
+  s.wind_ne_mps = wind_.wind_ne_mps();
   s.aero = aero_.estimate(s.body_to_ned.transpose() * s.velocity_ned_mps, s.airspeed_mps, s.rate_body_radps);
 }
 
@@ -93,7 +96,7 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
   derive_state(sample);
   const double dt = config_.dt_s;
 
-  const MissionTarget& target = tracker_.update(state_, tilt_.tilt_rad(), dt);
+  const MissionTarget& target = tracker_.update(state_, tilt_.tilt_rad(), tilt_.target_rad(phase_, state_.airspeed_mps), dt);
   if (target.phase != phase_ || !started_) {
     on_phase_change(started_ ? phase_ : FlightPhase::kGround, target.phase, target);
     phase_ = target.phase;

@@ -135,7 +135,7 @@ void MissionTracker::finish(const FlightState& s) {
   }
 }
 
-const MissionTarget& MissionTracker::update(const FlightState& s, double tilt_trim_rad, double dt_s) {
+const MissionTarget& MissionTracker::update(const FlightState& s, double tilt_trim_rad, double tilt_target_rad, double dt_s) {
   if (mission_.waypoints.empty()) return target_;  // stays on the ground
   if (!started_) start(s);
   if (complete_) return target_;
@@ -175,7 +175,7 @@ const MissionTarget& MissionTracker::update(const FlightState& s, double tilt_tr
 
     case WaypointAction::kBackTransition:
       if (s.ground_speed_mps() <= transition_.back_transition_end_speed_mps &&
-          tilt_trim_rad <= transition_.tilt_complete_tolerance_rad) {
+          tilt_trim_rad <= std::max(tilt_target_rad, 0.0) + transition_.tilt_complete_tolerance_rad) {
         yaw_hold_rad_ = s.yaw_rad();
         advance(s);
       }

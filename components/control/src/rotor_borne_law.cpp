@@ -110,12 +110,22 @@ PhaseCommand RotorBorneLaw::transition(const FlightState& s, const MissionTarget
   const Eigen::Vector3d a_sp = velocity_.update(v_sp, s.velocity_ned_mps, smooth_feedforward(a_ff, dt_s), accel, dt_s);
   velocity_setpoint_ned_mps_ = v_sp;  // a following multirotor phase slews on from here
 
-  // Body attitude: line heading, roll for the lateral part, pitch from the wing trim.
+  // Body attitude: line heading turned by the crab into the wind (faded with the airspeed),
+  // roll for the lateral part, pitch from the wing trim.
   const double weight_n = mass_kg_ * gravity_mps2_;
   const double roll = std::clamp(std::atan2(a_sp.dot(right), gravity_mps2_), -transition_.max_roll_rad, transition_.max_roll_rad);
   const double trim_pitch = aero_.trim_alpha_rad(weight_n, s.airspeed_mps);
   const double pitch = std::clamp(trim_pitch + lift_share_pitch_rad_, transition_.min_pitch_rad, transition_.max_pitch_rad);
-  const double yaw = std::atan2(d.y(), d.x());
+  const double line_heading = std::atan2(d.y(), d.x());
+  double crab = 0.0;
+  if (s.ground_speed_mps() > 1.0) {
+    const double ground_course = std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x());
+    crab = std::remainder(s.air_course_rad(ground_course) - ground_course, 2.0 * M_PI);
+  }
+  const double fade = std::clamp((s.airspeed_mps - transition_.crab_zero_airspeed_mps) /
+                                     (transition_.crab_full_airspeed_mps - transition_.crab_zero_airspeed_mps),
+                                 0.0, 1.0);
+  const double yaw = line_heading + fade * crab;
   out.attitude_setpoint = quaternion_from_euler_rpy(Eigen::Vector3d(roll, pitch, yaw));
 
   // Actuator force in body axes: x and z to the rotors, y flown by the roll above. Rotors

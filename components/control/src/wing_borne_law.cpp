@@ -64,10 +64,12 @@ PhaseCommand WingBorneLaw::update(const FlightState& s, const MissionTarget& tar
                                  -config_.max_bank_rad, config_.max_bank_rad);
   const EnergyCommand energy = energy_.update(energy_inputs(s, target, bank), dt_s);
 
-  // Heading along the ground course; the turn's yaw rate in body axes as feedforward, the
+  // Heading along the air-relative course (a crab into the estimated wind); the velocity
+  // setpoint along the ground course. The turn's yaw rate in body axes as feedforward, the
   // lateral acceleration the bank and the side force make over the airspeed (Euler
   // kinematics with roll and pitch rates zero).
   const double course = s.ground_speed_mps() > 1.0 ? std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x()) : s.yaw_rad();
+  const double heading = s.air_course_rad(course);
   const double yaw_rate = (gravity_mps2_ * std::tan(bank) + side_compensation) / std::max(s.airspeed_mps, 1.0);
   const double roll = s.euler_rpy_rad.x(), pitch = s.euler_rpy_rad.y();
   if (!reference_airspeed_mps_) reference_airspeed_mps_ = s.airspeed_mps;
@@ -76,7 +78,7 @@ PhaseCommand WingBorneLaw::update(const FlightState& s, const MissionTarget& tar
   const double reference_airspeed = *reference_airspeed_mps_;
   out.rate_feedforward_body_radps =
       yaw_rate * Eigen::Vector3d(-std::sin(pitch), std::sin(roll) * std::cos(pitch), std::cos(roll) * std::cos(pitch));
-  out.attitude_setpoint = quaternion_from_euler_rpy(Eigen::Vector3d(bank, energy.pitch_setpoint_rad, course));
+  out.attitude_setpoint = quaternion_from_euler_rpy(Eigen::Vector3d(bank, energy.pitch_setpoint_rad, heading));
 
   out.force_body_n = Eigen::Vector3d(energy.thrust_n, 0.0, 0.0);
   out.position_setpoint_ned_m = target.position_ned_m;

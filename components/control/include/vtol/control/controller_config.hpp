@@ -12,6 +12,7 @@
 
 #include "vtol/common/config.hpp"
 #include "vtol/control/navigation_filter.hpp"
+#include "vtol/control/wind_estimate.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
 namespace vtol::control {
@@ -75,6 +76,11 @@ struct TransitionConfig {
   double cross_track_gain_per_s;
   double max_lateral_speed_mps;
   double back_transition_end_speed_mps;
+  // The nose on the line turned by the crab into the estimated wind, in full above
+  // crab_full_airspeed_mps, faded out to none at crab_zero_airspeed_mps (the rotor-borne
+  // phases hold the line's heading).
+  double crab_zero_airspeed_mps;
+  double crab_full_airspeed_mps;
 };
 
 // Total-energy speed/height control and L1 lateral guidance of the wing-borne phase.
@@ -123,6 +129,7 @@ struct ControllerConfig {
   FixedWingConfig fixed_wing;
   AeroEstimateConfig aero_estimate;
   NavigationConfig navigation;              // GNSS/accelerometer position and velocity filter
+  WindEstimateConfig wind;                  // horizontal wind, for the heading into it
 };
 
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle);

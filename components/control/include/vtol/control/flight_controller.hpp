@@ -27,6 +27,7 @@
 #include "vtol/control/rotor_borne_law.hpp"
 #include "vtol/control/sensor_check.hpp"
 #include "vtol/control/tilt_schedule.hpp"
+#include "vtol/control/wind_estimate.hpp"
 #include "vtol/control/wing_borne_law.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
@@ -78,6 +79,7 @@ class FlightController {
   double gravity_mps2_;
   AirframeAeroEstimate aero_;
   NavigationFilter navigation_;
+  WindEstimate wind_;
   MissionTracker tracker_;
   RotorBorneLaw rotor_borne_;
   WingBorneLaw wing_borne_;

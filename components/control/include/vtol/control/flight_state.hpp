@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "vtol/control/airframe_aero_estimate.hpp"
 
@@ -19,10 +20,17 @@ struct FlightState {
   Eigen::Vector3d velocity_ned_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_ned_mps2 = Eigen::Vector3d::Zero();       // kinematic (gravity removed)
   double airspeed_mps = 0.0;
+  Eigen::Vector2d wind_ne_mps = Eigen::Vector2d::Zero();           // horizontal estimate
   AeroWrench aero;                                                 // airframe estimate, body
 
   double yaw_rad() const { return euler_rpy_rad.z(); }
   double ground_speed_mps() const { return velocity_ned_mps.head<2>().norm(); }
+  // The heading of the velocity through the air (ground velocity less the wind estimate),
+  // or `fallback_rad` below 1 m/s.
+  double air_course_rad(double fallback_rad) const {
+    const Eigen::Vector2d air = velocity_ned_mps.head<2>() - wind_ne_mps;
+    return air.norm() > 1.0 ? std::atan2(air.y(), air.x()) : fallback_rad;
+  }
 };
 
 // The output of one phase law for one step.

@@ -43,8 +43,10 @@ class MissionTracker {
   MissionTracker(Mission mission, const ControllerConfig& config, const vehicle::VehicleDescription& vehicle);
 
   // One step: `tilt_trim_rad` is the controller's current scheduled tilt (a transition is
-  // complete only once the rotors are there).
-  const MissionTarget& update(const FlightState& state, double tilt_trim_rad, double dt_s);
+  // complete only once the rotors are there), `tilt_target_rad` its schedule's target at the
+  // present airspeed (a back-transition in a wind of 3 m/s or more never sees the airspeed
+  // that asks for upright rotors: it ends once they are where the airspeed asks).
+  const MissionTarget& update(const FlightState& state, double tilt_trim_rad, double tilt_target_rad, double dt_s);
 
   const MissionTarget& target() const { return target_; }
   bool complete() const { return complete_; }

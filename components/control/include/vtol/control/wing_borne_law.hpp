@@ -1,10 +1,10 @@
 // The fixed-wing phase law: L1 line following gives a bank angle (coordinated turn,
 // bank = atan(a_lat / g)), the total-energy controller gives thrust along body x and pitch,
-// heading follows the ground course with the turn's yaw rate as feedforward. The actuator
-// force is (T, 0, 0): the wing carries the vehicle; T covers the estimated drag plus the
-// energy rate. Lift required in a level turn, m g / cos(bank), sets the trim angle of
-// attack. The bank also cancels the measured side specific force
-// (side_force_time_constant_s), which the line would otherwise be left by.
+// heading follows the air-relative course (a crab into the estimated wind) with the turn's
+// yaw rate as feedforward. The actuator force is (T, 0, 0): the wing carries the vehicle; T
+// covers the estimated drag plus the energy rate. Lift required in a level turn,
+// m g / cos(bank), sets the trim angle of attack. The bank also cancels the measured side
+// specific force (side_force_time_constant_s), which the line would otherwise be left by.
 //
 // The published airspeed and velocity setpoints are the reference the energy loop drives
 // the vehicle along: the target airspeed approached at most at max_airspeed_rate_mps2 (the
