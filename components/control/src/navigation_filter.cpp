@@ -1,16 +1,9 @@
 // Complementary position/velocity filter (see navigation_filter.hpp).
 #include "vtol/control/navigation_filter.hpp"
 
-#include <algorithm>
+#include "vtol/control/low_pass.hpp"
 
 namespace vtol::control {
-
-namespace {
-
-// Gain of one step of a first-order low-pass; 1 (pass-through) at a time constant of 0.
-double low_pass_gain(double time_constant_s, double dt_s) { return dt_s / std::max(time_constant_s, dt_s); }
-
-}  // namespace
 
 void NavigationFilter::update(const Eigen::Vector3d& gnss_position_ned_m, const Eigen::Vector3d& gnss_velocity_ned_mps,
                               const Eigen::Vector3d& accel_ned_mps2, double airspeed_mps, double dt_s) {

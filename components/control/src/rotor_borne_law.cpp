@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vtol/control/low_pass.hpp"
 #include "vtol/control/rotation.hpp"
 #include "vtol/control/thrust_vector.hpp"
 
@@ -72,8 +73,8 @@ void RotorBorneLaw::reset(const FlightState& state) {
 }
 
 Eigen::Vector3d RotorBorneLaw::smooth_feedforward(const Eigen::Vector3d& accel_ff_ned_mps2, double dt_s) {
-  const double gain = dt_s / std::max(multirotor_.feedforward_time_constant_s, dt_s);
-  accel_feedforward_ned_mps2_ += gain * (accel_ff_ned_mps2 - accel_feedforward_ned_mps2_);
+  accel_feedforward_ned_mps2_ +=
+      low_pass_gain(multirotor_.feedforward_time_constant_s, dt_s) * (accel_ff_ned_mps2 - accel_feedforward_ned_mps2_);
   return accel_feedforward_ned_mps2_;
 }
 
@@ -117,9 +118,9 @@ PhaseCommand RotorBorneLaw::transition(const FlightState& s, const MissionTarget
   const double trim_pitch = aero_.trim_alpha_rad(weight_n, s.airspeed_mps);
   const double pitch = std::clamp(trim_pitch + lift_share_pitch_rad_, transition_.min_pitch_rad, transition_.max_pitch_rad);
   const double line_heading = std::atan2(d.y(), d.x());
-  double crab = 0.0;
+  double crab = 0.0;  // none while the ground course is undefined (below 1 m/s)
   if (s.ground_speed_mps() > 1.0) {
-    const double ground_course = std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x());
+    const double ground_course = s.ground_course_rad(line_heading);
     crab = std::remainder(s.air_course_rad(ground_course) - ground_course, 2.0 * M_PI);
   }
   const double fade = std::clamp((s.airspeed_mps - transition_.crab_zero_airspeed_mps) /

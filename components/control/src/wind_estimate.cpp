@@ -1,7 +1,7 @@
 // Horizontal wind estimate (see wind_estimate.hpp).
 #include "vtol/control/wind_estimate.hpp"
 
-#include <algorithm>
+#include "vtol/control/low_pass.hpp"
 
 namespace vtol::control {
 
@@ -15,7 +15,7 @@ void WindEstimate::update(const Eigen::Vector3d& velocity_ned_mps, const Eigen::
     started_ = true;
     return;
   }
-  wind_ne_mps_ += std::min(1.0, dt_s / config_.time_constant_s) * (measured - wind_ne_mps_);
+  wind_ne_mps_ += low_pass_gain(config_.time_constant_s, dt_s) * (measured - wind_ne_mps_);
 }
 
 }  // namespace vtol::control

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "vtol/control/l1_guidance.hpp"
+#include "vtol/control/low_pass.hpp"
 #include "vtol/control/rotation.hpp"
 
 namespace vtol::control {
@@ -56,7 +57,7 @@ PhaseCommand WingBorneLaw::update(const FlightState& s, const MissionTarget& tar
   if (config_.side_force_time_constant_s > 0.0) {
     const double measured = side_specific_force_mps2(s);
     if (!side_force_mps2_) side_force_mps2_ = measured;
-    *side_force_mps2_ += std::min(1.0, dt_s / config_.side_force_time_constant_s) * (measured - *side_force_mps2_);
+    *side_force_mps2_ += low_pass_gain(config_.side_force_time_constant_s, dt_s) * (measured - *side_force_mps2_);
     side_compensation =
         std::clamp(*side_force_mps2_, -config_.max_side_force_compensation_mps2, config_.max_side_force_compensation_mps2);
   }
@@ -68,7 +69,7 @@ PhaseCommand WingBorneLaw::update(const FlightState& s, const MissionTarget& tar
   // setpoint along the ground course. The turn's yaw rate in body axes as feedforward, the
   // lateral acceleration the bank and the side force make over the airspeed (Euler
   // kinematics with roll and pitch rates zero).
-  const double course = s.ground_speed_mps() > 1.0 ? std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x()) : s.yaw_rad();
+  const double course = s.ground_course_rad(s.yaw_rad());
   const double heading = s.air_course_rad(course);
   const double yaw_rate = (gravity_mps2_ * std::tan(bank) + side_compensation) / std::max(s.airspeed_mps, 1.0);
   const double roll = s.euler_rpy_rad.x(), pitch = s.euler_rpy_rad.y();

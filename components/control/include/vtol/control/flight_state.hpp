@@ -25,6 +25,10 @@ struct FlightState {
 
   double yaw_rad() const { return euler_rpy_rad.z(); }
   double ground_speed_mps() const { return velocity_ned_mps.head<2>().norm(); }
+  // The heading of the ground velocity, or `fallback_rad` below 1 m/s.
+  double ground_course_rad(double fallback_rad) const {
+    return ground_speed_mps() > 1.0 ? std::atan2(velocity_ned_mps.y(), velocity_ned_mps.x()) : fallback_rad;
+  }
   // The heading of the velocity through the air (ground velocity less the wind estimate),
   // or `fallback_rad` below 1 m/s.
   double air_course_rad(double fallback_rad) const {
