@@ -13,6 +13,7 @@
 #include <signal.h>
 
 #include <filesystem>
+#include <optional>
 #include <regex>
 #include <thread>
 
@@ -65,6 +66,16 @@ class Restarts : public ::testing::Test {
     return read_file(out_ + "/hover_motor_loss/known/summary.json");
   }
 
+  // The plant's longest command loss, from its last log line ("ActuatorCommands lost N
+  // time(s), longest X s, ..."); nothing when it logged no loss.
+  std::optional<double> longest_command_loss_in_plant_log() const {
+    const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/plant.log");
+    static const std::regex line(R"re(ActuatorCommands lost [0-9]+ time\(s\), longest ([0-9.]+) s)re");
+    std::smatch m;
+    if (!std::regex_search(log, m, line)) return std::nullopt;
+    return std::stod(m[1]);
+  }
+
   // The one restart the summary reports: `component`'s, its death at ~10 s. Realtime: a gap
   // in the commands shorter than the plant's 1 s hold. Lockstep: the plant waits for the
   // commands (they never go stale in plant time), so the gap is in the component's own
@@ -76,16 +87,21 @@ class Restarts : public ::testing::Test {
     const Restart& r = restarts[0];
     EXPECT_EQ(r.component, component) << summary;
     // Realtime: a dead allocator or controller stops the commands (the controller's setpoint
-    // triggers the allocator). When the judge saw them stale (older than the 0.1 s deadline)
-    // the gap is the plant's command gap; a restart quicker than that (0.08 s measured on a
-    // quiet machine) is judged by the component's own status gap, to the 1 s status period.
-    // Not asserted: that the plant's own log agrees. The plant counts staleness on its clock
-    // and the judge on the command stamps it samples; near the deadline they can differ (CI
-    // once: the plant logged 0.2 s without commands, the judge a status gap;
-    // docs/DEPLOYMENT.md).
+    // triggers the allocator). When the plant went without fresh commands for longer than
+    // the 0.1 s deadline (its command age, which the judge reads with its VehicleState) the
+    // gap is that command gap, and the plant's own log says the same; a restart quicker than
+    // that (0.08 s measured on a quiet machine) is judged by the component's own status gap,
+    // to the 1 s status period, and the plant logged no loss.
     const bool command_gap = r.gap_of == "ActuatorCommand";
     if (!realtime_ || !command_gap) {
       EXPECT_EQ(r.gap_of, "ComponentStatus") << summary;
+    }
+    if (realtime_) {
+      const std::optional<double> plant_longest_s = longest_command_loss_in_plant_log();
+      EXPECT_EQ(command_gap, plant_longest_s.has_value()) << "the judge and the plant disagree on a command loss: " << summary;
+      if (command_gap && plant_longest_s) {
+        EXPECT_LE(r.gap_s, *plant_longest_s + 0.02) << "longer than the plant's longest loss: " << summary;
+      }
     }
     EXPECT_GT(r.time_s, realtime_ ? (command_gap ? 9.9 : 8.9) : 8.9) << summary;
     EXPECT_LT(r.time_s, 10.5) << summary;

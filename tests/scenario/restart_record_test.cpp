@@ -1,4 +1,4 @@
-// RestartRecord: the judge's view of restarts, from ComponentStatus and command stamps.
+// RestartRecord: the judge's view of restarts, from ComponentStatus and the plant's command age.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +10,7 @@ namespace {
 
 constexpr double kDt_s = 0.004;
 
-// The plant and the newest command the judge holds: commands answer one step late, except
+// The plant and the age of its command: a fresh one answers each step one step late, except
 // in [dead_from_s, dead_to_s) where none come.
 struct Flight {
   RestartRecord record{0.1};  // the command topic's 100 ms deadline
@@ -19,7 +19,7 @@ struct Flight {
     for (int k = static_cast<int>(std::lround(from_s / kDt_s)); k < std::lround(to_s / kDt_s); ++k) {
       const double t = k * kDt_s, answered = (k - 1) * kDt_s;
       if (k > 0 && !(answered >= dead_from_s - 1e-9 && answered < dead_to_s - 1e-9)) newest_command_s = answered;
-      record.on_plant_time(t, newest_command_s);
+      record.on_plant_time(t, newest_command_s ? t - *newest_command_s : 0.0);
     }
   }
 };
@@ -66,6 +66,43 @@ TEST(RestartRecord, AnAllocatorBackBeforeTheCommandsAreStaleIsStillTheCommandGap
   EXPECT_NEAR(e.time_s, 10.0 - kDt_s, 1e-6);
   ASSERT_TRUE(e.gap_s);
   EXPECT_NEAR(*e.gap_s, 0.4 + kDt_s, 1e-6);
+}
+
+// The new instance's STARTING lost in discovery and its first RUNNING heard only after its
+// first commands: the gap that closed before is still its own, as the plant flew it.
+TEST(RestartRecord, ARestartHeardOnlyAfterTheCommandsReturnedIsStillTheCommandGap) {
+  Flight f;
+  RestartRecord& r = f.record;
+  r.on_status("allocator", 1, true, 0.0);
+  r.on_status("allocator", 1, false, 9.0);
+  f.fly(0.0, 10.0);
+  f.fly(10.0, 11.0, 10.0, 10.2);               // dies at 10.0 s, answers again from 10.2 s
+  r.on_status("allocator", 2, false, 10.2);    // heard at 11 s
+  f.fly(11.0, 12.0);
+  r.finish();
+  ASSERT_EQ(r.restarts().size(), 1u);
+  const RestartEntry& e = r.restarts()[0];
+  EXPECT_TRUE(e.command_gap) << r.json();
+  EXPECT_NEAR(e.time_s, 10.0 - kDt_s, 1e-6);
+  ASSERT_TRUE(e.gap_s);
+  EXPECT_NEAR(*e.gap_s, 0.2 + kDt_s, 1e-6);
+}
+
+// A command gap that began before a component's last status (it was alive after it) is
+// not that component's: a detector restarted later is judged by its own status.
+TEST(RestartRecord, AnEarlierCommandGapIsNotALaterRestartsGap) {
+  Flight f;
+  RestartRecord& r = f.record;
+  r.on_status("detector_roll", 1, false, 1.0);
+  f.fly(0.0, 3.0, 2.0, 2.5);                   // the commands paused at 2.0-2.5 s
+  for (double t : {2.0, 3.0}) r.on_status("detector_roll", 1, false, t);
+  f.fly(3.0, 4.0);
+  r.on_status("detector_roll", 2, false, 4.2);
+  r.finish();
+  ASSERT_EQ(r.restarts().size(), 1u);
+  EXPECT_FALSE(r.restarts()[0].command_gap) << r.json();
+  EXPECT_DOUBLE_EQ(r.restarts()[0].time_s, 3.0);
+  EXPECT_DOUBLE_EQ(*r.restarts()[0].gap_s, 1.2);
 }
 
 TEST(RestartRecord, ADetectorRestartIsTheGapInItsOwnStatus) {

@@ -84,6 +84,20 @@ TEST(CommandLoss, BeforeTheFirstCommandThePlantHoldsItsInitialCommandAndCountsNo
   EXPECT_EQ(guard.stale_time_s(), 0.0);
 }
 
+// The age the plant reports with each VehicleState (what the judge measures command gaps
+// by): 0 before the first command, the time since the last fresh one, 0 again after one.
+TEST(CommandLoss, TheCommandAgeIsTheTimeSinceTheLastFreshCommand) {
+  CommandLossGuard guard(stop_rotors_after(1.0), tiltrotor());
+  const ActuatorCommand held = hover_command();
+  EXPECT_EQ(guard.command_age_s(0.5), 0.0) << "before the first command: the start, no age";
+  guard.fresh(1.0);
+  EXPECT_NEAR(guard.command_age_s(1.0 + kDt_s), kDt_s, 1e-12);
+  for (int k = 1; k <= 50; ++k) guard.stale(1.0 + k * kDt_s, held);
+  EXPECT_NEAR(guard.command_age_s(1.2), 0.2, 1e-12);
+  guard.fresh(1.2);
+  EXPECT_NEAR(guard.command_age_s(1.2), 0.0, 1e-12);
+}
+
 TEST(CommandLoss, HoldKeepsHoldingForever) {
   CommandLossGuard guard({0.5, 0.1, CommandLossFailsafe::kHold}, tiltrotor());
   const ActuatorCommand held = hover_command();

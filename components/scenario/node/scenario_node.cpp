@@ -97,9 +97,7 @@ void ScenarioNode::step(const bus::StepContext& ctx) {
     restarts_.on_status(s.component, info.publication_handle, s.state == vtol_msg_COMPONENT_STARTING,
                         static_cast<double>(s.header.stamp_ns) * 1e-9);
   });
-  restarts_.on_plant_time(static_cast<double>(truth_.at(ctx.step)->header.stamp_ns) * 1e-9,
-                          newest_command ? std::optional<double>(static_cast<double>(newest_command->header.stamp_ns) * 1e-9)
-                                         : std::nullopt);
+  restarts_.on_plant_time(static_cast<double>(truth_.at(ctx.step)->header.stamp_ns) * 1e-9, truth_.at(ctx.step)->command_age_s);
   if (newest_command == nullptr || newest_setpoint == nullptr) return;  // realtime, before the stack's first output
   const vtol_msg_ActuatorCommand& c = *newest_command;
   // A setpoint no core may see is counted and the last good one judged against instead.

@@ -5,12 +5,12 @@
 
 namespace vtol::scenario {
 
-void RestartRecord::on_plant_time(double plant_time_s, std::optional<double> newest_command_s) {
+void RestartRecord::on_plant_time(double plant_time_s, double command_age_s) {
   plant_time_s_ = plant_time_s;
-  if (!newest_command_s) return;
-  const bool fresh = plant_time_s - *newest_command_s <= gap_threshold_s_;
+  const double last_fresh_s = plant_time_s - command_age_s;
+  const bool fresh = command_age_s <= gap_threshold_s_;
   if (!fresh && !command_gap_from_s_) {
-    command_gap_from_s_ = *newest_command_s;
+    command_gap_from_s_ = last_fresh_s;
     // A restart already heard whose new instance has not yet given an output: it came back
     // faster than the commands went stale (a fast supervisor), and this gap is its.
     for (auto open = open_status_gaps_.begin(); open != open_status_gaps_.end();) {
@@ -23,7 +23,9 @@ void RestartRecord::on_plant_time(double plant_time_s, std::optional<double> new
     }
   }
   if (fresh && command_gap_from_s_) {
-    for (std::size_t i : open_command_gaps_) restarts_[i].gap_s = *newest_command_s - *command_gap_from_s_;
+    for (std::size_t i : open_command_gaps_) restarts_[i].gap_s = last_fresh_s - *command_gap_from_s_;
+    unclaimed_gap_.reset();
+    if (open_command_gaps_.empty()) unclaimed_gap_ = ClosedGap{*command_gap_from_s_, last_fresh_s};
     open_command_gaps_.clear();
     command_gap_from_s_.reset();
   }
@@ -37,12 +39,19 @@ void RestartRecord::on_status(const std::string& component, std::uint64_t writer
     const auto last = last_status_s_.find(component);
     RestartEntry e;
     e.component = component;
+    const double last_output_s = last != last_status_s_.end() ? last->second : 0.0;
     if (command_gap_from_s_) {
       e.time_s = *command_gap_from_s_;
       e.command_gap = true;
       open_command_gaps_.push_back(restarts_.size());
+    } else if (unclaimed_gap_ && unclaimed_gap_->from_s >= last_output_s) {
+      // Heard only after the commands came back: the gap that began after it was last heard.
+      e.time_s = unclaimed_gap_->from_s;
+      e.gap_s = unclaimed_gap_->to_s - unclaimed_gap_->from_s;
+      e.command_gap = true;
+      unclaimed_gap_.reset();
     } else {
-      e.time_s = last != last_status_s_.end() ? last->second : 0.0;  // 0: it died before its first step
+      e.time_s = last_output_s;  // 0: it died before its first step
       open_status_gaps_[component] = restarts_.size();
     }
     restarts_.push_back(e);

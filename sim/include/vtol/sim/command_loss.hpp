@@ -50,6 +50,9 @@ class CommandLossGuard {
   bool failsafe_active() const { return failsafe_active_; }
   bool in_loss() const { return in_loss_; }
   double stale_time_s() const;                                   // plant time without fresh commands, summed
+  // Plant time at `time_s` since the last fresh command was applied; 0 before the first
+  // (the start holds the trim, no loss) and whenever no command was ever taken as fresh.
+  double command_age_s(double time_s) const { return last_fresh_s_ ? time_s - *last_fresh_s_ : 0.0; }
   double longest_loss_s() const { return longest_loss_s_; }
   int losses() const { return losses_; }
   const CommandLossConfig& config() const { return config_; }
