@@ -17,6 +17,7 @@ vtol_library(vtol_allocation
     src/ipopt_linear_tnlp.cpp
     src/ipopt_nonlinear_tnlp.cpp
     src/ipopt_task_clock.cpp
+    src/ipopt_option_cache.cpp
     src/ipopt_solver.cpp
     src/allocator.cpp
     src/step_allocator.cpp

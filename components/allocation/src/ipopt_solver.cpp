@@ -8,11 +8,13 @@
 // Mehrotra's predictor-corrector on request, convex problem only), pass any further
 // options the config names, and may route the KKT factorisation to the dense LDL^T behind
 // the MA27 interface. print_level 0 and no options file: nothing is printed or read in
-// the loop. The "ipopt_default" solver sets only print_level and the banner: Ipopt's own
-// defaults, MUMPS.
+// the loop. The application's options list stores each answer it gives until an option
+// changes (ipopt_option_cache.hpp): a solve re-reads all of them. The "ipopt_default"
+// solver sets only print_level and the banner: Ipopt's own defaults, MUMPS.
 #include <coin/IpIpoptApplication.hpp>
 
 #include "ipopt_formulations.hpp"
+#include "vtol/allocation/ipopt_option_cache.hpp"
 #include "solver_factories.hpp"
 #include "vtol/allocation/dense_ldl.hpp"
 #include "vtol/allocation/ipopt_task_clock.hpp"
@@ -21,11 +23,20 @@ namespace vtol::allocation {
 
 namespace {
 
+// An application whose options list is the cache: the factory's application registers
+// every option and opens the journal, and lends both to it.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application() {
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> registry = IpoptApplicationFactory();
+  return new Ipopt::IpoptApplication(registry->RegOptions(),
+                                     new IpoptOptionCache(registry->RegOptions(), registry->Jnlst()),
+                                     registry->Jnlst());
+}
+
 class IpoptAllocationSolver final : public AllocationSolver {
  public:
   IpoptAllocationSolver(SolverKind kind, const IpoptSettings& settings, Ipopt::SmartPtr<AllocationTnlp> tnlp,
                         bool linear)
-      : kind_(kind), settings_(settings), tnlp_(tnlp), app_(IpoptApplicationFactory()) {
+      : kind_(kind), settings_(settings), tnlp_(tnlp), app_(make_application()) {
     // Referencing the task clock links src/ipopt_task_clock.cpp into every executable that
     // solves with Ipopt, so libipopt's timers bind to it (vtol/allocation/ipopt_task_clock.hpp).
     static_cast<void>(ipopt_task_clock_interposed());
