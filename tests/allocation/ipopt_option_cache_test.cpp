@@ -83,6 +83,15 @@ TEST(IpoptOptionCache, KeepsPrefixedOptionsApart) {
   EXPECT_EQ(mu, 1e-8);
 }
 
+TEST(IpoptOptionCache, ASetReachesTheReadsItChanges) {
+  Lists lists;
+  lists.set_number("mu_init", 1e-8);
+  lists.expect_same_answers("resto.");  // found under the name alone
+  lists.set_number("resto.mu_init", 1e-3);
+  lists.expect_same_answers("resto.");
+  lists.expect_same_answers("");
+}
+
 TEST(IpoptOptionCache, StillRejectsAnUnknownOption) {
   const Lists lists;
   double value = 0;

@@ -1,6 +1,8 @@
 // The option table in front of Ipopt's options list (see ipopt_option_cache.hpp).
 #include "vtol/allocation/ipopt_option_cache.hpp"
 
+#include <cctype>
+
 namespace vtol::allocation {
 
 template <typename T, typename Read>
@@ -49,6 +51,41 @@ void IpoptOptionCache::forget() {
   integers_.clear();
 }
 
+namespace {
+
+// Whether a read of `read_tag` can see the option set as `set_tag`: the list finds a read
+// under prefix + name or under the name alone, case-insensitively, so a set of
+// "resto.mu_init" or "mu_init" reaches every read of "mu_init".
+bool same_option(const std::string& read_tag, const std::string& set_tag) {
+  const std::size_t dot = set_tag.rfind('.');
+  const std::size_t start = dot == std::string::npos ? 0 : dot + 1;
+  if (read_tag.size() != set_tag.size() - start) return false;
+  for (std::size_t i = 0; i < read_tag.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(read_tag[i])) !=
+        std::tolower(static_cast<unsigned char>(set_tag[start + i]))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+template <typename Table>
+void erase_option(Table& table, const std::string& set_tag) {
+  for (auto it = table.begin(); it != table.end();) {
+    it = same_option(it->first, set_tag) ? table.erase(it) : std::next(it);
+  }
+}
+
+}  // namespace
+
+void IpoptOptionCache::forget(const std::string& tag) {
+  erase_option(strings_, tag);
+  erase_option(enums_, tag);
+  erase_option(bools_, tag);
+  erase_option(numbers_, tag);
+  erase_option(integers_, tag);
+}
+
 void IpoptOptionCache::operator=(const OptionsList& source) {
   forget();
   OptionsList::operator=(source);
@@ -66,37 +103,37 @@ void IpoptOptionCache::SetRegisteredOptions(const Ipopt::SmartPtr<Ipopt::Registe
 
 bool IpoptOptionCache::SetStringValue(const std::string& tag, const std::string& value, bool allow_clobber,
                                       bool dont_print) {
-  forget();
+  forget(tag);
   return OptionsList::SetStringValue(tag, value, allow_clobber, dont_print);
 }
 
 bool IpoptOptionCache::SetNumericValue(const std::string& tag, Ipopt::Number value, bool allow_clobber,
                                        bool dont_print) {
-  forget();
+  forget(tag);
   return OptionsList::SetNumericValue(tag, value, allow_clobber, dont_print);
 }
 
 bool IpoptOptionCache::SetIntegerValue(const std::string& tag, Ipopt::Index value, bool allow_clobber,
                                        bool dont_print) {
-  forget();
+  forget(tag);
   return OptionsList::SetIntegerValue(tag, value, allow_clobber, dont_print);
 }
 
 bool IpoptOptionCache::SetStringValueIfUnset(const std::string& tag, const std::string& value, bool allow_clobber,
                                              bool dont_print) {
-  forget();
+  forget(tag);
   return OptionsList::SetStringValueIfUnset(tag, value, allow_clobber, dont_print);
 }
 
 bool IpoptOptionCache::SetNumericValueIfUnset(const std::string& tag, Ipopt::Number value, bool allow_clobber,
                                               bool dont_print) {
-  forget();
+  forget(tag);
   return OptionsList::SetNumericValueIfUnset(tag, value, allow_clobber, dont_print);
 }
 
 bool IpoptOptionCache::SetIntegerValueIfUnset(const std::string& tag, Ipopt::Index value, bool allow_clobber,
                                               bool dont_print) {
-  forget();
+  forget(tag);
   return OptionsList::SetIntegerValueIfUnset(tag, value, allow_clobber, dont_print);
 }
 

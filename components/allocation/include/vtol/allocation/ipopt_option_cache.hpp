@@ -6,8 +6,8 @@
 // options, a lower-cased copy of the name, a look-up in the list and, for a number,
 // strtod of the stored string. For the 18-variable allocation QP that was a fifth of a
 // solve's instructions (docs/BENCHMARKS.md). The values change only when an option is
-// set, so the first read of a (name, prefix) asks the list and stores the answer, and
-// every change clears the table. Ipopt reads its options through the virtual getters of
+// set, so the first read of a (name, prefix) asks the list and stores the answer; setting
+// an option forgets the answers about it, and any other change of the list all of them. Ipopt reads its options through the virtual getters of
 // OptionsList and IpoptApplication takes the list in a public constructor: the algorithm
 // and its iterates are unchanged.
 #pragma once
@@ -33,7 +33,7 @@ class IpoptOptionCache final : public Ipopt::OptionsList {
   bool GetNumericValue(const std::string& tag, Ipopt::Number& value, const std::string& prefix) const override;
   bool GetIntegerValue(const std::string& tag, Ipopt::Index& value, const std::string& prefix) const override;
 
-  // Changes: the table is cleared, then the list changed.
+  // Changes: the answers they can change are forgotten, then the list is changed.
   void operator=(const OptionsList& source) override;
   void clear() override;
   void SetRegisteredOptions(const Ipopt::SmartPtr<Ipopt::RegisteredOptions> registered) override;
@@ -64,7 +64,8 @@ class IpoptOptionCache final : public Ipopt::OptionsList {
 
   template <typename T, typename Read>
   static bool answer(Table<T>& table, const std::string& tag, const std::string& prefix, T& value, Read read);
-  void forget();
+  void forget();                        // every answer
+  void forget(const std::string& tag);  // the answers about the option set as `tag`
 
   mutable Table<std::string> strings_;
   mutable Table<Ipopt::Index> enums_;
