@@ -40,6 +40,10 @@ TEST(AllocationConfig, RepositoryFileLoadsWithMomentsBeforeForces) {
   EXPECT_EQ(c.solver, SolverKind::kIpopt);
   for (int j = 0; j < 3; ++j) EXPECT_GT(c.axis_priority[3 + j], c.axis_priority[j]);
   EXPECT_GT(c.solve_budget_us, 0.0);
+  // The re-linearised pass starts nearer its solution than a step's first solve.
+  EXPECT_LT(c.ipopt.relinearised.mu_init, c.ipopt.mu_init);
+  EXPECT_LT(c.ipopt.relinearised.warm_start_bound_push, c.ipopt.warm_start_bound_push);
+  EXPECT_LT(c.ipopt.relinearised.warm_start_mult_bound_push, c.ipopt.warm_start_mult_bound_push);
 }
 
 TEST(AllocationConfig, ErrorsNameTheField) {
@@ -49,6 +53,12 @@ TEST(AllocationConfig, ErrorsNameTheField) {
   expect_field_error(edited("control_period_s: 0.004", "control_period_s: fast"), "control_period_s");
   expect_field_error(edited("    landing: 1.0\n", "\n"), "trim.thrust_weight_fraction.landing");
   expect_field_error(edited("  linear_solver: dense_ldl     #", "  linear_solver: pardiso     #"), "ipopt.linear_solver");
+  expect_field_error(edited("    mu_init: 1.0e-9  ", "    mu_init: 2.0  "), "ipopt.relinearised_start.mu_init");
+  expect_field_error(edited("    warm_start_mult_bound_push: 1.0e-9  #", "    #"),
+                     "ipopt.relinearised_start.warm_start_mult_bound_push");
+  // The exact formulation is never re-linearised: the section has no such field.
+  expect_field_error(edited("ipopt_nlp:  ", "ipopt_nlp:\n  relinearised_start: {mu_init: 1.0e-9}\n  "),
+                     "ipopt_nlp.relinearised_start");
 }
 
 TEST(AllocationConfig, AnIpoptOptionIpoptDoesNotKnowIsAConfigErrorNamingIt) {

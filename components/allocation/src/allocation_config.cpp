@@ -54,9 +54,22 @@ std::vector<IpoptOption> parse_ipopt_options(const ConfigNode& n) {
   return options;
 }
 
-IpoptSettings parse_ipopt(const ConfigNode& n) {
-  n.allow_only({"linear_solver", "tol", "max_iter", "warm_start", "mehrotra", "mu_strategy", "mu_init",
-                "warm_start_bound_push", "warm_start_mult_bound_push", "options"});
+IpoptRelinearisedStart parse_relinearised_start(const ConfigNode& n) {
+  n.allow_only({"mu_init", "warm_start_bound_push", "warm_start_mult_bound_push"});
+  IpoptRelinearisedStart s;
+  s.mu_init = n.get_double_in("mu_init", 1e-12, 1.0);
+  s.warm_start_bound_push = n.get_double_in("warm_start_bound_push", 1e-12, 0.5);
+  s.warm_start_mult_bound_push = n.get_double_in("warm_start_mult_bound_push", 1e-12, 0.5);
+  return s;
+}
+
+// `linearised`: the section of the linearised problem, which the allocator re-linearises
+// (it has relinearised_start; the exact formulation's section has not).
+IpoptSettings parse_ipopt(const ConfigNode& n, bool linearised) {
+  std::vector<std::string> fields{"linear_solver", "tol", "max_iter", "warm_start", "mehrotra", "mu_strategy",
+                                  "mu_init", "warm_start_bound_push", "warm_start_mult_bound_push", "options"};
+  if (linearised) fields.push_back("relinearised_start");
+  n.allow_only(fields);
   IpoptSettings s;
   s.source_file = n.file();
   s.section = n.path();
@@ -74,6 +87,7 @@ IpoptSettings parse_ipopt(const ConfigNode& n) {
   s.mu_init = n.get_double_in("mu_init", 1e-12, 1.0);
   s.warm_start_bound_push = n.get_double_in("warm_start_bound_push", 1e-12, 0.5);
   s.warm_start_mult_bound_push = n.get_double_in("warm_start_mult_bound_push", 1e-12, 0.5);
+  if (linearised) s.relinearised = parse_relinearised_start(n["relinearised_start"]);
   if (n.has("options")) s.options = parse_ipopt_options(n["options"]);
   return s;
 }
@@ -154,8 +168,8 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
   relinearisation.allow_only({"max_passes", "threshold"});
   c.relinearisation_passes = static_cast<int>(relinearisation.get_int_in("max_passes", 0, 5));
   c.relinearisation_threshold = relinearisation.get_double_in("threshold", 0.0, 1.0);
-  c.ipopt = parse_ipopt(root["ipopt"]);
-  c.ipopt_nlp = parse_ipopt(root["ipopt_nlp"]);
+  c.ipopt = parse_ipopt(root["ipopt"], true);
+  c.ipopt_nlp = parse_ipopt(root["ipopt_nlp"], false);
   return c;
 }
 

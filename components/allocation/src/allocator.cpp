@@ -110,7 +110,7 @@ int Allocator::relinearise(const AllocationRequest& request, const SolveBudget& 
     for (int r = 0; r < kRotorCount; ++r) point.rotor_thrust_n[r] = u[vehicle_.thrust_index(r)];
     builder_.build(again, fault_effect_, relinearised_problem_);
     ActuatorVector x_next = relinearised_problem_.clamp_to_window(x);
-    const SolverReport next = solver_->solve(relinearised_problem_, budget, x_next);
+    const SolverReport next = solver_->resolve(relinearised_problem_, budget, x_next);
     report.iterations += next.iterations;
     if (next.status != SolverStatus::kConverged || !x_next.allFinite()) break;  // keep the last converged pass
     std::swap(problem_, relinearised_problem_);

@@ -2,7 +2,11 @@
 // from step to step.
 //
 // The first solve goes through OptimizeTNLP; later ones, faults included, through
-// ReOptimizeTNLP, warm-started from the previous primal and dual solution. Tuned options
+// ReOptimizeTNLP, warm-started from the previous primal and dual solution. A step's
+// re-linearised pass (resolve) starts from the first pass's solution of a nearly equal
+// problem: it is pushed barely off its bounds, with a barrier near the tolerance already
+// (config ipopt.relinearised_start); the next step's first solve, whose window and wrench
+// have moved, gets the pushes and barrier of the other solves back. Tuned options
 // declare what the formulation guarantees (constant Hessian and Jacobian for the
 // linearised QP), set the barrier strategy from the config (monotone by default;
 // Mehrotra's predictor-corrector on request, convex problem only), pass any further
@@ -64,10 +68,22 @@ class IpoptAllocationSolver final : public AllocationSolver {
     }
     // Read no ipopt.opt from the working directory: the config is the only source.
     initialised_ = app_->Initialize(std::string()) == Ipopt::Solve_Succeeded;
+    first_start_ = start_options();
+    relinearised_start_ = {settings.relinearised.mu_init, settings.relinearised.warm_start_bound_push,
+                           settings.relinearised.warm_start_bound_push,
+                           settings.relinearised.warm_start_mult_bound_push};
   }
 
   SolverKind kind() const override { return kind_; }
   bool exact_model() const override { return kind_ == SolverKind::kIpoptNlp; }
+
+  SolverReport resolve(const AllocationProblem& problem, const SolveBudget& budget, ActuatorVector& x) override {
+    if (!settings_.tuned) return solve(problem, budget, x);
+    set_start_options(relinearised_start_);
+    const SolverReport report = solve(problem, budget, x);
+    set_start_options(first_start_);
+    return report;
+  }
 
   SolverReport solve(const AllocationProblem& problem, const SolveBudget& budget, ActuatorVector& x) override {
     if (!initialised_) return {SolverStatus::kFailed, 0};
@@ -116,6 +132,28 @@ class IpoptAllocationSolver final : public AllocationSolver {
     }
   }
 
+  // Where a warm start begins: Ipopt's barrier and how far it pushes the previous point and
+  // multipliers off the bounds.
+  struct StartOptions {
+    double mu_init, bound_push, bound_frac, mult_bound_push;
+  };
+  StartOptions start_options() const {
+    const Ipopt::OptionsList& o = *app_->Options();
+    StartOptions s{};
+    o.GetNumericValue("mu_init", s.mu_init, "");
+    o.GetNumericValue("warm_start_bound_push", s.bound_push, "");
+    o.GetNumericValue("warm_start_bound_frac", s.bound_frac, "");
+    o.GetNumericValue("warm_start_mult_bound_push", s.mult_bound_push, "");
+    return s;
+  }
+  void set_start_options(const StartOptions& s) {
+    Ipopt::OptionsList& o = *app_->Options();
+    o.SetNumericValue("mu_init", s.mu_init);
+    o.SetNumericValue("warm_start_bound_push", s.bound_push);
+    o.SetNumericValue("warm_start_bound_frac", s.bound_frac);
+    o.SetNumericValue("warm_start_mult_bound_push", s.mult_bound_push);
+  }
+
   void set_warm_start(bool on) {
     if (on == warm_start_set_) return;
     app_->Options()->SetStringValue("warm_start_init_point", on ? "yes" : "no");
@@ -126,6 +164,7 @@ class IpoptAllocationSolver final : public AllocationSolver {
   IpoptSettings settings_;
   Ipopt::SmartPtr<AllocationTnlp> tnlp_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  StartOptions first_start_{}, relinearised_start_{};
   bool initialised_ = false;
   bool warm_start_set_ = false;
   bool optimised_ = false;

@@ -68,6 +68,10 @@ ipopt:                         # the tuned linearised solver ("ipopt"); see docs
   mu_init: 1.0e-7              # a warm start is already close to the central path
   warm_start_bound_push: 1.0e-3
   warm_start_mult_bound_push: 1.0e-3
+  relinearised_start:          # a step's re-linearised pass starts at the first pass's primal-dual solution, nearly optimal
+    mu_init: 1.0e-9            # for a problem that differs only about the rotors' tilts: barely pushed off the bounds (also
+    warm_start_bound_push: 1.0e-9       # warm_start_bound_frac), with a barrier near the tolerance (2.1 instead of 3.4
+    warm_start_mult_bound_push: 1.0e-9  # iterations on the benchmark set; 1e-8 and 1e-10 gave 2.4 and 2.3)
   options:                     # further Ipopt options, by name
     min_refinement_steps: 0    # the dense factorisation is exact enough; Ipopt still refines on need
     fast_step_computation: "yes"  # no residual check of each KKT solve: the dense LDL^T is exact (3.6 % fewer instructions)

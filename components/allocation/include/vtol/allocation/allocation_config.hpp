@@ -30,6 +30,15 @@ struct IpoptOption {
   double number_value = 0.0;
 };
 
+// Ipopt's warm start for the re-linearised pass of a step: it starts at the first pass's
+// primal-dual solution, nearly optimal for a problem that differs only about the rotors'
+// tilts (their columns, an idle rotor's tilt hold; Allocator::relinearise).
+struct IpoptRelinearisedStart {
+  double mu_init = 1e-9;
+  double warm_start_bound_push = 1e-9;  // also Ipopt's warm_start_bound_frac
+  double warm_start_mult_bound_push = 1e-9;
+};
+
 struct IpoptSettings {
   std::string source_file;    // config file and section it came from, for error messages
   std::string section;
@@ -43,6 +52,7 @@ struct IpoptSettings {
   double mu_init = 1e-7;
   double warm_start_bound_push = 1e-3;
   double warm_start_mult_bound_push = 1e-3;
+  IpoptRelinearisedStart relinearised;  // the linearised problem only ("ipopt")
   std::vector<IpoptOption> options;  // further Ipopt options, passed through by name
 };
 

@@ -31,6 +31,12 @@ class AllocationSolver {
   virtual bool exact_model() const { return false; }
   // x: on entry a feasible start (within lo..hi); on exit the result, within lo..hi.
   virtual SolverReport solve(const AllocationProblem& problem, const SolveBudget& budget, ActuatorVector& x) = 0;
+  // The same for the re-linearisation of the problem this solver has just solved, x its
+  // solution (Allocator::relinearise): a solver that can start next to its last primal-dual
+  // point says so here.
+  virtual SolverReport resolve(const AllocationProblem& problem, const SolveBudget& budget, ActuatorVector& x) {
+    return solve(problem, budget, x);
+  }
 };
 
 std::unique_ptr<AllocationSolver> make_solver(SolverKind kind, const AllocationConfig& config);
