@@ -69,6 +69,7 @@ LdlFactorResult ldl_factor(double* a, int n, int* perm, int* block, double* work
       for (int i = k + 1; i < n; ++i) work[i] = at(a, n, i, k) / d;
       for (int j = k + 1; j < n; ++j) {
         const double ajk = at(a, n, j, k);
+        if (ajk == 0.0) continue;  // an uncoupled column is left as it is (see the header)
         for (int i = j; i < n; ++i) {
           at(a, n, i, j) -= work[i] * ajk;
           at(a, n, j, i) = at(a, n, i, j);
@@ -90,6 +91,7 @@ LdlFactorResult ldl_factor(double* a, int n, int* perm, int* block, double* work
       }
       for (int j = k + 2; j < n; ++j) {
         const double a1 = at(a, n, j, k), a2 = at(a, n, j, k + 1);
+        if (a1 == 0.0 && a2 == 0.0) continue;
         for (int i = j; i < n; ++i) {
           at(a, n, i, j) -= l1[i] * a1 + l2[i] * a2;
           at(a, n, j, i) = at(a, n, i, j);

@@ -8,7 +8,10 @@
 // ma27id); use_dense_ldl_as_ma27() hands it ours in-process (LSL_setMA27), after which
 // `linear_solver ma27` runs this code. It reports the inertia Ipopt needs (number of negative
 // eigenvalues) and rank deficiency as MA27 does. It is not a sparse solver: memory and time
-// grow as n^2 and n^3, fine up to a few hundred unknowns.
+// grow as n^2 and n^3, fine up to a few hundred unknowns. It does skip the update of a
+// column that the pivot does not couple to: the linearised QP's Hessian block is diagonal,
+// so eliminating its 18 variables only updates the 6 x 6 constraint block (a pivot column
+// that is exactly zero there changes nothing, so the factors are the same).
 #pragma once
 
 namespace vtol::allocation {
