@@ -97,6 +97,9 @@ TEST(IpoptOptionCache, StillRejectsAnUnknownOption) {
   double value = 0;
   EXPECT_ANY_THROW(lists.cached->GetNumericValue("no_such_option", value, ""));
   EXPECT_ANY_THROW(lists.cached->GetNumericValue("no_such_option", value, ""));
+  // Names are case-sensitive: another spelling of a known one is refused as well.
+  EXPECT_ANY_THROW(lists.plain->GetNumericValue("Mu_Init", value, ""));
+  EXPECT_ANY_THROW(lists.cached->GetNumericValue("Mu_Init", value, ""));
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
 // The option table in front of Ipopt's options list (see ipopt_option_cache.hpp).
 #include "vtol/allocation/ipopt_option_cache.hpp"
 
-#include <cctype>
-
 namespace vtol::allocation {
 
 template <typename T, typename Read>
@@ -51,39 +49,17 @@ void IpoptOptionCache::forget() {
   integers_.clear();
 }
 
-namespace {
-
-// Whether a read of `read_tag` can see the option set as `set_tag`: the list finds a read
-// under prefix + name or under the name alone, case-insensitively, so a set of
-// "resto.mu_init" or "mu_init" reaches every read of "mu_init".
-bool same_option(const std::string& read_tag, const std::string& set_tag) {
-  const std::size_t dot = set_tag.rfind('.');
-  const std::size_t start = dot == std::string::npos ? 0 : dot + 1;
-  if (read_tag.size() != set_tag.size() - start) return false;
-  for (std::size_t i = 0; i < read_tag.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(read_tag[i])) !=
-        std::tolower(static_cast<unsigned char>(set_tag[start + i]))) {
-      return false;
-    }
-  }
-  return true;
-}
-
-template <typename Table>
-void erase_option(Table& table, const std::string& set_tag) {
-  for (auto it = table.begin(); it != table.end();) {
-    it = same_option(it->first, set_tag) ? table.erase(it) : std::next(it);
-  }
-}
-
-}  // namespace
-
 void IpoptOptionCache::forget(const std::string& tag) {
-  erase_option(strings_, tag);
-  erase_option(enums_, tag);
-  erase_option(bools_, tag);
-  erase_option(numbers_, tag);
-  erase_option(integers_, tag);
+  // The list finds a read under prefix + name or under the name alone: a set of
+  // "resto.mu_init" or "mu_init" reaches every read of "mu_init". (Ipopt refuses any
+  // spelling of a name but the registered one, in sets and reads alike.)
+  const std::size_t dot = tag.rfind('.');
+  const std::string name = dot == std::string::npos ? tag : tag.substr(dot + 1);
+  strings_.erase(name);
+  enums_.erase(name);
+  bools_.erase(name);
+  numbers_.erase(name);
+  integers_.erase(name);
 }
 
 void IpoptOptionCache::operator=(const OptionsList& source) {
