@@ -18,9 +18,9 @@
 #include <coin/IpIpoptApplication.hpp>
 
 #include "ipopt_formulations.hpp"
-#include "vtol/allocation/ipopt_option_cache.hpp"
 #include "solver_factories.hpp"
 #include "vtol/allocation/dense_ldl.hpp"
+#include "vtol/allocation/ipopt_option_cache.hpp"
 #include "vtol/allocation/ipopt_task_clock.hpp"
 
 namespace vtol::allocation {

@@ -4,12 +4,13 @@
 // Every solve re-initialises Ipopt's algorithm (ReOptimizeTNLP does by design), and each
 // strategy object then reads its options again by name: a look-up in the registered
 // options, a lower-cased copy of the name, a look-up in the list and, for a number,
-// strtod of the stored string. For the 18-variable allocation QP that was a fifth of a
-// solve's instructions (docs/BENCHMARKS.md). The values change only when an option is
+// strtod of the stored string. For the 18-variable allocation QP the cache removed 16 %
+// of a step's instructions (docs/BENCHMARKS.md). The values change only when an option is
 // set, so the first read of a (name, prefix) asks the list and stores the answer; setting
-// an option forgets the answers about it, and any other change of the list all of them. Ipopt reads its options through the virtual getters of
-// OptionsList and IpoptApplication takes the list in a public constructor: the algorithm
-// and its iterates are unchanged.
+// an option forgets the answers about it, any other change of the list all of them.
+// Ipopt reads its options through the virtual getters of OptionsList and
+// IpoptApplication takes the list in a public constructor: the algorithm and its
+// iterates are unchanged.
 #pragma once
 
 #include <coin/IpOptionsList.hpp>
