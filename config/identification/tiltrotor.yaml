@@ -27,6 +27,11 @@ residual:
   min_airspeed_mps: 12.0              # below, surfaces move no air: the path sleeps
   aero_fade_start_mps: 3.0            # airframe aerodynamics estimate, faded in over
   aero_fade_full_mps: 8.0             # this airspeed range (as the controller's estimate)
+  wind_time_constant_s: 30.0          # its flow: GNSS velocity less the mean wind, learned while no
+                                      # fit runs (pitot along the nose, as the controller's) over
+                                      # far longer than the turbulence's 1-3 s and a fault's
+                                      # transient, which the wind hypotheses and the fit take;
+                                      # 0: none, and a crab in a crosswind reads as sideslip
   window_s: 0.04                      # angular acceleration by differences over this window
   # Residual weights: about the residual's spread per axis in nominal cruise (body x, y, z).
   # Heave is the noisiest: the airframe estimate's angle of attack comes from GNSS velocity.

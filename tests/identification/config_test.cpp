@@ -51,6 +51,8 @@ TEST(IdentificationConfig, BadFieldsNameTheField) {
   EXPECT_NE(error_of(repository_text_with("force_scale_n: [0.3, 0.3, 3.0]", "force_scale_n: [0.3, 0.0, 3.0]")).find("residual.force_scale_n"),
             std::string::npos);
   EXPECT_NE(error_of("feedback: {}\nresidual: {}\n").find("rotor_loss"), std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("wind_time_constant_s: 30.0", "wind_time_constant_s: -1.0")).find("residual.wind_time_constant_s"),
+            std::string::npos);
 }
 
 TEST(IdentificationConfig, TheAlarmsBlockIsChecked) {

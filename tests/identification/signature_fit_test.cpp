@@ -127,7 +127,7 @@ WindColumns cruise_wind_columns() {
   sample.velocity_ned_mps = Eigen::Vector3d(18.0, 0.0, 0.0);
   sample.airspeed_valid = true;
   sample.airspeed_mps = 18.0;
-  return residual.wind_columns(sample);
+  return residual.wind_columns(sample, Eigen::Vector2d::Zero());
 }
 
 // 25 samples of an unseen gust of `gust_mps` along body y (column 0) or z (column 1), the

@@ -6,6 +6,12 @@
 
 namespace vtol::identification {
 
+namespace {
+control::WindEstimateConfig wind_config(const ResidualConfig& c) {
+  return control::WindEstimateConfig{c.wind_time_constant_s, c.min_airspeed_mps};
+}
+}  // namespace
+
 FaultIdentifier::ResidualPath::ResidualPath(const vehicle::VehicleDescription& vehicle,
                                             const vehicle::EffectivenessModel& model, const ResidualConfig& c,
                                             const std::string& source_file, double dt_s)
@@ -21,7 +27,8 @@ FaultIdentifier::FaultIdentifier(const vehicle::VehicleDescription& vehicle, con
       alarms_(config_.alarms),
       wing_(vehicle, model_, config_.residual, config_.source_file, dt_s),
       hover_(vehicle, model_, config_.hover_residual, config_.source_file, dt_s),
-      tilts_(vehicle) {
+      tilts_(vehicle),
+      wind_(wind_config(config_.residual)) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw InputError(config.source_file, 0, "control period must be positive");
 }
 
@@ -52,6 +59,7 @@ void FaultIdentifier::reset(const ActuatorVector& position) {
   sleep_residual_paths();
   wing_.hold_until_s = hover_.hold_until_s = -1.0;
   altitude_seen_ = ground_seen_ = false;
+  wind_ = control::WindEstimate(wind_config(config_.residual));
   faults_ = IdentifiedFaultSet();
   diagnostics_ = IdentifierDiagnostics();
 }
@@ -214,7 +222,8 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   const sensing::SensorSample& s = *input.sample;
   p.awake = true;
   diagnostics_.fitting = p.fitting;
-  if (!p.residual.update(s, state_, input.dynamic_pressure_pa)) return;
+  if (&p == &wing_ && !p.fitting && time_s >= p.hold_until_s) learn_wind(s);
+  if (!p.residual.update(s, wind_.wind_ne_mps(), state_, input.dynamic_pressure_pa)) return;
   latest_residual_ = &p.residual.residual();
   diagnostics_.residual_active = true;
   if (time_s < p.hold_until_s) {
@@ -244,7 +253,7 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   if (!p.fitting) return;
 
   p.fit.add(p.trigger.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, p.trigger.weights(),
-            p.fit.wind_hypotheses() ? p.residual.wind_columns(s) : WindColumns::Zero());
+            p.fit.wind_hypotheses() ? p.residual.wind_columns(s, wind_.wind_ne_mps()) : WindColumns::Zero());
   const double elapsed_s = time_s - p.fit_start_s;
   if (elapsed_s + 0.5 * dt_s_ < p.config.fit_window_s) return;
   // A corroborated fit is accepted on the path's own thresholds: accepted on lower ones
@@ -282,6 +291,11 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   }
   p.hold_until_s = time_s + p.config.rearm_hold_s;
   p.trigger.restart();
+}
+
+void FaultIdentifier::learn_wind(const sensing::SensorSample& s) {
+  if (!s.airspeed_valid || !s.gnss_valid) return;
+  wind_.update(s.velocity_ned_mps, s.attitude_body_to_ned * Eigen::Vector3d::UnitX(), s.airspeed_mps, dt_s_);
 }
 
 bool FaultIdentifier::still_moving(double value, double time_s, double threshold) {

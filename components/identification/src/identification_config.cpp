@@ -67,13 +67,14 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   c.servo_lock.value_update_rad = sl.get_positive("value_update_rad");
   c.servo_lock.value_time_constant_s = sl.get_positive("value_time_constant_s");
 
-  c.residual = parse_residual(root["residual"], "residual", {"min_airspeed_mps", "aero_fade_start_mps", "aero_fade_full_mps"});
+  c.residual = parse_residual(root["residual"], "residual", {"min_airspeed_mps", "aero_fade_start_mps", "aero_fade_full_mps", "wind_time_constant_s"});
   const ConfigNode r = root["residual"];
   ResidualConfig& rc = c.residual;
   rc.min_airspeed_mps = r.get_positive("min_airspeed_mps");
   rc.aero_fade_start_mps = r.get_double_in("aero_fade_start_mps", 0.0, 100.0);
   rc.aero_fade_full_mps = r.get_double_in("aero_fade_full_mps", 0.0, 100.0);
   if (rc.aero_fade_full_mps <= rc.aero_fade_start_mps) r.fail("aero_fade_full_mps", "must exceed aero_fade_start_mps");
+  rc.wind_time_constant_s = r.get_double_in("wind_time_constant_s", 0.0, 600.0);
 
   const std::vector<std::string> gate_keys = {"max_ground_speed_mps", "min_thrust_to_weight", "ground_min_specific_force_ratio", "min_height_m",
                                               "height_time_constant_s", "follow_time_constant_s", "follow_duration_s", "follow_settle_s",

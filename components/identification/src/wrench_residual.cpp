@@ -27,18 +27,20 @@ void WrenchResidual::reset() {
 }
 
 namespace {
-// The body's velocity through the air as the estimate assumes it: the GNSS velocity.
-Eigen::Vector3d velocity_body_mps(const sensing::SensorSample& s) {
-  return s.attitude_body_to_ned.conjugate() * s.velocity_ned_mps;
+// The body's velocity through the air as the estimate takes it: the GNSS velocity less the
+// learned horizontal wind.
+Eigen::Vector3d velocity_body_mps(const sensing::SensorSample& s, const Eigen::Vector2d& wind_ne_mps) {
+  const Eigen::Vector3d air_ned_mps = s.velocity_ned_mps - Eigen::Vector3d(wind_ne_mps.x(), wind_ne_mps.y(), 0.0);
+  return s.attitude_body_to_ned.conjugate() * air_ned_mps;
 }
 double airspeed_mps(const sensing::SensorSample& s) { return s.airspeed_valid ? s.airspeed_mps : s.velocity_ned_mps.norm(); }
 }  // namespace
 
-WindColumns WrenchResidual::wind_columns(const sensing::SensorSample& s) const {
+WindColumns WrenchResidual::wind_columns(const sensing::SensorSample& s, const Eigen::Vector2d& wind_ne_mps) const {
   // 0.5 m/s: small beside cruise speed (the estimate is linear there, 1.6 deg of flow), large
   // beside the GNSS velocity's noise.
   constexpr double kStepMps = 0.5;
-  const Eigen::Vector3d v = velocity_body_mps(s);
+  const Eigen::Vector3d v = velocity_body_mps(s, wind_ne_mps);
   const double airspeed = airspeed_mps(s);
   WindColumns columns;
   for (int axis = 0; axis < 2; ++axis) {
@@ -52,9 +54,10 @@ WindColumns WrenchResidual::wind_columns(const sensing::SensorSample& s) const {
   return columns;
 }
 
-bool WrenchResidual::update(const sensing::SensorSample& s, const ActuatorVector& actuator_state, double dynamic_pressure_pa) {
+bool WrenchResidual::update(const sensing::SensorSample& s, const Eigen::Vector2d& wind_ne_mps, const ActuatorVector& actuator_state,
+                            double dynamic_pressure_pa) {
   actuator_wrench_ = model_.wrench(actuator_state, dynamic_pressure_pa);
-  const control::AeroWrench aero = aero_.estimate(velocity_body_mps(s), airspeed_mps(s), s.gyro_body_radps);
+  const control::AeroWrench aero = aero_.estimate(velocity_body_mps(s, wind_ne_mps), airspeed_mps(s), s.gyro_body_radps);
   const Eigen::Vector3d& w = s.gyro_body_radps;
 
   // Per-sample terms whose window mean enters the residual; the angular acceleration term

@@ -26,6 +26,7 @@
 // Non-finite samples are rejected and counted, never used.
 #pragma once
 
+#include "vtol/control/wind_estimate.hpp"
 #include "vtol/identification/actuator_lag.hpp"
 #include "vtol/identification/alarm_evidence.hpp"
 #include "vtol/identification/feedback_monitor.hpp"
@@ -116,6 +117,7 @@ class FaultIdentifier {
   bool still_moving(double value, double time_s, double threshold);
   void sleep(ResidualPath& path);
   void sleep_residual_paths();
+  void learn_wind(const sensing::SensorSample& sample);
   std::uint32_t residual_candidates(const sensing::SensorSample& sample, bool rotor_borne) const;
 
   const vehicle::VehicleDescription& vehicle_;
@@ -129,6 +131,9 @@ class FaultIdentifier {
   ResidualPath hover_;
   TiltSignature tilts_;
   Follow follow_;
+  // The mean horizontal wind of the airframe estimate's flow, learned wing-borne while the
+  // residual is quiet (no fit, no hold): what a fit attributes is not learned away as wind.
+  control::WindEstimate wind_;
   ActuatorVector state_ = ActuatorVector::Zero();  // expected physical state, faults included
   double altitude_down_m_ = 0.0;   // GNSS down position, low-passed
   bool altitude_seen_ = false;

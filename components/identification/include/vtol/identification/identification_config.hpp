@@ -53,6 +53,9 @@ struct ResidualConfig {
   double min_airspeed_mps = 0.0;
   double aero_fade_start_mps = 0.0;
   double aero_fade_full_mps = 0.0;
+  // The airframe estimate's flow is the GNSS velocity less a horizontal wind learned over
+  // this time constant (control::WindEstimate: pitot along the nose); 0: no wind learned.
+  double wind_time_constant_s = 0.0;
 };
 
 // When the rotor-borne path runs, and how it follows a value it reported.

@@ -6,11 +6,12 @@
 //   explained        = mean(B-model wrench of the expected actuator state + airframe aero)
 //   residual         = measured - explained, all means over the same N samples.
 // Gravity does not appear: the accelerometer measures specific force. The airframe's own
-// aerodynamics is control::AirframeAeroEstimate (no wind: flow from the GNSS velocity);
-// its error is the residual's slowly varying part, which the trigger's baseline removes.
+// aerodynamics is control::AirframeAeroEstimate, its flow the GNSS velocity less the
+// horizontal wind the caller has learned (zero: no wind); its error is the residual's slowly
+// varying part, which the trigger's baseline removes.
 // Ring buffers are fixed (kMaxWindowSteps); no allocation per step.
 //
-// What the no-wind assumption hides: a gust across the track or a vertical one turns the
+// What a learned mean wind cannot hold: a gust across the track or a vertical one turns the
 // flow (sideslip, angle of attack) without the GNSS velocity or the pitot's airspeed
 // showing it, and the airframe's response lands in the residual. wind_columns() is that
 // response per m/s of unseen air velocity along body y and z (central differences of the
@@ -39,14 +40,15 @@ class WrenchResidual {
   WrenchResidual(const vehicle::VehicleDescription& vehicle, const vehicle::EffectivenessModel& model,
                  const ResidualConfig& config, const std::string& source_file, double dt_s);
 
-  // One sample with the actuators' expected physical state; true once the window is full
-  // (then residual() is this step's).
-  bool update(const sensing::SensorSample& sample, const ActuatorVector& actuator_state, double dynamic_pressure_pa);
+  // One sample with the actuators' expected physical state, in the horizontal wind
+  // `wind_ne_mps` (north, east); true once the window is full (then residual() is this step's).
+  bool update(const sensing::SensorSample& sample, const Eigen::Vector2d& wind_ne_mps, const ActuatorVector& actuator_state,
+              double dynamic_pressure_pa);
   const Wrench& residual() const { return residual_; }
   // The explained actuator wrench of the latest sample (tests, diagnostics).
   const Wrench& actuator_wrench() const { return actuator_wrench_; }
-  // At this sample's flow (zero where the estimate is faded out).
-  WindColumns wind_columns(const sensing::SensorSample& sample) const;
+  // At this sample's flow in that wind (zero where the estimate is faded out).
+  WindColumns wind_columns(const sensing::SensorSample& sample, const Eigen::Vector2d& wind_ne_mps) const;
   void reset();
 
  private:
