@@ -11,6 +11,7 @@ vtol_library(vtol_control
     src/l1_guidance.cpp
     src/mission.cpp
     src/mission_progress.cpp
+    src/controller_memory.cpp
     src/mission_tracker.cpp
     src/navigation_filter.cpp
     src/rotation.cpp

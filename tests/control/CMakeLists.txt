@@ -11,6 +11,7 @@ vtol_gtest(vtol_control_tests
     test_input_rejection.cpp
     test_mission_parse.cpp
     test_mission_progress.cpp
+    test_controller_memory.cpp
     test_controller_config.cpp
     test_aero_estimate.cpp
     test_control_laws.cpp

@@ -149,12 +149,19 @@ class Restarts : public ::testing::Test {
     EXPECT_EQ(json_value(summary, "crashed"), "false") << summary;
     EXPECT_LT(std::stod(json_value(summary, "final_position_error_m")), realtime ? 3.0 : 1.0) << summary;
     EXPECT_LT(std::stod(json_value(summary, "altitude_loss_m")), 1.0) << summary;
-    // Not asserted: the attitude bound and the recovery time. The restarted controller's
-    // integrators start from zero (an air start), and after the motor loss that costs ~23 deg
-    // of attitude error for a few seconds (docs/DEPLOYMENT.md, "Supervision and restarts").
+    // The restarted controller took over what the dead one had learnt (its integrators and
+    // navigation estimate, state/controller_mission.yaml): in lockstep the flight is within
+    // every bound, as unkilled (before, started from zero, it missed the attitude bound with
+    // ~23 deg). Realtime the held command through the gap is the machine's share, as for the
+    // allocator: the bounds are asserted in lockstep only.
+    if (!realtime) {
+      EXPECT_EQ(job_rc_, 0) << "the main job did not pass";
+      EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
+    }
     expect_one_restart(summary, "controller");
     const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/controller.log");
     EXPECT_NE(log.find("mission resumed"), std::string::npos) << log;
+    EXPECT_NE(log.find("integrators and navigation estimate taken over"), std::string::npos) << log;
   }
 
   vtol::testing::MainJobRun run_{"vtol_restarts"};

@@ -32,7 +32,10 @@ ControllerNode::ControllerNode(bus::Participant& participant, std::unique_ptr<Fl
       allocation_feedback_(allocation_feedback),
       progress_file_(std::move(progress_file)) {
   if (!progress_file_.empty() && std::filesystem::exists(progress_file_)) {
-    restarted_from_ = parse_mission_progress(ConfigNode::load_file(progress_file_), controller_->mission().mission().waypoints.size());
+    const ConfigNode root = ConfigNode::load_file(progress_file_);
+    root.allow_only({"mission", "memory"});
+    restarted_from_ = parse_mission_progress(root["mission"], controller_->mission().mission().waypoints.size());
+    restarted_memory_ = parse_controller_memory(root["memory"]);
   }
   if (allocation_feedback_) {
     // Applied as it arrives: the allocation of step k-1 applies to step k. In lockstep step k
@@ -93,17 +96,34 @@ void ControllerNode::resume_if_restarted(double time_s) {
     return;
   }
   controller_->resume_mission(p);
+  if (restarted_memory_) controller_->restore_memory(*restarted_memory_, time_s - p.time_s);
   host_.log().info("restarted: mission resumed from " + progress_file_ + " of t=" + std::to_string(p.time_s) + " s: waypoint " +
                    std::to_string(p.waypoint_index) + (p.active ? " active" : " approaching") + ", timer " + std::to_string(p.timer_s) +
-                   " s" + (p.complete ? ", complete" : ""));
+                   " s" + (p.complete ? ", complete" : "") + "; its integrators and navigation estimate taken over");
 }
+
+namespace {
+// A flat YAML map as the value of a key: every line two spaces in.
+std::string indented(const std::string& yaml) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < yaml.size()) {
+    const std::size_t end = yaml.find('\n', start);
+    const std::size_t stop = end == std::string::npos ? yaml.size() : end + 1;
+    out += "  " + yaml.substr(start, stop - start);
+    start = stop;
+  }
+  return out;
+}
+}  // namespace
 
 void ControllerNode::keep_progress(double time_s) {
   if (progress_file_.empty()) return;
   const std::string temporary = progress_file_ + ".tmp";
   {
     std::ofstream out(temporary, std::ios::trunc);
-    out << to_yaml(controller_->mission().progress(time_s));
+    out << "mission:\n" << indented(to_yaml(controller_->mission().progress(time_s))) << "memory:\n"
+        << indented(to_yaml(controller_->memory()));
     if (!out) throw std::runtime_error("cannot write " + temporary);
   }
   std::filesystem::rename(temporary, progress_file_);

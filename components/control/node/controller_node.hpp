@@ -58,6 +58,7 @@ class ControllerNode final : public bus::StepComponent {
   uint64_t rejected_feedback_ = 0;
   std::string progress_file_;
   std::optional<MissionProgress> restarted_from_;  // read at start, applied at the first step
+  std::optional<ControllerMemory> restarted_memory_;  // ... with what the dead controller had learnt
 };
 
 // Edge conversions (public for tests); SensorData comes in through sensing's codec.

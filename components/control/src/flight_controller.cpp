@@ -78,6 +78,20 @@ void FlightController::on_phase_change(FlightPhase from, FlightPhase to, const M
   }
 }
 
+void FlightController::restore_memory(const ControllerMemory& memory, double age_s) {
+  navigation_.resume(memory.navigation, age_s);
+  restored_memory_ = memory;
+}
+
+ControllerMemory FlightController::memory() const {
+  ControllerMemory i;
+  i.navigation = navigation_.estimate();
+  i.rate_radps2 = attitude_.integral_radps2();
+  i.velocity_ned_mps2 = rotor_borne_.velocity_integral_ned_mps2();
+  wing_borne_.integrals_into(i);
+  return i;
+}
+
 void FlightController::set_unallocated_moment(const Eigen::Vector3d& unallocated_moment_body_nm) {
   if (unallocated_moment_body_nm.allFinite()) unallocated_moment_body_nm_ = unallocated_moment_body_nm;
 }
@@ -101,6 +115,12 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
     on_phase_change(started_ ? phase_ : FlightPhase::kGround, target.phase, target);
     phase_ = target.phase;
     started_ = true;
+    if (restored_memory_) {
+      attitude_.set_integral(restored_memory_->rate_radps2);
+      rotor_borne_.set_velocity_integral(restored_memory_->velocity_ned_mps2);
+      wing_borne_.restore(*restored_memory_);
+      restored_memory_.reset();
+    }
   }
 
   ControllerOutput next;

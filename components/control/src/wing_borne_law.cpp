@@ -46,6 +46,17 @@ void WingBorneLaw::engage(const FlightState& s, const MissionTarget& target, dou
   energy_.engage(energy_inputs(s, target, s.euler_rpy_rad.x()), thrust_n, s.euler_rpy_rad.y());
 }
 
+void WingBorneLaw::integrals_into(ControllerMemory& integrals) const {
+  integrals.energy_rate = energy_.energy_integral();
+  integrals.balance_rad = energy_.balance_integral_rad();
+  integrals.side_force_mps2 = side_force_mps2_.value_or(0.0);
+}
+
+void WingBorneLaw::restore(const ControllerMemory& integrals) {
+  energy_.set_integrals(integrals.energy_rate, integrals.balance_rad);
+  side_force_mps2_ = integrals.side_force_mps2;
+}
+
 PhaseCommand WingBorneLaw::update(const FlightState& s, const MissionTarget& target, double dt_s) {
   PhaseCommand out;
   const LateralGuidance lateral = l1_lateral_guidance(config_, target.line_start_ned_m, target.position_ned_m,

@@ -47,6 +47,7 @@ class AttitudeController {
     saturated_negative_ = negative;
   }
   const Eigen::Vector3d& integral_radps2() const { return integral_radps2_; }
+  void set_integral(const Eigen::Vector3d& integral_radps2) { integral_radps2_ = integral_radps2; }  // a restart's
 
  private:
   Eigen::Matrix3d inertia_kgm2_;

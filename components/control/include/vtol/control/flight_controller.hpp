@@ -15,12 +15,14 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "vtol/control/airframe_aero_estimate.hpp"
 #include "vtol/control/attitude_controller.hpp"
 #include "vtol/control/controller_config.hpp"
 #include "vtol/control/controller_io.hpp"
 #include "vtol/control/flight_state.hpp"
+#include "vtol/control/controller_memory.hpp"
 #include "vtol/control/mission.hpp"
 #include "vtol/control/mission_tracker.hpp"
 #include "vtol/control/navigation_filter.hpp"
@@ -68,6 +70,11 @@ class FlightController {
   const MissionTracker& mission() const { return tracker_; }
   // A restarted controller: continue the mission from `progress` (MissionTracker::resume).
   void resume_mission(const MissionProgress& progress) { tracker_.resume(progress); }
+  // What it has learnt now (controller_memory.hpp). A restarted controller takes over a dead
+  // one's of `age_s` ago before its first step: the navigation estimate at once, the laws'
+  // integrators after that step's phase start (which would zero them).
+  ControllerMemory memory() const;
+  void restore_memory(const ControllerMemory& memory, double age_s);
   const FlightState& state() const { return state_; }
   double dt_s() const { return config_.dt_s; }
 
@@ -88,6 +95,7 @@ class FlightController {
   FlightState state_;
   FlightPhase phase_ = FlightPhase::kGround;
   bool started_ = false;
+  std::optional<ControllerMemory> restored_memory_;  // the integrators to apply at the first step
   ControllerOutput output_;
   ControllerStatus status_;
   Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();

@@ -24,6 +24,15 @@
 
 namespace vtol::control {
 
+// The filter's state: its smoothed position and velocity, filtered acceleration and
+// airspeed.
+struct NavigationEstimate {
+  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_ned_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration_ned_mps2 = Eigen::Vector3d::Zero();
+  double airspeed_mps = 0.0;
+};
+
 struct NavigationConfig {
   double position_time_constant_s = 0.0;
   double velocity_time_constant_s = 0.0;
@@ -43,6 +52,18 @@ class NavigationFilter {
   const Eigen::Vector3d& velocity_ned_mps() const { return velocity_ned_mps_; }
   const Eigen::Vector3d& acceleration_ned_mps2() const { return acceleration_ned_mps2_; }
   double airspeed_mps() const { return airspeed_mps_; }
+  NavigationEstimate estimate() const {
+    return {position_ned_m_, velocity_ned_mps_, acceleration_ned_mps2_, airspeed_mps_};
+  }
+  // A restart: continue from another filter's estimate of `age_s` ago (carried along its
+  // velocity) instead of from the next raw fix.
+  void resume(const NavigationEstimate& e, double age_s) {
+    position_ned_m_ = e.position_ned_m + e.velocity_ned_mps * age_s;
+    velocity_ned_mps_ = e.velocity_ned_mps;
+    acceleration_ned_mps2_ = e.acceleration_ned_mps2;
+    airspeed_mps_ = e.airspeed_mps;
+    started_ = true;
+  }
 
  private:
   NavigationConfig config_;

@@ -47,6 +47,9 @@ class RotorBorneLaw {
   // Fresh start (take-off, after wing-borne flight): no integral, setpoint at the present
   // velocity.
   void reset(const FlightState& state);
+  // The velocity loop's integral (a restart takes it over).
+  const Eigen::Vector3d& velocity_integral_ned_mps2() const { return velocity_.integral_ned_mps2(); }
+  void set_velocity_integral(const Eigen::Vector3d& integral_ned_mps2) { velocity_.reset(integral_ned_mps2); }
 
  private:
   Eigen::Vector3d actuator_force_ned(const FlightState& state, const Eigen::Vector3d& accel_ned_mps2) const;

@@ -42,6 +42,13 @@ class TotalEnergyController {
   // Bumpless start: sets the integrals so that, at zero tracking error, the outputs equal
   // the present thrust and pitch.
   void engage(const EnergyInputs& in, double thrust_n, double pitch_rad);
+  // The integrals themselves (a restart takes them over).
+  double energy_integral() const { return energy_integral_; }
+  double balance_integral_rad() const { return balance_integral_rad_; }
+  void set_integrals(double energy, double balance_rad) {
+    energy_integral_ = energy;
+    balance_integral_rad_ = balance_rad;
+  }
 
  private:
   struct Rates {

@@ -17,6 +17,7 @@
 #include "vtol/control/airframe_aero_estimate.hpp"
 #include "vtol/control/controller_config.hpp"
 #include "vtol/control/flight_state.hpp"
+#include "vtol/control/controller_memory.hpp"
 #include "vtol/control/mission_tracker.hpp"
 #include "vtol/control/total_energy_controller.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
@@ -31,6 +32,9 @@ class WingBorneLaw {
   PhaseCommand update(const FlightState& state, const MissionTarget& target, double dt_s);
   // Bumpless hand-over from the transition: continue from the present thrust and pitch.
   void engage(const FlightState& state, const MissionTarget& target, double thrust_n);
+  // Its share of the slow state: the energy integrals and the side-force estimate.
+  void integrals_into(ControllerMemory& integrals) const;
+  void restore(const ControllerMemory& integrals);
 
  private:
   EnergyInputs energy_inputs(const FlightState& state, const MissionTarget& target, double bank_rad) const;
