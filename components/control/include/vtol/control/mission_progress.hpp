@@ -4,8 +4,8 @@
 // it again from the first waypoint. As text: a small YAML map (the controller node keeps it
 // in a file; this header does no I/O).
 //
-// Not kept: the estimator and the control laws' integrators (they restart from the sensors,
-// as at an air start).
+// The estimator's and the control laws' state a restart also needs is ControllerMemory
+// (controller_memory.hpp), kept beside it.
 #pragma once
 
 #include <cstddef>
