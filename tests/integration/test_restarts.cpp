@@ -50,20 +50,33 @@ class Restarts : public ::testing::Test {
  protected:
 
   // Flies hover_motor_loss (known; the motor lost at 5 s), realtime or in lockstep, and kills
-  // `binary` with SIGKILL when the judge reports t = 10 s. Returns the summary.
-  std::string fly_and_kill(const std::string& binary, bool realtime) {
+  // `binary` (only the process whose command line has `argument`, when given) with SIGKILL
+  // when the judge reports t = 10 s. Returns the summary.
+  std::string fly_and_kill(const std::string& binary, bool realtime, const std::string& argument = "") {
     realtime_ = realtime;
     int killed = -1;
     const std::vector<std::string> mode = realtime ? std::vector<std::string>{"--realtime"} : std::vector<std::string>{};
     const int rc = vtol::testing::run_main_job("hover_motor_loss", "known", out_, mode,
                                                [&](const std::string& line, ChildProcess&) {
                                                  if (killed < 0 && line.rfind("t   10.0 s", 0) == 0) {
-                                                   killed = vtol::testing::kill_on_my_domain(binary);
+                                                   killed = argument.empty() ? vtol::testing::kill_on_my_domain(binary)
+                                                                             : kill_the_one_with(binary, argument);
                                                  }
                                                });
     EXPECT_EQ(killed, 1) << binary << " was not killed once at t = 10 s";
     job_rc_ = rc;
     return read_file(out_ + "/hover_motor_loss/known/summary.json");
+  }
+
+  // SIGKILL to the process of `binary` on this test's domain whose arguments include
+  // `argument`; 1 when it was found and killed.
+  static int kill_the_one_with(const std::string& binary, const std::string& argument) {
+    for (int pid : vtol::testing::pids_on_my_domain(binary)) {
+      std::string cmdline = read_file("/proc/" + std::to_string(pid) + "/cmdline");
+      for (char& c : cmdline) c = c == '\0' ? ' ' : c;
+      if ((cmdline + " ").find(" " + argument + " ") != std::string::npos) return ::kill(pid, SIGKILL) == 0 ? 1 : 0;
+    }
+    return 0;
   }
 
   // The plant's longest command loss, from its last log line ("ActuatorCommands lost N
@@ -207,6 +220,25 @@ TEST_F(Restarts, InLockstepAnIdentifierKilledBeforeItsReportIsRestartedAndNamesT
   ASSERT_EQ(restarts.size(), 1u) << summary;
   EXPECT_EQ(restarts[0].component, "identifier") << summary;
   EXPECT_LT(restarts[0].time_s, 5.0) << "died before the failure: " << summary;
+}
+
+// One of the ten detector processes (the roll pair's) killed after the motor loss: the
+// supervisor restarts it, the plant waits for its step (it is a lockstep component) and the
+// new instance rejoins the step from its first frame on, re-fitting its model from scratch;
+// the flight is as unkilled.
+TEST_F(Restarts, InLockstepADetectorKilledAfterTheFailureIsRestartedAndRejoinsTheStep) {
+  const std::string summary = fly_and_kill("vtol-detector", false, "detector_roll");
+  ASSERT_FALSE(summary.empty()) << "no summary";
+  EXPECT_EQ(job_rc_, 0) << "the main job did not pass";
+  EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
+  expect_one_restart(summary, "detector_roll");
+  const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/detector_roll.log");
+  const auto marker = log.find("--- run.sh supervision: restart 1 ---");
+  ASSERT_NE(marker, std::string::npos) << log;
+  // The new instance stepped to the plant's last step (7500: 30 s at 250 Hz), never dropped.
+  EXPECT_NE(log.find("stopped after step 7500", marker), std::string::npos) << log.substr(marker);
+  const std::string plant_log = read_file(out_ + "/hover_motor_loss/known/logs/plant.log");
+  EXPECT_EQ(plant_log.find("detector_roll is gone"), std::string::npos) << plant_log;
 }
 
 TEST_F(Restarts, SigtermToTheMainJobStopsEveryChild) {
