@@ -122,8 +122,11 @@ class Restarts : public ::testing::Test {
       EXPECT_GT(r.gap_s, 0.1) << "a command gap within the deadline? " << summary;
       EXPECT_LT(r.gap_s, 1.0) << "the plant's failsafe took over: " << summary;
     } else {
+      // At most the 1 s status period plus one control step: killed in the step its status
+      // was due, before writing it, the new instance's first status is of the step after
+      // (1.004 s seen on the CI machine).
       EXPECT_GT(r.gap_s, 0.0) << summary;
-      EXPECT_LE(r.gap_s, 1.0 + 1e-6) << summary;
+      EXPECT_LE(r.gap_s, 1.0 + 0.004 + 1e-6) << summary;
     }
     const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/supervision.log");
     EXPECT_NE(log.find(component + " died (killed by signal 9); restart 1 of"), std::string::npos) << log;
