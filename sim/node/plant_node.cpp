@@ -122,7 +122,8 @@ struct PlantNode::Impl {
 
 void PlantNode::Impl::publish_step(bool final_step) {
   plant::to_message(plant.vehicle_state(), vehicle_msg);
-  vehicle_msg.command_age_s = command_loss.command_age_s(time_s());  // what the judge measures command gaps by
+  // Not physics but the plant node's own account: what the judge measures command gaps by.
+  vehicle_msg.command_age_s = command_loss.command_age_s(time_s());
   plant::to_message(plant.actuator_state(), actuator_msg);
   bus::stamp(vehicle_msg, step, stamp_ns(), options.id);
   bus::stamp(actuator_msg, step, stamp_ns(), options.id);

@@ -68,6 +68,14 @@ class Restarts : public ::testing::Test {
     return read_file(out_ + "/hover_motor_loss/known/summary.json");
   }
 
+  // `component`'s log from run.sh's first restart marker on (the new instance's lines);
+  // empty without the marker.
+  std::string log_after_restart(const std::string& component) const {
+    const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/" + component + ".log");
+    const auto marker = log.find("--- run.sh supervision: restart 1 ---");
+    return marker == std::string::npos ? std::string() : log.substr(marker);
+  }
+
   // SIGKILL to the process of `binary` on this test's domain whose arguments include
   // `argument`; 1 when it was found and killed.
   static int kill_the_one_with(const std::string& binary, const std::string& argument) {
@@ -148,11 +156,10 @@ class Restarts : public ::testing::Test {
     expect_one_restart(summary, "allocator");
     // The restarted allocator heard the FaultReport of 5 s (transient local) and solved
     // without the lost motor from its first step.
-    const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/allocator.log");
-    const auto marker = log.find("--- run.sh supervision: restart 1 ---");
-    ASSERT_NE(marker, std::string::npos) << log;
-    EXPECT_NE(log.find("fault set from scenario: rotor_front_right loss", marker), std::string::npos)
-        << "the restarted allocator never heard of the lost motor:\n" << log.substr(marker);
+    const std::string restarted = log_after_restart("allocator");
+    ASSERT_FALSE(restarted.empty()) << "no restart marker in the allocator's log";
+    EXPECT_NE(restarted.find("fault set from scenario: rotor_front_right loss"), std::string::npos)
+        << "the restarted allocator never heard of the lost motor:\n" << restarted;
   }
 
   void expect_controller_restart_flies_the_mission(bool realtime) {
@@ -235,11 +242,10 @@ TEST_F(Restarts, InLockstepADetectorKilledAfterTheFailureIsRestartedAndRejoinsTh
   EXPECT_EQ(job_rc_, 0) << "the main job did not pass";
   EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
   expect_one_restart(summary, "detector_roll");
-  const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/detector_roll.log");
-  const auto marker = log.find("--- run.sh supervision: restart 1 ---");
-  ASSERT_NE(marker, std::string::npos) << log;
+  const std::string restarted = log_after_restart("detector_roll");
+  ASSERT_FALSE(restarted.empty()) << "no restart marker in the detector's log";
   // The new instance stepped to the plant's last step (7500: 30 s at 250 Hz), never dropped.
-  EXPECT_NE(log.find("stopped after step 7500", marker), std::string::npos) << log.substr(marker);
+  EXPECT_NE(restarted.find("stopped after step 7500"), std::string::npos) << restarted;
   const std::string plant_log = read_file(out_ + "/hover_motor_loss/known/logs/plant.log");
   EXPECT_EQ(plant_log.find("detector_roll is gone"), std::string::npos) << plant_log;
 }

@@ -97,7 +97,8 @@ void ScenarioNode::step(const bus::StepContext& ctx) {
     restarts_.on_status(s.component, info.publication_handle, s.state == vtol_msg_COMPONENT_STARTING,
                         static_cast<double>(s.header.stamp_ns) * 1e-9);
   });
-  restarts_.on_plant_time(static_cast<double>(truth_.at(ctx.step)->header.stamp_ns) * 1e-9, truth_.at(ctx.step)->command_age_s);
+  const vtol_msg_VehicleState& state = *truth_.at(ctx.step);
+  restarts_.on_plant_time(static_cast<double>(state.header.stamp_ns) * 1e-9, state.command_age_s);
   if (newest_command == nullptr || newest_setpoint == nullptr) return;  // realtime, before the stack's first output
   const vtol_msg_ActuatorCommand& c = *newest_command;
   // A setpoint no core may see is counted and the last good one judged against instead.
@@ -112,7 +113,7 @@ void ScenarioNode::step(const bus::StepContext& ctx) {
   const ControlSetpoint& setpoint = *setpoint_;
   plant::ActuatorValues command = plant::ActuatorValues::Zero();
   for (int i = 0; i < c.count && i < plant::kMaxActuators; ++i) command[i] = c.command[i];
-  const plant::VehicleTruth truth = plant::from_message(*truth_.at(ctx.step));
+  const plant::VehicleTruth truth = plant::from_message(state);
   judge_.update(truth.time_s, truth, setpoint, command);
   if (truth.time_s - last_progress_s_ >= options_.progress_period_s) {
     last_progress_s_ = truth.time_s;

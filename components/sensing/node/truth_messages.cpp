@@ -46,7 +46,6 @@ void to_message(const VehicleTruth& t, vtol_msg_VehicleState& out) {
   out.sideslip_rad = t.sideslip_rad;
   out.on_ground = t.on_ground;
   out.crashed = t.crashed;
-  out.command_age_s = t.command_age_s;
 }
 
 void to_message(const ActuatorTruth& a, vtol_msg_ActuatorState& out) {
@@ -76,7 +75,6 @@ VehicleTruth from_message(const vtol_msg_VehicleState& m) {
   t.sideslip_rad = m.sideslip_rad;
   t.on_ground = m.on_ground;
   t.crashed = m.crashed;
-  t.command_age_s = m.command_age_s;
   return t;
 }
 

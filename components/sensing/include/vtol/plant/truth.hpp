@@ -44,7 +44,6 @@ struct VehicleTruth {
   double sideslip_rad = 0.0;           // asin(v / airspeed)
   bool on_ground = false;              // in contact with the ground this step
   bool crashed = false;                // latched: impact above the vehicle's limit, flipped, airframe contact
-  double command_age_s = 0.0;          // the plant node's: time since its last fresh ActuatorCommand (realtime)
 };
 
 // Actual actuator outputs after dynamics, limits and failures (ActuatorState).
