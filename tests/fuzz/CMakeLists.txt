@@ -74,6 +74,15 @@ vtol_fuzz_target(fuzz_topic_fault_injection
   INCLUDES ${VTOL_SOURCE_DIR}/sim/node
   DEPS vtol_sim_scenario vtol_idl)
 
+# The harness's own check (not a fuzz target): every topic sample cut short is refused,
+# and so are the inputs kept in findings/.
+add_executable(check_cut_samples check_cut_samples.cpp)
+target_link_libraries(check_cut_samples PRIVATE vtol_fuzz_support)
+vtol_warnings(check_cut_samples)
+add_dependencies(vtol_fuzz_targets check_cut_samples)
+add_test(NAME fuzz.check_cut_samples COMMAND check_cut_samples WORKING_DIRECTORY ${VTOL_SOURCE_DIR})
+set_tests_properties(fuzz.check_cut_samples PROPERTIES LABELS fuzz TIMEOUT 60)
+
 # The topic seeds' writer (not a fuzz target, not a test; see make_seeds.cpp).
 add_executable(vtol-fuzz-make-seeds make_seeds.cpp)
 target_link_libraries(vtol-fuzz-make-seeds PRIVATE vtol_fuzz_support vtol_sensing)

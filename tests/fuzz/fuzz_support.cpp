@@ -14,6 +14,7 @@ namespace {
 constexpr std::uint8_t kCdrBe = 0x00, kCdrLe = 0x01, kCdr2Be = 0x06, kCdr2Le = 0x07;
 constexpr std::size_t kHeaderBytes = 4;
 constexpr std::size_t kMaxSampleBytes = 1 << 16;  // far above any of our flat samples
+constexpr std::size_t kAlignmentBytes = 8;
 }  // namespace
 
 bool sample_from_cdr(const std::uint8_t* data, std::size_t size, const dds_topic_descriptor_t& type, void* out) {
@@ -24,10 +25,19 @@ bool sample_from_cdr(const std::uint8_t* data, std::size_t size, const dds_topic
   const bool bswap = little_endian != (DDSRT_ENDIAN == DDSRT_LITTLE_ENDIAN);
   const std::uint32_t xcdr = kind >= kCdr2Be ? CDR_ENC_VERSION_2 : CDR_ENC_VERSION_1;
   // Normalising swaps in place: work on a copy, as the reader works on its own buffer.
-  std::vector<char> body(data + kHeaderBytes, data + size);
-  const auto body_size = static_cast<std::uint32_t>(body.size());
+  // libddsc 0.10.2 checks only 4 of each 8-byte primitive's bytes in XCDR2, so a body cut
+  // short there passes and is swapped (big endian) and read past its end, by up to half
+  // the 8-byte data it claims (docs/DEPLOYMENT.md "Fuzzing"). The slack, the body's size
+  // again, keeps that in our buffer; the bytes normalising says it consumed give the cut
+  // away, and such a sample is refused here.
+  const auto body_size = static_cast<std::uint32_t>(size - kHeaderBytes);
+  std::vector<char> body(2 * std::size_t{body_size} + kAlignmentBytes, '\0');
+  std::memcpy(body.data(), data + kHeaderBytes, body_size);
   std::uint32_t offset = 0;
-  if (body.empty() || dds_stream_normalize_data(body.data(), &offset, body_size, bswap, xcdr, type.m_ops) == nullptr) return false;
+  if (body_size == 0 || dds_stream_normalize_data(body.data(), &offset, body_size, bswap, xcdr, type.m_ops) == nullptr) {
+    return false;
+  }
+  if (offset > body_size) return false;
   std::memset(out, 0, type.m_size);
   dds_istream_t is;
   dds_istream_init(&is, offset, body.data(), xcdr);
@@ -36,13 +46,24 @@ bool sample_from_cdr(const std::uint8_t* data, std::size_t size, const dds_topic
   return true;
 }
 
-std::string sample_to_cdr(const void* sample, const dds_topic_descriptor_t& type) {
-  dds_ostream_t os;
-  dds_ostream_init(&os, 0, CDR_ENC_VERSION_1);
-  dds_stream_write(&os, static_cast<const char*>(sample), type.m_ops);
-  std::string out{'\0', static_cast<char>(kCdrLe), '\0', '\0'};
-  out.append(reinterpret_cast<const char*>(os.m_buffer), os.m_index);
-  dds_ostream_fini(&os);
+std::string sample_to_cdr(const void* sample, const dds_topic_descriptor_t& type, int xcdr_version, bool big_endian) {
+  const bool cdr2 = xcdr_version == 2;
+  const std::uint32_t version = cdr2 ? CDR_ENC_VERSION_2 : CDR_ENC_VERSION_1;
+  const std::uint8_t kind = static_cast<std::uint8_t>((cdr2 ? kCdr2Be : kCdrBe) | (big_endian ? 0 : 1));
+  std::string out{'\0', static_cast<char>(kind), '\0', '\0'};
+  if (big_endian) {
+    dds_ostreamBE_t os;
+    dds_ostreamBE_init(&os, 0, version);
+    dds_stream_writeBE(&os, static_cast<const char*>(sample), type.m_ops);
+    out.append(reinterpret_cast<const char*>(os.x.m_buffer), os.x.m_index);
+    dds_ostreamBE_fini(&os);
+  } else {
+    dds_ostream_t os;
+    dds_ostream_init(&os, 0, version);
+    dds_stream_write(&os, static_cast<const char*>(sample), type.m_ops);
+    out.append(reinterpret_cast<const char*>(os.m_buffer), os.m_index);
+    dds_ostream_fini(&os);
+  }
   return out;
 }
 

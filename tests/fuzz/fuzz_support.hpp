@@ -44,7 +44,9 @@ void for_each_sample(const std::uint8_t* data, std::size_t size, F&& f) {
 }
 
 // Serialises a sample as a writer would (CDR, little endian, with its header): the seeds.
-std::string sample_to_cdr(const void* sample, const dds_topic_descriptor_t& type);
+// xcdr_version 2 and big_endian give the other encodings a peer may send.
+std::string sample_to_cdr(const void* sample, const dds_topic_descriptor_t& type, int xcdr_version = 1,
+                          bool big_endian = false);
 // The same with the 2-byte length of for_each_sample in front.
 std::string framed_sample(const void* sample, const dds_topic_descriptor_t& type);
 
