@@ -10,7 +10,7 @@ vtol_library(vtol_common_config
   SOURCES src/config.cpp
   DEPS vtol_common_types yaml-cpp Eigen3::Eigen)
 vtol_library(vtol_common_util
-  SOURCES src/log.cpp src/cli.cpp src/paths.cpp
+  SOURCES src/log.cpp src/cli.cpp src/paths.cpp src/state_file.cpp
   DEPS vtol_common_config)
 vtol_library(vtol_common_dds
   SOURCES src/qos.cpp src/participant.cpp src/endpoint.cpp src/waitset.cpp src/shutdown.cpp

@@ -5,6 +5,11 @@ vtol_gtest(test_common_config
   DEPS vtol_common_dds
   LABELS common)
 
+vtol_gtest(test_common_state_file
+  SOURCES test_state_file.cpp
+  DEPS vtol_common_util
+  LABELS common)
+
 vtol_gtest(test_common_bus
   SOURCES test_bus.cpp
   DEPS vtol_common_dds vtol_test_support

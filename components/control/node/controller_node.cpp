@@ -7,10 +7,6 @@
 
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
-
 
 namespace vtol::control {
 
@@ -30,13 +26,13 @@ ControllerNode::ControllerNode(bus::Participant& participant, std::unique_ptr<Fl
       wrench_writer_(participant, "WrenchSetpoint"),
       setpoint_writer_(participant, "ControlSetpoint"),
       allocation_feedback_(allocation_feedback),
-      progress_file_(std::move(progress_file)) {
-  if (!progress_file_.empty() && std::filesystem::exists(progress_file_)) {
-    const ConfigNode root = ConfigNode::load_file(progress_file_);
-    root.allow_only({"mission", "memory"});
-    restarted_from_ = parse_mission_progress(root["mission"], controller_->mission().mission().waypoints.size());
-    restarted_memory_ = parse_controller_memory(root["memory"]);
-  }
+      kept_(std::move(progress_file), [this](const ConfigNode& root) {
+        root.allow_only({"mission", "memory"});
+        Progress p{parse_mission_progress(root["mission"], controller_->mission().mission().waypoints.size()),
+                   parse_controller_memory(root["memory"])};
+        p.time_s = p.mission.time_s;
+        return p;
+      }) {
   if (allocation_feedback_) {
     // Applied as it arrives: the allocation of step k-1 applies to step k. In lockstep step k
     // waits for it, so a run does not depend on which sample the network delivers first.
@@ -87,17 +83,12 @@ bus::ComponentHealth ControllerNode::health() const {
 }
 
 void ControllerNode::resume_if_restarted(double time_s) {
-  if (!restarted_from_) return;
-  const MissionProgress p = *restarted_from_;
-  restarted_from_.reset();
-  if (p.time_s > time_s) {
-    host_.log().warn(progress_file_ + " is of t=" + std::to_string(p.time_s) + " s, after this first step at " + std::to_string(time_s) +
-                     " s: an earlier run's; the mission starts from its first waypoint");
-    return;
-  }
+  const std::optional<Progress> kept = kept_.take(time_s, host_.log(), "the mission starts from its first waypoint");
+  if (!kept) return;
+  const MissionProgress& p = kept->mission;
   controller_->resume_mission(p);
-  if (restarted_memory_) controller_->restore_memory(*restarted_memory_, time_s - p.time_s);
-  host_.log().info("restarted: mission resumed from " + progress_file_ + " of t=" + std::to_string(p.time_s) + " s: waypoint " +
+  controller_->restore_memory(kept->memory, time_s - p.time_s);
+  host_.log().info("restarted: mission resumed from " + kept_.path() + " of t=" + std::to_string(p.time_s) + " s: waypoint " +
                    std::to_string(p.waypoint_index) + (p.active ? " active" : " approaching") + ", timer " + std::to_string(p.timer_s) +
                    " s" + (p.complete ? ", complete" : "") + "; its integrators and navigation estimate taken over");
 }
@@ -118,15 +109,9 @@ std::string indented(const std::string& yaml) {
 }  // namespace
 
 void ControllerNode::keep_progress(double time_s) {
-  if (progress_file_.empty()) return;
-  const std::string temporary = progress_file_ + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << "mission:\n" << indented(to_yaml(controller_->mission().progress(time_s))) << "memory:\n"
-        << indented(to_yaml(controller_->memory()));
-    if (!out) throw std::runtime_error("cannot write " + temporary);
-  }
-  std::filesystem::rename(temporary, progress_file_);
+  if (!kept_.enabled()) return;
+  kept_.write("mission:\n" + indented(to_yaml(controller_->mission().progress(time_s))) + "memory:\n" +
+                                       indented(to_yaml(controller_->memory())));
 }
 
 void ControllerNode::step(const bus::StepContext& ctx) {

@@ -24,6 +24,7 @@
 #include <string>
 
 #include "vtol/common/component_host.hpp"
+#include "vtol/common/kept_state.hpp"
 #include "vtol/control/flight_controller.hpp"
 
 namespace vtol::control {
@@ -56,9 +57,13 @@ class ControllerNode final : public bus::StepComponent {
   bool allocation_feedback_;
   uint64_t rejected_reported_ = 0;
   uint64_t rejected_feedback_ = 0;
-  std::string progress_file_;
-  std::optional<MissionProgress> restarted_from_;  // read at start, applied at the first step
-  std::optional<ControllerMemory> restarted_memory_;  // ... with what the dead controller had learnt
+  // Mission progress and what the controller has learnt, written after every step.
+  struct Progress {
+    MissionProgress mission;
+    ControllerMemory memory;
+    double time_s = 0.0;  // the mission's
+  };
+  KeptState<Progress> kept_;
 };
 
 // Edge conversions (public for tests); SensorData comes in through sensing's codec.
