@@ -119,7 +119,10 @@ case "$component" in
     [[ -n "${SOLVER:-}" ]] && flags+=(--solver "$SOLVER")
     # Lockstep runs are deterministic: no wall-clock solve deadline either.
     [[ "$mode" == lockstep ]] && flags+=(--no-deadline)
-    exec "$(exe vtol-allocator)" --config "$(field allocation_file)" --vehicle "$vehicle_file" "${flags[@]}"
+    # The last command survives a restart in the run's state/, as the controller's progress.
+    mkdir -p "$run_dir/state"
+    exec "$(exe vtol-allocator)" --config "$(field allocation_file)" --vehicle "$vehicle_file" \
+      --command-state "$run_dir/state/allocator_command.yaml" "${flags[@]}"
     ;;
   controller)
     secure_as controller
@@ -135,8 +138,10 @@ case "$component" in
     ;;
   identifier)
     secure_as identifier
+    # The reported fault set survives a restart in the run's state/, as the controller's progress.
+    mkdir -p "$run_dir/state"
     exec "$(exe vtol-identifier)" --config "$(field identification_file)" --vehicle "$vehicle_file" \
-      --controller "$(field controller_file)" "${host[@]}"
+      --controller "$(field controller_file)" --fault-state "$run_dir/state/identifier_faults.yaml" "${host[@]}"
     ;;
   detector)
     secure_as detector

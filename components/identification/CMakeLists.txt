@@ -11,6 +11,7 @@ vtol_library(vtol_identification
     src/signature_fit.cpp
     src/alarm_evidence.cpp
     src/fault_identifier.cpp
+    src/identifier_state.cpp
   DEPS vtol_vehicle vtol_sensing vtol_control vtol_common_config Eigen3::Eigen)
 
 # DDS node and process.

@@ -41,6 +41,28 @@ TEST(StartupCommand, TakesFeedbackWhereItIsValidAndFinite) {
   EXPECT_NEAR(u[v.thrust_index(1)], v.weight_n() / 4, 1e-9);
 }
 
+TEST(StartupCommand, ARestartContinuesFromTheLastCommandWhereNoFeedbackSaysOtherwise) {
+  // A restart without feedback after a motor loss: the trim would share the thrust among all
+  // four rotors again; the last command (the lost rotor at zero, its neighbours high) is
+  // where the actuators were left. Feedback still wins; a command beyond a limit is clamped.
+  const auto& v = test_vehicle();
+  ActuatorVector last = ActuatorVector::Zero();
+  last[v.thrust_index(0)] = 0.0;
+  last[v.thrust_index(1)] = 24.0;
+  last[v.tilt_index(2)] = 0.2;
+  last[v.surface_index(0)] = 10.0;  // beyond the surface's stop
+  last[v.surface_index(1)] = std::numeric_limits<double>::quiet_NaN();  // not a command: the trim
+  ActuatorFeedback f;
+  f.valid[static_cast<std::size_t>(v.thrust_index(1))] = true;
+  f.value[v.thrust_index(1)] = 20.0;
+  const ActuatorVector u = startup_command(v, test_config(), FlightPhase::kMultirotor, 0.0, f, &last);
+  EXPECT_EQ(u[v.thrust_index(0)], 0.0);
+  EXPECT_EQ(u[v.thrust_index(1)], 20.0);
+  EXPECT_EQ(u[v.tilt_index(2)], 0.2);
+  EXPECT_EQ(u[v.surface_index(0)], v.actuators[static_cast<std::size_t>(v.surface_index(0))].max);
+  EXPECT_EQ(u[v.surface_index(1)], test_config().surface_trim_rad);
+}
+
 TEST(MeasuredOperatingPoint, GroundSpeedStandsInForAMissingAirspeed) {
   const auto& v = test_vehicle();
   const vehicle::EffectivenessModel model(v);

@@ -11,6 +11,7 @@ vtol_gtest(vtol_identification_tests
     signature_fit_test.cpp
     identifier_test.cpp
     alarm_evidence_test.cpp
+    identifier_state_test.cpp
   DEPS vtol_identification
   LABELS identification
   TIMEOUT 60)

@@ -70,8 +70,8 @@ class Restarts : public ::testing::Test {
 
   // `component`'s log from run.sh's first restart marker on (the new instance's lines);
   // empty without the marker.
-  std::string log_after_restart(const std::string& component) const {
-    const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/" + component + ".log");
+  std::string log_after_restart(const std::string& component, const std::string& knowledge = "known") const {
+    const std::string log = read_file(out_ + "/hover_motor_loss/" + knowledge + "/logs/" + component + ".log");
     const auto marker = log.find("--- run.sh supervision: restart 1 ---");
     return marker == std::string::npos ? std::string() : log.substr(marker);
   }
@@ -230,6 +230,51 @@ TEST_F(Restarts, InLockstepAnIdentifierKilledBeforeItsReportIsRestartedAndNamesT
   ASSERT_EQ(restarts.size(), 1u) << summary;
   EXPECT_EQ(restarts[0].component, "identifier") << summary;
   EXPECT_LT(restarts[0].time_s, 5.0) << "died before the failure: " << summary;
+}
+
+// Identified without actuator feedback: the identifier is killed after its report (10 s),
+// then the allocator (15 s). The restarted identifier takes its fault set over from the
+// run's state/ and reports it again, so the allocator restarted later hears it before its
+// first step, as transient-local history of the live writer; and that allocator continues
+// from the last command kept in state/, the only record of where the actuators were left
+// without feedback. The flight is as unkilled (9.16 deg, recovery 0.98 s). Before, the
+// restarted allocator started from the four-rotor trim, flew on the dead rotor until the
+// new identifier named it again 0.09 s later, and the run missed its recovery-time bound
+// (11.3 s against 3; 10.7 s with the fault set kept but not the command).
+TEST_F(Restarts, InLockstepAnIdentifierKilledAfterItsReportKeepsItForAnAllocatorRestartedLater) {
+  realtime_ = false;
+  std::vector<std::string> killed;
+  const int rc = vtol::testing::run_main_job(
+      "hover_motor_loss", "identified", out_, {"--sensors", "config/sensing/no_actuator_feedback.yaml"},
+      [&](const std::string& line, ChildProcess&) {
+        if (killed.empty() && line.rfind("t   10.0 s", 0) == 0 && vtol::testing::kill_on_my_domain("vtol-identifier") == 1) {
+          killed.push_back("identifier");
+        }
+        if (killed.size() == 1 && line.rfind("t   15.0 s", 0) == 0 && vtol::testing::kill_on_my_domain("vtol-allocator") == 1) {
+          killed.push_back("allocator");
+        }
+      });
+  ASSERT_EQ(killed.size(), 2u) << "not both killed";
+  const std::string dir = out_ + "/hover_motor_loss/identified";
+  const std::string summary = read_file(dir + "/summary.json");
+  ASSERT_FALSE(summary.empty()) << "no summary";
+  EXPECT_EQ(rc, 0) << "the main job did not pass";
+  EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
+  EXPECT_EQ(json_value(summary, "identified_correctly"), "true") << summary;
+  EXPECT_EQ(json_value(summary, "false_reports"), "0") << summary;
+  const std::vector<Restart> restarts = restarts_in(summary);
+  ASSERT_EQ(restarts.size(), 2u) << summary;
+  EXPECT_EQ(restarts[0].component, "identifier") << summary;
+  EXPECT_EQ(restarts[1].component, "allocator") << summary;
+  const std::string restarted = log_after_restart("identifier", "identified");
+  ASSERT_FALSE(restarted.empty()) << "no restart marker in the identifier's log";
+  EXPECT_NE(restarted.find("restarted: fault set taken over from"), std::string::npos) << restarted;
+  EXPECT_NE(restarted.find("1 fault(s), last report 2"), std::string::npos) << restarted;
+  EXPECT_NE(restarted.find("FaultReport 3 at step"), std::string::npos) << "not reported again:\n" << restarted;
+  EXPECT_EQ(restarted.find("FaultReport 4"), std::string::npos) << "named again after the allocator's restart:\n" << restarted;
+  const std::string allocator = log_after_restart("allocator", "identified");
+  ASSERT_FALSE(allocator.empty()) << "no restart marker in the allocator's log";
+  EXPECT_NE(allocator.find("fault set from identifier: rotor_front_right loss"), std::string::npos) << allocator;
 }
 
 // One of the ten detector processes (the roll pair's) killed after the motor loss: the

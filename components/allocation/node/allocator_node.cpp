@@ -3,6 +3,7 @@
 #include "allocator_messages.hpp"
 #include "sensing_messages.hpp"
 
+
 namespace vtol::allocation {
 
 static_assert(static_cast<int>(SolveOutcome::kDeadline) == vtol_msg_SOLVE_DEADLINE);
@@ -10,14 +11,16 @@ static_assert(kActuatorCount <= vtol_msg_MAX_ACTUATORS);
 static_assert(kMaxFaults == vtol_msg_MAX_FAULTS);
 
 AllocatorNode::AllocatorNode(bus::Participant& participant, const vehicle::VehicleDescription& vehicle,
-                             const AllocationConfig& config, SolverKind solver, bus::HostOptions options)
+                             const AllocationConfig& config, SolverKind solver, bus::HostOptions options,
+                             std::string state_file)
     : vehicle_(vehicle),
       host_(participant, std::move(options)),
       allocator_(vehicle, config, clock_, solver),
       wrench_(host_.trigger<vtol_msg_WrenchSetpoint>("WrenchSetpoint")),
       sensors_(host_.input<vtol_msg_SensorData>("SensorData")),
       command_writer_(participant, "ActuatorCommand"),
-      status_writer_(participant, "AllocationStatus") {
+      status_writer_(participant, "AllocationStatus"),
+      kept_(std::move(state_file), parse_command_state) {
   host_.join(sensors_, 0, bus::Await::kAlways);
   host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) {
     report_sources_.count(r.header.source);
@@ -90,12 +93,23 @@ bus::ComponentHealth AllocatorNode::health() const {
   return h;
 }
 
+void AllocatorNode::resume_if_restarted(double time_s) {
+  const std::optional<CommandState> state = kept_.take(time_s, host_.log(), "starting from the trim");
+  if (!state) return;
+  allocator_.resume_from(state->command);
+  host_.log().info("restarted: continuing from the command of t=" + std::to_string(state->time_s) + " s kept in " + kept_.path());
+}
+
 void AllocatorNode::step(const bus::StepContext& ctx) {
+  const double time_s = static_cast<double>(ctx.stamp_ns) * 1e-9;
+  if (!allocator_.started()) resume_if_restarted(time_s);
   apply_reports_before(ctx.step);
   const AllocationRequest request = request_of(*wrench_.at(ctx.step));
   allocator_.step(request.desired_wrench_body, request.phase, request.tilt_trim_rad, sensing::from_message(*sensors_.at(ctx.step)),
                   faults_);
   publish(ctx.step, ctx.stamp_ns);
+  // After publishing: the plant is already integrating this step while the file is written.
+  if (kept_.enabled()) kept_.write(to_yaml(CommandState{time_s, allocator_.last_command()}));
 }
 
 int AllocatorNode::finish() {

@@ -8,15 +8,20 @@
 // identifier after ActuatorCommand s, the scenario one step before an onset) has sent it by
 // then in every run: which step first knows a fault never depends on which sample the
 // network delivers first. It writes ActuatorCommand k and AllocationStatus k, then
-// acknowledges k. A repeated step is answered again without solving twice. Stops on
-// the final step (SimEnd) or SIGTERM.
+// acknowledges k. A repeated step is answered again without solving twice. With a state
+// file (deploy/component.sh: the run's state/allocator_command.yaml) the command of every
+// step is kept there, and a restarted allocator continues from it wherever no feedback
+// says where an actuator is (command_state.hpp); a file of a later plant time than its
+// first step (an earlier run's) is ignored. Stops on the final step (SimEnd) or SIGTERM.
 #pragma once
 
 #include <optional>
 #include <string>
 
+#include "vtol/allocation/command_state.hpp"
 #include "vtol/allocation/step_allocator.hpp"
 #include "vtol/common/component_host.hpp"
+#include "vtol/common/kept_state.hpp"
 #include "vtol/common/source_tally.hpp"
 
 namespace vtol::allocation {
@@ -24,7 +29,8 @@ namespace vtol::allocation {
 class AllocatorNode final : public bus::StepComponent {
  public:
   AllocatorNode(bus::Participant& participant, const vehicle::VehicleDescription& vehicle,
-                const AllocationConfig& config, SolverKind solver, bus::HostOptions options);
+                const AllocationConfig& config, SolverKind solver, bus::HostOptions options,
+                std::string state_file = "");
   int run() { return host_.run(*this); }
 
   void step(const bus::StepContext& ctx) override;
@@ -36,6 +42,7 @@ class AllocatorNode final : public bus::StepComponent {
   void on_fault_report(const vtol_msg_FaultReport& report);
   void apply_reports_before(uint64_t step);
   void publish(uint64_t step, int64_t stamp_ns);
+  void resume_if_restarted(double time_s);
 
   const vehicle::VehicleDescription& vehicle_;
   bus::ComponentHost host_;
@@ -50,6 +57,7 @@ class AllocatorNode final : public bus::StepComponent {
   FaultSet faults_;
   uint64_t rejected_reports_ = 0;
   bus::SourceTally report_sources_;  // every FaultReport heard, by header.source
+  KeptState<CommandState> kept_;  // the command, written after every step
 };
 
 }  // namespace vtol::allocation

@@ -48,10 +48,15 @@ ActuatorVector trim_command(const vehicle::VehicleDescription& vehicle, const Al
 }
 
 ActuatorVector startup_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config,
-                               FlightPhase phase, double tilt_trim_rad, const ActuatorFeedback& feedback) {
+                               FlightPhase phase, double tilt_trim_rad, const ActuatorFeedback& feedback,
+                               const ActuatorVector* last_known) {
   ActuatorVector u = trim_command(vehicle, config, phase, tilt_trim_rad, vehicle::ActuatorEfficiency());
   for (int i = 0; i < kActuatorCount; ++i) {
-    if (feedback.has(i)) u[i] = std::clamp(feedback.value[i], vehicle.actuators[i].min, vehicle.actuators[i].max);
+    if (feedback.has(i)) {
+      u[i] = std::clamp(feedback.value[i], vehicle.actuators[i].min, vehicle.actuators[i].max);
+    } else if (last_known != nullptr && std::isfinite((*last_known)[i])) {
+      u[i] = std::clamp((*last_known)[i], vehicle.actuators[i].min, vehicle.actuators[i].max);
+    }
   }
   return u;
 }

@@ -31,7 +31,9 @@ const AllocationResult& StepAllocator::step(const Wrench& desired_wrench_body, F
   request.tilt_trim_rad = tilt_trim_rad;
   const ActuatorFeedback feedback = actuator_feedback(sample);
   const ActuatorVector previous =
-      started_ ? last_.command : startup_command(vehicle_, allocator_.config(), phase, tilt_trim_rad, feedback);
+      started_ ? last_.command
+               : startup_command(vehicle_, allocator_.config(), phase, tilt_trim_rad, feedback,
+                                 resumed_from_ ? &*resumed_from_ : nullptr);
   request.operating_point = measured_operating_point(vehicle_, allocator_.model(), feedback, measured_air(sample), previous);
   last_ = allocator_.allocate(request, faults);
   started_ = true;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
+
 namespace vtol::identification {
 
 static_assert(kActuatorCount <= vtol_msg_MAX_ACTUATORS);
@@ -27,14 +28,16 @@ void to_message(const IdentifiedFaultSet& faults, vtol_msg_FaultReport& out) {
 }
 
 IdentifierNode::IdentifierNode(bus::Participant& participant, const vehicle::VehicleDescription& vehicle,
-                               const IdentificationConfig& config, double dt_s, bus::HostOptions options)
+                               const IdentificationConfig& config, double dt_s, bus::HostOptions options,
+                               std::string state_file)
     : vehicle_(vehicle),
       host_(participant, std::move(options)),
       identifier_(vehicle, config, dt_s),
       sensors_(host_.trigger<vtol_msg_SensorData>("SensorData")),
       commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand",
                                                        [this](const vtol_msg_ActuatorCommand& c) { return accept_command(c); })),
-      fault_writer_(participant, "FaultReport") {
+      fault_writer_(participant, "FaultReport"),
+      kept_(std::move(state_file), [&vehicle](const ConfigNode& root) { return parse_identifier_state(root, vehicle); }) {
   // Lockstep: step k is released by ActuatorCommand k (see the header); realtime: at once.
   host_.join(commands_, 0, bus::Await::kLockstepOnly);
   host_.events<vtol_msg_Alarm>("Alarm", [this](const vtol_msg_Alarm& a) { hold_alarm(a); });
@@ -63,9 +66,9 @@ bool IdentifierNode::accept_command(const vtol_msg_ActuatorCommand& c) {
   return false;
 }
 
-void IdentifierNode::publish_report(uint64_t step, int64_t stamp_ns) {
+bool IdentifierNode::publish_report(uint64_t step, int64_t stamp_ns) {
   const IdentifiedFaultSet& faults = identifier_.faults();
-  if (faults.revision == published_revision_) return;
+  if (faults.revision == published_revision_) return false;
   published_revision_ = faults.revision;
   vtol_msg_FaultReport r{};
   bus::stamp(r, step, stamp_ns, host_.options().id);
@@ -82,6 +85,25 @@ void IdentifierNode::publish_report(uint64_t step, int64_t stamp_ns) {
     text += entry;
   }
   host_.log().info("FaultReport " + std::to_string(report_id_) + " at step " + std::to_string(step) + ": " + text);
+  return true;
+}
+
+void IdentifierNode::take_over_if_restarted(double time_s) {
+  const std::optional<IdentifierState> state = kept_.take(time_s, host_.log(), "starting with no fault");
+  if (!state) return;
+  report_id_ = state->report_id;
+  if (state->faults.count > 0) identifier_.take_over(state->faults);
+  host_.log().info("restarted: fault set taken over from " + kept_.path() + " of t=" + std::to_string(state->time_s) + " s: " +
+                   std::to_string(state->faults.count) + " fault(s), last report " + std::to_string(state->report_id));
+}
+
+void IdentifierNode::keep_state(double time_s) {
+  if (!kept_.enabled()) return;
+  IdentifierState state;
+  state.time_s = time_s;
+  state.report_id = report_id_;
+  state.faults = identifier_.faults();
+  kept_.write(to_yaml(state, vehicle_));
 }
 
 static ActuatorVector command_vector(const vtol_msg_ActuatorCommand& c) {
@@ -96,12 +118,15 @@ void IdentifierNode::step(const bus::StepContext& ctx) {
     identifier_.on_alarm(std::string(a.pair, ::strnlen(a.pair, sizeof a.pair)), a.raised, static_cast<double>(a.onset_stamp_ns) * 1e-9);
   });
   computed_step_ = ctx.step;
+  bool first_step = false;
   if (!started_) {
     // In lockstep the release (command k) is held; in realtime the newest command serves.
     const vtol_msg_ActuatorCommand* first = commands_.at(ctx.step) ? commands_.at(ctx.step) : commands_.newest();
     if (first == nullptr) return;  // realtime, no command heard yet: start at a later step
     identifier_.start(sample, command_vector(*first));
+    take_over_if_restarted(sample.time_s);
     started_ = true;
+    first_step = true;
   } else {
     const vtol_msg_ActuatorCommand* input =
         host_.lockstep() ? commands_.at(ctx.step - 1) : commands_.newest_up_to(ctx.step - 1);
@@ -111,7 +136,7 @@ void IdentifierNode::step(const bus::StepContext& ctx) {
       identifier_.update(sample, command_vector(*input));
     }
   }
-  publish_report(ctx.step, ctx.stamp_ns);
+  if (publish_report(ctx.step, ctx.stamp_ns) || first_step) keep_state(sample.time_s);
 }
 
 bus::ComponentHealth IdentifierNode::health() const {

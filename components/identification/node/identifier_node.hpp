@@ -9,13 +9,20 @@
 // The detectors' Alarms are evidence too (FaultIdentifier::on_alarm): an Alarm of frame j
 // counts from step j+1 on, the same in every run (the in-process loop does the same); one
 // heard after that step was computed counts at once and is logged as late.
+// With a state file (deploy/component.sh: the run's state/identifier_faults.yaml) the
+// reported set is kept there after the first step and after every report, and a restarted
+// instance takes it over at its first step and reports it again (identifier_state.hpp); a
+// file of a later plant time than that step (an earlier run's) is ignored.
 // Stops on the final step (SimEnd) or SIGTERM.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "vtol/common/component_host.hpp"
+#include "vtol/common/kept_state.hpp"
 #include "vtol/identification/fault_identifier.hpp"
+#include "vtol/identification/identifier_state.hpp"
 
 namespace vtol::identification {
 
@@ -26,7 +33,8 @@ void to_message(const IdentifiedFaultSet& faults, vtol_msg_FaultReport& out);
 class IdentifierNode final : public bus::StepComponent {
  public:
   IdentifierNode(bus::Participant& participant, const vehicle::VehicleDescription& vehicle,
-                 const IdentificationConfig& config, double dt_s, bus::HostOptions options);
+                 const IdentificationConfig& config, double dt_s, bus::HostOptions options,
+                 std::string state_file = "");
   int run() { return host_.run(*this); }
 
   void step(const bus::StepContext& ctx) override;
@@ -38,7 +46,9 @@ class IdentifierNode final : public bus::StepComponent {
  private:
   bool accept_command(const vtol_msg_ActuatorCommand& command);
   void hold_alarm(const vtol_msg_Alarm& alarm);
-  void publish_report(uint64_t step, int64_t stamp_ns);
+  bool publish_report(uint64_t step, int64_t stamp_ns);  // true when a report was sent
+  void take_over_if_restarted(double time_s);
+  void keep_state(double time_s);
 
   const vehicle::VehicleDescription& vehicle_;
   bus::ComponentHost host_;
@@ -55,6 +65,7 @@ class IdentifierNode final : public bus::StepComponent {
   unsigned published_revision_ = 0;
   uint64_t report_id_ = 0;
   uint64_t rejected_commands_ = 0;
+  KeptState<IdentifierState> kept_;  // the reported set, written after the first step and every report
 };
 
 }  // namespace vtol::identification

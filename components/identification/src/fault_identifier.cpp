@@ -64,6 +64,12 @@ void FaultIdentifier::reset(const ActuatorVector& position) {
   diagnostics_ = IdentifierDiagnostics();
 }
 
+void FaultIdentifier::take_over(const IdentifiedFaultSet& faults) {
+  const unsigned revision = faults_.revision;
+  faults_ = faults;
+  faults_.revision = revision + 1;
+}
+
 void FaultIdentifier::on_alarm(const std::string& pair, bool raised, double onset_s) {
   if (!config_.alarms.enabled) return;
   alarms_.on_alarm(pair, raised, onset_s);

@@ -45,9 +45,11 @@ ActuatorVector trim_command(const vehicle::VehicleDescription& vehicle, const Al
                             double tilt_trim_rad, const vehicle::ActuatorEfficiency& efficiency);
 
 // The command an allocator without history continues from at its first step (a run's
-// start, an air start, a restart): where feedback says an actuator is, else its trim. The
-// rate limits and the change penalty of that step are measured from it.
+// start, an air start, a restart): where feedback says an actuator is, else where the last
+// command before a restart left it (`last_known`, when given), else its trim. The rate
+// limits and the change penalty of that step are measured from it.
 ActuatorVector startup_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config,
-                               FlightPhase phase, double tilt_trim_rad, const ActuatorFeedback& feedback);
+                               FlightPhase phase, double tilt_trim_rad, const ActuatorFeedback& feedback,
+                               const ActuatorVector* last_known = nullptr);
 
 }  // namespace vtol::allocation

@@ -6,6 +6,8 @@
 // is on no topic.
 #pragma once
 
+#include <optional>
+
 #include "vtol/allocation/allocator.hpp"
 #include "vtol/allocation/measured_operating_point.hpp"
 #include "vtol/sensing/sensor_types.hpp"
@@ -24,6 +26,9 @@ class StepAllocator {
   const AllocationResult& step(const Wrench& desired_wrench_body, FlightPhase phase, double tilt_trim_rad,
                                const sensing::SensorSample& sample, const FaultSet& faults);
 
+  // Before the first step of a restarted allocator: the command its predecessor last sent,
+  // the start for every actuator without feedback (startup_command).
+  void resume_from(const ActuatorVector& last_command) { resumed_from_ = last_command; }
   bool started() const { return started_; }
   // The command of the last step: in force until the next one is applied.
   const ActuatorVector& last_command() const { return last_.command; }
@@ -35,6 +40,7 @@ class StepAllocator {
   Allocator allocator_;
   AllocationResult last_;
   bool started_ = false;
+  std::optional<ActuatorVector> resumed_from_;
 };
 
 }  // namespace vtol::allocation

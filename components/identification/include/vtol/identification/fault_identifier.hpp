@@ -73,6 +73,10 @@ class FaultIdentifier {
   // before the update it is to count for. A raise also corroborates the faults named within
   // alarms.window_s before its onset.
   void on_alarm(const std::string& pair, bool raised, double onset_s);
+  // Adopts the set a previous process had identified (after start(): a restart, see
+  // identifier_state.hpp): its actuators enter the residual at their identified state and
+  // are no candidates again; the revision moves on, so the set is reported again.
+  void take_over(const IdentifiedFaultSet& faults);
   const IdentifiedFaultSet& faults() const { return faults_; }
   const IdentifierDiagnostics& diagnostics() const { return diagnostics_; }
   // The residual of the latest step of the path that ran (zero while both sleep).
