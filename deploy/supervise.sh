@@ -19,6 +19,7 @@ declare -A sup_restart=() sup_max=() sup_backoff=()   # policy by component
 declare -A sup_key_of=()                             # live pid -> key
 declare -A sup_exec_on=()                            # component -> command prefix (a partition's host)
 declare -A sup_args=() sup_log=() sup_count=()       # key -> component.sh arguments, log name, restarts
+declare -A sup_due=()                                # key -> when its restart is due (epoch us), after its back-off
 sup_plant_rc=0
 
 sup_load_policy() {
@@ -84,27 +85,57 @@ sup_on_exit() {
   wait_s=0.000
   [[ ${sup_backoff[$policy]} == 0.000 ]] || wait_s=$(awk -v b="${sup_backoff[$policy]}" -v n="$n" 'BEGIN { printf "%.3f", b * 2 ^ (n - 1) }')
   sup_note "$key died ($(sup_describe_exit "$rc")); restart $n of ${sup_max[$policy]} in $wait_s s"
-  [[ $wait_s == 0.000 ]] || sleep "$wait_s"
   sup_count[$key]=$n
-  echo "--- run.sh supervision: restart $n ---" >>"$sup_run_dir/logs/${sup_log[$key]}.log"
-  sup_launch "$key"
-  sup_note "$key restarted (pid $!)"
+  # Due after its back-off; the others are watched meanwhile (sup_watch_plant).
+  sup_due[$key]=$(($(sup_now_us) + $(awk -v w="$wait_s" 'BEGIN { printf "%d", w * 1e6 }')))
+  sup_restart_due
 }
 
-sup_watch_plant() {
-  local done_pid rc key
-  while [[ ${#sup_key_of[@]} -gt 0 ]]; do
-    done_pid="" rc=0
-    wait -n -p done_pid "${!sup_key_of[@]}" || rc=$?
-    [[ -n "$done_pid" ]] || continue
-    key=${sup_key_of[$done_pid]}
-    unset "sup_key_of[$done_pid]"
-    if [[ $key == plant ]]; then
-      sup_plant_rc=$rc
-      return
-    fi
-    sup_on_exit "$key" "$rc"
+# Wall time in microseconds (EPOCHREALTIME's separator follows the locale).
+sup_now_us() { echo "${EPOCHREALTIME/[.,]/}"; }
+
+# Relaunches every component whose back-off has passed.
+sup_restart_due() {
+  local key now
+  now=$(sup_now_us)
+  for key in "${!sup_due[@]}"; do
+    [[ $now -ge ${sup_due[$key]} ]] || continue
+    unset "sup_due[$key]"
+    echo "--- run.sh supervision: restart ${sup_count[$key]} ---" >>"$sup_run_dir/logs/${sup_log[$key]}.log"
+    sup_launch "$key"
+    sup_note "$key restarted (pid $!)"
   done
+}
+
+# Polls every child each 20 ms instead of `wait -n`: bash's `wait -n` reports one of the
+# children that die together (a group killed at once, two crashing on the same input) and
+# drops the rest, which were then never restarted nor logged (10 detectors killed at once:
+# 1 restarted), and one that died while a restart was handled was lost the same way;
+# `wait PID` still has each one's status. A back-off delays that component alone. The tick
+# is a `read -t` on a pipe that never has data: a sleep without a fork.
+sup_watch_plant() {
+  local p rc key tick
+  exec {tick}<> <(:)
+  while [[ ${#sup_key_of[@]} -gt 0 || ${#sup_due[@]} -gt 0 ]]; do
+    read -r -t 0.02 -u "$tick" _ || true
+    [[ ${#sup_due[@]} -eq 0 ]] || sup_restart_due
+    for p in "${!sup_key_of[@]}"; do
+      kill -0 "$p" 2>/dev/null && continue  # running (or not yet reaped: the next tick)
+      rc=0
+      wait "$p" 2>/dev/null || rc=$?
+      key=${sup_key_of[$p]}
+      unset "sup_key_of[$p]"
+      if [[ $key == plant ]]; then
+        sup_plant_rc=$rc
+        for key in "${!sup_due[@]}"; do sup_note "$key not restarted: the plant has ended"; done
+        sup_due=()
+        exec {tick}<&-
+        return
+      fi
+      sup_on_exit "$key" "$rc"
+    done
+  done
+  exec {tick}<&-
 }
 
 # Every component stops on the plant's final step; give them time, then insist.

@@ -295,6 +295,39 @@ TEST_F(Restarts, InLockstepADetectorKilledAfterTheFailureIsRestartedAndRejoinsTh
   EXPECT_EQ(plant_log.find("detector_roll is gone"), std::string::npos) << plant_log;
 }
 
+// Every detector process killed at once (as a host-wide kill or an OOM would): each death is
+// seen and each one restarted after its own back-off. The supervisor's `wait -n` used to
+// report one of children that die together and drop the rest: 1 of the 10 was restarted,
+// the other 9 stayed dead unlogged (and in lockstep the plant then dropped them from its step).
+TEST_F(Restarts, InLockstepTenDetectorsKilledAtOnceAreEachRestarted) {
+  int killed = -1;
+  const int rc = vtol::testing::run_main_job("hover_motor_loss", "known", out_, {},
+                                             [&](const std::string& line, ChildProcess&) {
+                                               if (killed < 0 && line.rfind("t   10.0 s", 0) == 0) {
+                                                 killed = vtol::testing::kill_on_my_domain("vtol-detector");
+                                               }
+                                             });
+  ASSERT_EQ(killed, 10) << "the ten detector processes were not all found";
+  EXPECT_EQ(rc, 0) << "the main job did not pass";
+  const std::string summary = read_file(out_ + "/hover_motor_loss/known/summary.json");
+  ASSERT_FALSE(summary.empty()) << "no summary";
+  EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
+  const std::vector<Restart> restarts = restarts_in(summary);
+  EXPECT_EQ(restarts.size(), 10u) << summary;
+  for (const Restart& r : restarts) EXPECT_EQ(r.component.rfind("detector_", 0), 0u) << summary;
+  const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/supervision.log");
+  std::size_t deaths = 0, relaunches = 0;
+  for (std::size_t at = log.find("died (killed by signal 9); restart 1 of"); at != std::string::npos;
+       at = log.find("died (killed by signal 9); restart 1 of", at + 1)) {
+    ++deaths;
+  }
+  for (std::size_t at = log.find(" restarted (pid "); at != std::string::npos; at = log.find(" restarted (pid ", at + 1)) ++relaunches;
+  EXPECT_EQ(deaths, 10u) << log;
+  EXPECT_EQ(relaunches, 10u) << log;
+  const std::string plant_log = read_file(out_ + "/hover_motor_loss/known/logs/plant.log");
+  EXPECT_EQ(plant_log.find(" is gone"), std::string::npos) << "the plant dropped a detector from its step:\n" << plant_log;
+}
+
 TEST_F(Restarts, SigtermToTheMainJobStopsEveryChild) {
   bool signalled = false;
   const int rc = vtol::testing::run_main_job("hover_nominal", "known", out_, {},
