@@ -1,5 +1,6 @@
 // StateFile: every version reads back whole (a shorter one after a longer one too), also
 // when the writing process is killed at any moment, and a text beyond a page still does.
+// KeptState: what a restarted component finds, once, and what it does with a file of no use.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -8,12 +9,15 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 #include "vtol/common/config.hpp"
+#include "vtol/common/kept_state.hpp"
+#include "vtol/common/log.hpp"
 #include "vtol/common/state_file.hpp"
 
 namespace vtol {
@@ -87,6 +91,55 @@ TEST(StateFile, KilledWhileWritingItLeavesAWholeVersion) {
     EXPECT_EQ(root.get_string("payload").size(), static_cast<std::size_t>(5 + (n * 37) % 1500)) << "round " << round;
   }
   std::filesystem::remove(path);
+}
+
+struct Kept {
+  double time_s = 0.0;
+  long value = 0;
+};
+
+Kept parse_kept(const ConfigNode& root) {
+  root.allow_only({"time_s", "value"});
+  return {root.get_double("time_s"), root.get_int("value")};
+}
+
+// What a component at its first step (plant time `time_s`) takes from `text` in its file,
+// and what it logged.
+std::optional<Kept> take_from(const std::string& text, double time_s, std::string& logged) {
+  const std::string path = temporary_path("kept_state");
+  std::filesystem::remove(path);
+  StateFile(path).write(text);  // "" leaves the file empty
+  KeptState<Kept> kept(path, parse_kept);
+  ::testing::internal::CaptureStderr();
+  std::optional<Kept> state = kept.take(time_s, Log("test"), "starting afresh");
+  const std::optional<Kept> again = kept.take(time_s, Log("test"), "starting afresh");
+  logged = ::testing::internal::GetCapturedStderr();
+  EXPECT_FALSE(again.has_value()) << "handed over twice";
+  std::filesystem::remove(path);
+  return state;
+}
+
+TEST(KeptState, ARestartedComponentTakesWhatItsPredecessorKeptOnce) {
+  std::string logged;
+  const std::optional<Kept> k = take_from("time_s: 10.0\nvalue: 7\n", 10.5, logged);
+  ASSERT_TRUE(k.has_value());
+  EXPECT_EQ(k->value, 7);
+  EXPECT_EQ(logged, "");
+}
+
+TEST(KeptState, AnEmptyFileAnEarlierRunsAndAnUnreadableOneAreNotTakenAndTheLastTwoLogged) {
+  std::string logged;
+  // Killed before its first version: an empty file, nothing kept, nothing to say.
+  EXPECT_FALSE(take_from("", 10.0, logged).has_value());
+  EXPECT_EQ(logged, "");
+  // Of a later plant time than this first step: an earlier run's.
+  EXPECT_FALSE(take_from("time_s: 30.0\nvalue: 7\n", 0.0, logged).has_value());
+  EXPECT_NE(logged.find("an earlier run's; starting afresh"), std::string::npos) << logged;
+  // Unreadable: logged with the field, and the component starts anyway (a ConfigError here
+  // made every restart of the identifier exit 2 until its restarts were used up).
+  EXPECT_FALSE(take_from("time_s: 1.0\nvalue: seven\n", 10.0, logged).has_value());
+  EXPECT_NE(logged.find("kept state unreadable"), std::string::npos) << logged;
+  EXPECT_NE(logged.find("value"), std::string::npos) << logged;
 }
 
 TEST(StateFile, AFileThatCannotBeOpenedIsAnErrorNamingIt) {

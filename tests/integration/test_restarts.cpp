@@ -232,6 +232,53 @@ TEST_F(Restarts, InLockstepAnIdentifierKilledBeforeItsReportIsRestartedAndNamesT
   EXPECT_LT(restarts[0].time_s, 5.0) << "died before the failure: " << summary;
 }
 
+// Realtime, the identifier and a detector are off the command path: the gap the judge finds
+// is in their own status, not in the commands, and each is back within its back-off and a
+// start. Their flights are as unkilled (measured by hand, docs/DEPLOYMENT.md); asserted here,
+// as for the allocator and the controller, what a loaded 2-core machine cannot take away:
+// no crash, the restart reported and what the new instance did.
+TEST_F(Restarts, AnIdentifierKilledBeforeItsReportIsRestartedAndNamesTheFailure) {
+  int killed = -1;
+  vtol::testing::run_main_job("hover_motor_loss", "identified", out_, {"--realtime"},
+                              [&](const std::string& line, ChildProcess&) {
+                                if (killed < 0 && line.rfind("t    0.0 s", 0) == 0) {
+                                  killed = vtol::testing::kill_on_my_domain("vtol-identifier");
+                                }
+                              });
+  EXPECT_EQ(killed, 1);
+  const std::string dir = out_ + "/hover_motor_loss/identified";
+  const std::string summary = read_file(dir + "/summary.json");
+  ASSERT_FALSE(summary.empty()) << "no summary";
+  EXPECT_EQ(json_value(summary, "crashed"), "false") << summary;
+  EXPECT_EQ(json_value(summary, "identified_correctly"), "true") << summary;
+  EXPECT_EQ(json_value(summary, "false_reports"), "0") << summary;
+  const std::vector<Restart> restarts = restarts_in(summary);
+  ASSERT_EQ(restarts.size(), 1u) << summary;
+  EXPECT_EQ(restarts[0].component, "identifier") << summary;
+  EXPECT_EQ(restarts[0].gap_of, "ComponentStatus") << summary;
+  EXPECT_LT(restarts[0].time_s, 5.0) << "died before the failure: " << summary;
+  EXPECT_LT(restarts[0].gap_s, 0.5 + 1.0 + 1.0) << "its back-off, a start and a status period: " << summary;
+  const std::string restarted = log_after_restart("identifier", "identified");
+  EXPECT_NE(restarted.find("rotor_front_right loss"), std::string::npos) << "the new instance named nothing:\n" << restarted;
+}
+
+TEST_F(Restarts, ADetectorKilledAfterTheFailureIsRestartedAndRunsItsPairToTheEnd) {
+  const std::string summary = fly_and_kill("vtol-detector", true, "detector_roll");
+  ASSERT_FALSE(summary.empty()) << "no summary";
+  EXPECT_EQ(json_value(summary, "crashed"), "false") << summary;
+  const std::vector<Restart> restarts = restarts_in(summary);
+  ASSERT_EQ(restarts.size(), 1u) << summary;
+  EXPECT_EQ(restarts[0].component, "detector_roll") << summary;
+  EXPECT_EQ(restarts[0].gap_of, "ComponentStatus") << summary;
+  EXPECT_GT(restarts[0].time_s, 8.9) << summary;
+  EXPECT_LT(restarts[0].time_s, 10.5) << summary;
+  EXPECT_LT(restarts[0].gap_s, 0.5 + 1.0 + 1.0) << "its back-off, a start and a status period: " << summary;
+  // The new instance ran the pair to the end of the flight.
+  const std::string restarted = log_after_restart("detector_roll");
+  ASSERT_FALSE(restarted.empty()) << "no restart marker in the detector's log";
+  EXPECT_NE(restarted.find("stopped after step"), std::string::npos) << restarted;
+}
+
 // Identified without actuator feedback: the identifier is killed after its report (10 s),
 // then the allocator (15 s). The restarted identifier takes its fault set over from the
 // run's state/ and reports it again, so the allocator restarted later hears it before its

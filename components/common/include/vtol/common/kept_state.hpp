@@ -5,11 +5,13 @@
 #pragma once
 
 #include <filesystem>
+#include <system_error>
 #include <optional>
 #include <string>
 #include <utility>
 
 #include "vtol/common/config.hpp"
+#include "vtol/common/errors.hpp"
 #include "vtol/common/log.hpp"
 #include "vtol/common/state_file.hpp"
 
@@ -18,20 +20,34 @@ namespace vtol {
 template <typename State>
 class KeptState {
  public:
-  // An empty path keeps nothing. parse(const ConfigNode&) -> State (ConfigError on a bad file).
+  // An empty path keeps nothing. parse(const ConfigNode&) -> State (ConfigError on a bad
+  // file). An empty file is a process killed before its first version: nothing kept. A file
+  // that does not parse is not worth a component that cannot start (every restart would
+  // die on it): the error is logged at the first step and the component starts without it.
   template <typename Parse>
   KeptState(std::string path, Parse&& parse) : path_(std::move(path)) {
     if (path_.empty()) return;
-    if (std::filesystem::exists(path_)) restarted_from_ = parse(ConfigNode::load_file(path_));
+    std::error_code error;
+    if (std::filesystem::file_size(path_, error) > 0 && !error) {
+      try {
+        restarted_from_ = parse(ConfigNode::load_file(path_));
+      } catch (const ConfigError& e) {
+        unreadable_ = e.what();
+      }
+    }
     file_.emplace(path_);
   }
 
   // At the first step, at plant time `time_s`: what the previous process kept, once. Nothing
-  // when there was none, or when it is of a later plant time (an earlier run's file), which
-  // is logged with what the component does `instead`.
+  // when there was none, when it did not parse, or when it is of a later plant time (an
+  // earlier run's file); the last two are logged with what the component does `instead`.
   std::optional<State> take(double time_s, const Log& log, const std::string& instead) {
     std::optional<State> state = std::move(restarted_from_);
     restarted_from_.reset();
+    if (!unreadable_.empty()) {
+      log.error("kept state unreadable, " + unreadable_ + "; " + instead);
+      unreadable_.clear();
+    }
     if (state && state->time_s > time_s) {
       log.warn(path_ + " is of t=" + std::to_string(state->time_s) + " s, after this first step at " + std::to_string(time_s) +
                " s: an earlier run's; " + instead);
@@ -50,6 +66,7 @@ class KeptState {
   std::string path_;
   std::optional<StateFile> file_;
   std::optional<State> restarted_from_;
+  std::string unreadable_;  // the parse error of the file found at construction
 };
 
 }  // namespace vtol
