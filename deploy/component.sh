@@ -119,10 +119,10 @@ case "$component" in
     [[ -n "${SOLVER:-}" ]] && flags+=(--solver "$SOLVER")
     # Lockstep runs are deterministic: no wall-clock solve deadline either.
     [[ "$mode" == lockstep ]] && flags+=(--no-deadline)
-    # The last command survives a restart in the run's state/, as the controller's progress.
+    # The last command and fault set survive a restart in the run's state/, as the controller's progress.
     mkdir -p "$run_dir/state"
     exec "$(exe vtol-allocator)" --config "$(field allocation_file)" --vehicle "$vehicle_file" \
-      --command-state "$run_dir/state/allocator_command.yaml" "${flags[@]}"
+      --state "$run_dir/state/allocator_state.yaml" "${flags[@]}"
     ;;
   controller)
     secure_as controller

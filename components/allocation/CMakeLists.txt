@@ -7,7 +7,7 @@ vtol_library(vtol_allocation
     src/fault_set.cpp
     src/allocation_problem.cpp
     src/measured_operating_point.cpp
-    src/command_state.cpp
+    src/allocator_state.cpp
     src/allocation_solver.cpp
     src/pseudo_inverse_solver.cpp
     src/least_norm_solver.cpp

@@ -1,7 +1,7 @@
 # Allocation suite: fault handling, config, the dense LDL^T, the problem and every solver.
 vtol_gtest(allocation_core_test
   SOURCES dense_ldl_test.cpp fault_set_test.cpp allocation_config_test.cpp ipopt_task_clock_test.cpp
-          ipopt_option_cache_test.cpp measured_operating_point_test.cpp command_state_test.cpp
+          ipopt_option_cache_test.cpp measured_operating_point_test.cpp allocator_state_test.cpp
   DEPS vtol_allocation_scenarios
   LABELS allocation)
 vtol_gtest(allocation_solver_test

@@ -154,12 +154,15 @@ class Restarts : public ::testing::Test {
       EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
     }
     expect_one_restart(summary, "allocator");
-    // The restarted allocator heard the FaultReport of 5 s (transient local) and solved
-    // without the lost motor from its first step.
+    // The restarted allocator solved without the lost motor from its first step: it took its
+    // predecessor's fault set over (state/allocator_state.yaml), and heard the FaultReport
+    // of 5 s again (transient local), which changed nothing.
     const std::string restarted = log_after_restart("allocator");
     ASSERT_FALSE(restarted.empty()) << "no restart marker in the allocator's log";
-    EXPECT_NE(restarted.find("fault set from scenario: rotor_front_right loss"), std::string::npos)
-        << "the restarted allocator never heard of the lost motor:\n" << restarted;
+    EXPECT_NE(restarted.find("restarted: continuing from the command and the fault set (1 fault(s))"), std::string::npos)
+        << "the restarted allocator did not take the fault set over:\n" << restarted;
+    EXPECT_NE(restarted.find("FaultReports heard by source: scenario 1"), std::string::npos)
+        << "the restarted allocator never heard the scenario's report:\n" << restarted;
   }
 
   void expect_controller_restart_flies_the_mission(bool realtime) {
@@ -281,13 +284,14 @@ TEST_F(Restarts, ADetectorKilledAfterTheFailureIsRestartedAndRunsItsPairToTheEnd
 
 // Identified without actuator feedback: the identifier is killed after its report (10 s),
 // then the allocator (15 s). The restarted identifier takes its fault set over from the
-// run's state/ and reports it again, so the allocator restarted later hears it before its
-// first step, as transient-local history of the live writer; and that allocator continues
-// from the last command kept in state/, the only record of where the actuators were left
-// without feedback. The flight is as unkilled (9.16 deg, recovery 0.98 s). Before, the
-// restarted allocator started from the four-rotor trim, flew on the dead rotor until the
-// new identifier named it again 0.09 s later, and the run missed its recovery-time bound
-// (11.3 s against 3; 10.7 s with the fault set kept but not the command).
+// run's state/ and reports it again, so an allocator that joins later hears it (transient-
+// local history of the live writer); the restarted allocator takes over its predecessor's
+// fault set and last command (state/allocator_state.yaml), the only record of where the
+// actuators were left without feedback. The flight is as unkilled (9.16 deg, recovery
+// 0.98 s). Before, the restarted allocator started from the four-rotor trim, flew on the
+// dead rotor until the new identifier named it again 0.09 s later, and the run missed its
+// recovery-time bound (11.3 s against 3; 10.7 s with the identifier's set kept but not the
+// allocator's command).
 TEST_F(Restarts, InLockstepAnIdentifierKilledAfterItsReportKeepsItForAnAllocatorRestartedLater) {
   realtime_ = false;
   std::vector<std::string> killed;
@@ -319,9 +323,13 @@ TEST_F(Restarts, InLockstepAnIdentifierKilledAfterItsReportKeepsItForAnAllocator
   EXPECT_NE(restarted.find("1 fault(s), last report 2"), std::string::npos) << restarted;
   EXPECT_NE(restarted.find("FaultReport 3 at step"), std::string::npos) << "not reported again:\n" << restarted;
   EXPECT_EQ(restarted.find("FaultReport 4"), std::string::npos) << "named again after the allocator's restart:\n" << restarted;
+  // The restarted allocator took its predecessor's fault set and command over, and heard
+  // the restarted identifier's report again (its writer's transient-local history).
   const std::string allocator = log_after_restart("allocator", "identified");
   ASSERT_FALSE(allocator.empty()) << "no restart marker in the allocator's log";
-  EXPECT_NE(allocator.find("fault set from identifier: rotor_front_right loss"), std::string::npos) << allocator;
+  EXPECT_NE(allocator.find("restarted: continuing from the command and the fault set (1 fault(s))"), std::string::npos)
+      << allocator;
+  EXPECT_NE(allocator.find("FaultReports heard by source: identifier 1"), std::string::npos) << allocator;
 }
 
 // One of the ten detector processes (the roll pair's) killed after the motor loss: the

@@ -3,7 +3,6 @@
 #include "allocator_messages.hpp"
 #include "sensing_messages.hpp"
 
-
 namespace vtol::allocation {
 
 static_assert(static_cast<int>(SolveOutcome::kDeadline) == vtol_msg_SOLVE_DEADLINE);
@@ -20,7 +19,7 @@ AllocatorNode::AllocatorNode(bus::Participant& participant, const vehicle::Vehic
       sensors_(host_.input<vtol_msg_SensorData>("SensorData")),
       command_writer_(participant, "ActuatorCommand"),
       status_writer_(participant, "AllocationStatus"),
-      kept_(std::move(state_file), parse_command_state) {
+      kept_(std::move(state_file), [&vehicle](const ConfigNode& root) { return parse_allocator_state(root, vehicle); }) {
   host_.join(sensors_, 0, bus::Await::kAlways);
   host_.events<vtol_msg_FaultReport>("FaultReport", [this](const vtol_msg_FaultReport& r) {
     report_sources_.count(r.header.source);
@@ -94,10 +93,12 @@ bus::ComponentHealth AllocatorNode::health() const {
 }
 
 void AllocatorNode::resume_if_restarted(double time_s) {
-  const std::optional<CommandState> state = kept_.take(time_s, host_.log(), "starting from the trim");
+  const std::optional<AllocatorState> state = kept_.take(time_s, host_.log(), "starting from the trim");
   if (!state) return;
   allocator_.resume_from(state->command);
-  host_.log().info("restarted: continuing from the command of t=" + std::to_string(state->time_s) + " s kept in " + kept_.path());
+  faults_ = state->faults;
+  host_.log().info("restarted: continuing from the command and the fault set (" + std::to_string(faults_.count) +
+                   " fault(s)) of t=" + std::to_string(state->time_s) + " s kept in " + kept_.path());
 }
 
 void AllocatorNode::step(const bus::StepContext& ctx) {
@@ -109,7 +110,7 @@ void AllocatorNode::step(const bus::StepContext& ctx) {
                   faults_);
   publish(ctx.step, ctx.stamp_ns);
   // After publishing: the plant is already integrating this step while the file is written.
-  if (kept_.enabled()) kept_.write(to_yaml(CommandState{time_s, allocator_.last_command()}));
+  if (kept_.enabled()) kept_.write(to_yaml(AllocatorState{time_s, allocator_.last_command(), faults_}, vehicle_));
 }
 
 int AllocatorNode::finish() {

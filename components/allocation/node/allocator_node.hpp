@@ -9,16 +9,17 @@
 // then in every run: which step first knows a fault never depends on which sample the
 // network delivers first. It writes ActuatorCommand k and AllocationStatus k, then
 // acknowledges k. A repeated step is answered again without solving twice. With a state
-// file (deploy/component.sh: the run's state/allocator_command.yaml) the command of every
-// step is kept there, and a restarted allocator continues from it wherever no feedback
-// says where an actuator is (command_state.hpp); a file of a later plant time than its
-// first step (an earlier run's) is ignored. Stops on the final step (SimEnd) or SIGTERM.
+// file (deploy/component.sh: the run's state/allocator_state.yaml) every step's command and
+// fault set are kept there; a restarted allocator applies that fault set from its first
+// step and continues from that command wherever no feedback says where an actuator is
+// (allocator_state.hpp); a file of a later plant time than its first step (an earlier run's)
+// is ignored. Stops on the final step (SimEnd) or SIGTERM.
 #pragma once
 
 #include <optional>
 #include <string>
 
-#include "vtol/allocation/command_state.hpp"
+#include "vtol/allocation/allocator_state.hpp"
 #include "vtol/allocation/step_allocator.hpp"
 #include "vtol/common/component_host.hpp"
 #include "vtol/common/kept_state.hpp"
@@ -57,7 +58,7 @@ class AllocatorNode final : public bus::StepComponent {
   FaultSet faults_;
   uint64_t rejected_reports_ = 0;
   bus::SourceTally report_sources_;  // every FaultReport heard, by header.source
-  KeptState<CommandState> kept_;  // the command, written after every step
+  KeptState<AllocatorState> kept_;  // command and fault set, written after every step
 };
 
 }  // namespace vtol::allocation

@@ -2,7 +2,7 @@
 //
 //   vtol-allocator [--config config/allocation/allocation.yaml] [--vehicle config/vehicle/tiltrotor.yaml]
 //                  [--solver ipopt|ipopt_default|ipopt_nlp|active_set|pinv|least_norm] [--no-deadline]
-//                  [--command-state FILE]
+//                  [--state FILE]
 //                  [host flags: --id allocator --lockstep-id ID --no-lockstep --status-period S --final-grace S]
 //
 // --no-deadline: solves run to convergence (or the iteration cap) however long they take.
@@ -16,7 +16,7 @@
 int main(int argc, char** argv) {
   vtol::ShutdownSignal::install();
   return vtol::run_main("vtol-allocator", [&] {
-    const vtol::CommandLine args(argc, argv, vtol::bus::with_host_value_flags({"config", "vehicle", "solver", "command-state"}),
+    const vtol::CommandLine args(argc, argv, vtol::bus::with_host_value_flags({"config", "vehicle", "solver", "state"}),
                                  vtol::bus::with_host_switch_flags({"no-deadline"}));
     const auto vehicle = vtol::vehicle::load_vehicle(vtol::config_path(args.get("vehicle", vtol::vehicle::kDefaultVehicleFile)));
     auto config = vtol::allocation::load_allocation_config(vtol::config_path(args.get("config", "config/allocation/allocation.yaml")));
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     }
     vtol::bus::Participant participant;
     vtol::allocation::AllocatorNode node(participant, vehicle, config, solver, vtol::bus::host_options(args, "allocator"),
-                                            args.get("command-state"));
+                                            args.get("state"));
     return node.run();
   });
 }

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstring>
 
-
 namespace vtol::identification {
 
 static_assert(kActuatorCount <= vtol_msg_MAX_ACTUATORS);
