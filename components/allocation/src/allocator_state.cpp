@@ -1,37 +1,22 @@
 #include "vtol/allocation/allocator_state.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "vtol/allocation/fault_set.hpp"
 #include "vtol/common/errors.hpp"
 
 namespace vtol::allocation {
 
-namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
-[[noreturn]] void refuse(const ConfigNode& node, const std::string& reason) {
-  throw ConfigError(node.file(), node.line(), node.path(), reason);
-}
-
-}  // namespace
-
 std::string to_yaml(const AllocatorState& state, const vehicle::VehicleDescription& vehicle) {
-  std::string out = "time_s: " + number(state.time_s) + "\ncommand: [";
-  for (int i = 0; i < kActuatorCount; ++i) out += (i ? ", " : "") + number(state.command[i]);
+  std::string out = "time_s: " + yaml_exact(state.time_s) + "\ncommand: [";
+  for (int i = 0; i < kActuatorCount; ++i) out += (i ? ", " : "") + yaml_exact(state.command[i]);
   out += "]\nfaults:";
   if (state.faults.count == 0) return out + " []\n";
   out += "\n";
   for (int i = 0; i < state.faults.count; ++i) {
     const ActuatorFault& f = state.faults.faults[static_cast<std::size_t>(i)];
     out += "  - {actuator: " + vehicle.actuators[static_cast<std::size_t>(f.actuator)].name +
-           ", kind: " + (f.kind == FaultKind::kLoss ? "loss" : "lock") + ", value: " + number(f.value) + "}\n";
+           ", kind: " + fault_kind_name(f.kind) + ", value: " + yaml_exact(f.value) + "}\n";
   }
   return out;
 }
@@ -43,35 +28,29 @@ AllocatorState parse_allocator_state(const ConfigNode& root, const vehicle::Vehi
   const ConfigNode command_node = root["command"];
   const std::vector<double> command = command_node.as_doubles();
   if (command.size() != static_cast<std::size_t>(kActuatorCount)) {
-    refuse(command_node, std::to_string(kActuatorCount) + " actuator commands expected, got " + std::to_string(command.size()));
+    command_node.fail(std::to_string(kActuatorCount) + " actuator commands expected, got " + std::to_string(command.size()));
   }
   for (int i = 0; i < kActuatorCount; ++i) {
-    if (!std::isfinite(command[static_cast<std::size_t>(i)])) refuse(command_node, "command " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(command[static_cast<std::size_t>(i)])) command_node.fail("command " + std::to_string(i) + " is not finite");
     state.command[i] = command[static_cast<std::size_t>(i)];
   }
   const ConfigNode faults = root["faults"];
-  if (!faults.is_sequence()) refuse(faults, "a list of faults expected");
-  if (faults.size() > static_cast<std::size_t>(kMaxFaults)) refuse(faults, "at most " + std::to_string(kMaxFaults) + " faults");
+  if (!faults.is_sequence()) faults.fail("a list of faults expected");
+  if (faults.size() > static_cast<std::size_t>(kMaxFaults)) faults.fail("at most " + std::to_string(kMaxFaults) + " faults");
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const ConfigNode f = faults.at(i);
     f.allow_only({"actuator", "kind", "value"});
     ActuatorFault fault;
     const std::string name = f.get_string("actuator");
     fault.actuator = vehicle.actuator_index(name);
-    if (fault.actuator < 0) refuse(f["actuator"], "no actuator '" + name + "' in " + vehicle.source_file);
+    if (fault.actuator < 0) f["actuator"].fail("no actuator '" + name + "' in " + vehicle.source_file);
     const std::string kind = f.get_string("kind");
-    if (kind == "loss") {
-      fault.kind = FaultKind::kLoss;
-    } else if (kind == "lock") {
-      fault.kind = FaultKind::kLock;
-    } else {
-      refuse(f["kind"], "'" + kind + "' is neither loss nor lock");
-    }
+    if (!failure_kind_from_name(kind, fault.kind)) f["kind"].fail("'" + kind + "' is neither loss nor lock");
     fault.value = f.get_double("value");
     state.faults.add(fault);
   }
   const FaultValidation v = validate_fault_set(vehicle, state.faults);
-  if (!v.valid) refuse(v.entry >= 0 ? faults.at(static_cast<std::size_t>(v.entry)) : faults, v.reason);
+  if (!v.valid) (v.entry >= 0 ? faults.at(static_cast<std::size_t>(v.entry)) : faults).fail(v.reason);
   return state;
 }
 

@@ -1,5 +1,7 @@
 #include "vtol/common/config.hpp"
 
+#include <cstdio>
+
 #include <algorithm>
 
 #include <fstream>
@@ -160,6 +162,12 @@ void ConfigNode::allow_only(const std::vector<std::string>& allowed) const {
 void ConfigNode::fail(const std::string& key, const std::string& reason) const {
   const int at_line = has(key) ? (*this)[key].line() : line();
   throw ConfigError(file_, at_line, child_path(key), reason);
+}
+
+std::string yaml_exact(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
 }
 
 }  // namespace vtol

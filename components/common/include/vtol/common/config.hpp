@@ -85,4 +85,8 @@ class ConfigNode {
   std::string path_;
 };
 
+// A number as YAML that reads back as the same double, bit for bit (%.17g): for state
+// written by a process and read by its successor.
+std::string yaml_exact(double value);
+
 }  // namespace vtol
