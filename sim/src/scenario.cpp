@@ -69,20 +69,10 @@ WindConfig parse_wind(const ConfigNode& n) {
 ActuatorFault parse_fault(const ConfigNode& n, const vehicle::VehicleDescription& vehicle) {
   n.allow_only({"actuator", "kind", "efficiency", "angle_rad", "at_time_s"});
   ActuatorFault f;
-  const std::string name = n.get_string("actuator");
-  f.actuator = vehicle.actuator_index(name);
-  if (f.actuator < 0) n.fail("actuator", "not an actuator of vehicle '" + vehicle.name + "': '" + name + "'");
+  f.actuator = vehicle::actuator_named(n, "actuator", vehicle);
   const std::string kind = n.get_string("kind");
-  std::string value_key;
-  if (kind == "loss") {
-    f.kind = FaultKind::kLoss;
-    value_key = "efficiency";
-  } else if (kind == "lock") {
-    f.kind = FaultKind::kLock;
-    value_key = "angle_rad";
-  } else {
-    n.fail("kind", "must be loss or lock, got '" + kind + "'");
-  }
+  if (!failure_kind_from_name(kind, f.kind)) n.fail("kind", "must be loss or lock, got '" + kind + "'");
+  const std::string value_key = f.kind == FaultKind::kLoss ? "efficiency" : "angle_rad";
   f.value = n.get_double(value_key);
   f.at_time_s = n.get_double_in("at_time_s", 0.0, 1e6);
   const InjectResult check = check_fault(f, vehicle);

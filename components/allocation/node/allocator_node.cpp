@@ -45,7 +45,7 @@ void AllocatorNode::on_fault_report(const vtol_msg_FaultReport& report) {
     std::string text;
     for (int i = 0; i < faults_.count; ++i) {
       const ActuatorFault& f = faults_.faults[i];
-      text += std::string(i ? ", " : "") + vehicle_.actuators[f.actuator].name + (f.kind == FaultKind::kLoss ? " loss " : " lock ") +
+      text += std::string(i ? ", " : "") + vehicle_.actuators[f.actuator].name + " " + fault_kind_name(f.kind) + " " +
               std::to_string(f.value);
     }
     host_.log().info("fault set from " + std::string(report.header.source) + ": " + (text.empty() ? "healthy" : text));

@@ -1,7 +1,5 @@
 #include "vtol/allocation/allocator_state.hpp"
 
-#include <cmath>
-
 #include "vtol/allocation/fault_set.hpp"
 #include "vtol/common/errors.hpp"
 
@@ -30,10 +28,7 @@ AllocatorState parse_allocator_state(const ConfigNode& root, const vehicle::Vehi
   if (command.size() != static_cast<std::size_t>(kActuatorCount)) {
     command_node.fail(std::to_string(kActuatorCount) + " actuator commands expected, got " + std::to_string(command.size()));
   }
-  for (int i = 0; i < kActuatorCount; ++i) {
-    if (!std::isfinite(command[static_cast<std::size_t>(i)])) command_node.fail("command " + std::to_string(i) + " is not finite");
-    state.command[i] = command[static_cast<std::size_t>(i)];
-  }
+  for (int i = 0; i < kActuatorCount; ++i) state.command[i] = command[static_cast<std::size_t>(i)];  // finite: as_doubles
   const ConfigNode faults = root["faults"];
   if (!faults.is_sequence()) faults.fail("a list of faults expected");
   if (faults.size() > static_cast<std::size_t>(kMaxFaults)) faults.fail("at most " + std::to_string(kMaxFaults) + " faults");
@@ -41,9 +36,7 @@ AllocatorState parse_allocator_state(const ConfigNode& root, const vehicle::Vehi
     const ConfigNode f = faults.at(i);
     f.allow_only({"actuator", "kind", "value"});
     ActuatorFault fault;
-    const std::string name = f.get_string("actuator");
-    fault.actuator = vehicle.actuator_index(name);
-    if (fault.actuator < 0) f["actuator"].fail("no actuator '" + name + "' in " + vehicle.source_file);
+    fault.actuator = vehicle::actuator_named(f, "actuator", vehicle);
     const std::string kind = f.get_string("kind");
     if (!failure_kind_from_name(kind, fault.kind)) f["kind"].fail("'" + kind + "' is neither loss nor lock");
     fault.value = f.get_double("value");

@@ -79,7 +79,7 @@ bool IdentifierNode::publish_report(uint64_t step, int64_t stamp_ns) {
     const IdentifiedFault& f = faults.faults[static_cast<std::size_t>(i)];
     char entry[160];
     std::snprintf(entry, sizeof entry, "%s%s %s %.4f (confidence %.2f, %s)", i ? "; " : "",
-                  vehicle_.actuators[static_cast<std::size_t>(f.actuator)].name.c_str(), f.kind == FaultKind::kLoss ? "loss" : "lock",
+                  vehicle_.actuators[static_cast<std::size_t>(f.actuator)].name.c_str(), fault_kind_name(f.kind),
                   f.value, f.confidence, evidence_text(f.evidence).c_str());
     text += entry;
   }

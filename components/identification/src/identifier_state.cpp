@@ -12,9 +12,7 @@ namespace {
 IdentifiedFault parse_fault(const ConfigNode& node, const vehicle::VehicleDescription& vehicle) {
   node.allow_only({"actuator", "kind", "value", "confidence", "detected_time_s", "evidence"});
   IdentifiedFault f;
-  const std::string name = node.get_string("actuator");
-  f.actuator = vehicle.actuator_index(name);
-  if (f.actuator < 0) node["actuator"].fail("no actuator '" + name + "' in " + vehicle.source_file);
+  f.actuator = vehicle::actuator_named(node, "actuator", vehicle);
   const std::string kind = node.get_string("kind");
   if (!failure_kind_from_name(kind, f.kind)) node["kind"].fail("'" + kind + "' is neither loss nor lock");
   f.value = f.kind == FaultKind::kLoss ? node.get_double_in("value", 0.0, 1.0) : node.get_double_in("value", -M_PI, M_PI);

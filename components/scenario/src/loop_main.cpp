@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
         const vtol::identification::IdentifiedFault& f = found.faults[static_cast<std::size_t>(i)];
         std::printf("  identified %s %s %.4f at %.3fs (confidence %.2f, %s)\n",
                     setup.vehicle.actuators[static_cast<std::size_t>(f.actuator)].name.c_str(),
-                    f.kind == vtol::identification::FaultKind::kLoss ? "loss" : "lock", f.value, f.detected_time_s, f.confidence,
+                    vtol::fault_kind_name(f.kind), f.value, f.detected_time_s, f.confidence,
                     vtol::evidence_text(f.evidence).c_str());
       }
       const vtol::identification::IdentifierDiagnostics& d = id->diagnostics();

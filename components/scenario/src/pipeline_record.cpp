@@ -5,24 +5,12 @@
 #include <limits>
 
 #include "json_text.hpp"
+#include "vtol/common/fault_kind.hpp"
 
 namespace vtol::scenario {
 
 using json::number;
 using json::quoted;
-
-namespace {
-
-const char* kind_name(plant::FaultKind k) {
-  switch (k) {
-    case plant::FaultKind::kLoss: return "loss";
-    case plant::FaultKind::kLock: return "lock";
-    case plant::FaultKind::kNone: break;
-  }
-  return "none";
-}
-
-}  // namespace
 
 PipelineRecord::PipelineRecord(const FaultSchedule& injected, const vehicle::VehicleDescription& vehicle,
                                IdentificationBounds bounds)
@@ -114,7 +102,7 @@ std::vector<std::pair<std::string, std::string>> PipelineRecord::json_fields(boo
   for (std::size_t i = 0; i < injected_.size(); ++i) {
     const ScheduledFault& s = injected_[i];
     injected += std::string(i ? ", " : "") + "{\"actuator\": " + quoted(s.actuator_name) + ", \"kind\": " +
-                quoted(kind_name(s.kind)) + ", \"value\": " + number(s.value) + ", \"onset_s\": " + number(s.at_time_s) + "}";
+                quoted(fault_kind_name(s.kind)) + ", \"value\": " + number(s.value) + ", \"onset_s\": " + number(s.at_time_s) + "}";
   }
   out.emplace_back("injected", injected + "]");
   std::string alarms = "[";
@@ -133,7 +121,7 @@ std::vector<std::pair<std::string, std::string>> PipelineRecord::json_fields(boo
   for (std::size_t i = 0; i < reports_.size(); ++i) {
     for (const ReportedFault& f : reports_[i].faults) {
       reports += std::string(any ? ", " : "") + "{\"actuator\": " + quoted(name_of(f.actuator)) + ", \"kind\": " +
-                 quoted(kind_name(f.kind)) + ", \"value\": " + number(f.value) + ", \"time_s\": " +
+                 quoted(fault_kind_name(f.kind)) + ", \"value\": " + number(f.value) + ", \"time_s\": " +
                  number(reports_[i].time_s) + ", \"source\": " + quoted(reports_[i].source) +
                  ", \"evidence\": " + quoted(evidence_text(f.evidence)) + "}";
       any = true;

@@ -204,6 +204,13 @@ VehicleDescription parse_vehicle(const ConfigNode& root) {
 
 VehicleDescription load_vehicle(const std::string& path) { return parse_vehicle(ConfigNode::load_file(path)); }
 
+int actuator_named(const ConfigNode& node, const std::string& key, const VehicleDescription& vehicle) {
+  const std::string name = node.get_string(key);
+  const int index = vehicle.actuator_index(name);
+  if (index < 0) node.fail(key, "not an actuator of vehicle '" + vehicle.name + "': '" + name + "'");
+  return index;
+}
+
 int VehicleDescription::actuator_index(const std::string& actuator_name) const {
   for (int i = 0; i < actuator_count(); ++i) {
     if (actuators[i].name == actuator_name) return i;

@@ -122,6 +122,9 @@ struct VehicleDescription {
 // ConfigError naming file, line and field.
 VehicleDescription load_vehicle(const std::string& path);
 VehicleDescription parse_vehicle(const ConfigNode& root);
+// The index of the actuator `node[key]` names; a ConfigError at that key naming the vehicle
+// when it has none of that name (fault entries of scenarios and of kept state).
+int actuator_named(const ConfigNode& node, const std::string& key, const VehicleDescription& vehicle);
 
 // The default vehicle file of the repository, relative to the source root.
 constexpr const char* kDefaultVehicleFile = "config/vehicle/tiltrotor.yaml";
