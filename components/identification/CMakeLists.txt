@@ -4,7 +4,6 @@
 vtol_library(vtol_identification
   SOURCES
     src/identification_config.cpp
-    src/actuator_lag.cpp
     src/feedback_monitor.cpp
     src/wrench_residual.cpp
     src/residual_trigger.cpp

@@ -1,5 +1,5 @@
 # Vehicle description (no DDS, no physics): read once from config/vehicle/*.yaml, and the
-# flight code's effectiveness model built on it.
+# flight code's effectiveness and actuator-lag models built on it.
 vtol_library(vtol_vehicle
-  SOURCES src/vehicle_description.cpp src/effectiveness.cpp
+  SOURCES src/vehicle_description.cpp src/effectiveness.cpp src/actuator_lag.cpp
   DEPS vtol_common_config Eigen3::Eigen)

@@ -13,7 +13,7 @@ namespace vtol::identification::test {
 namespace {
 
 TEST(ActuatorLag, RotorReachesItsCommandWithTheSpinUpTimeConstant) {
-  ActuatorLagModel lag(tiltrotor(), kDtS);
+  vehicle::ActuatorLagModel lag(tiltrotor(), kDtS);
   ActuatorVector u = ActuatorVector::Zero();
   u[0] = 1.0;
   lag.reset(u);
@@ -29,7 +29,7 @@ TEST(ActuatorLag, RotorReachesItsCommandWithTheSpinUpTimeConstant) {
 }
 
 TEST(ActuatorLag, ServoSlewIsRateLimited) {
-  ActuatorLagModel lag(tiltrotor(), kDtS);
+  vehicle::ActuatorLagModel lag(tiltrotor(), kDtS);
   lag.reset(ActuatorVector::Zero());
   ActuatorVector u = ActuatorVector::Zero();
   const int tilt = tiltrotor().tilt_index(0);
@@ -41,7 +41,7 @@ TEST(ActuatorLag, ServoSlewIsRateLimited) {
 struct FeedbackRun {
   FaultIdentifier identifier{tiltrotor(), repository_config(), kDtS};
   std::mt19937 rng{7};
-  ActuatorLagModel plant{tiltrotor(), kDtS};  // the "true" actuators
+  vehicle::ActuatorLagModel plant{tiltrotor(), kDtS};  // the "true" actuators
 };
 
 TEST(FeedbackMonitor, LostRotorIsALossAtZeroWithinThePersistenceTime) {

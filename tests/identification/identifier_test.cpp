@@ -104,7 +104,7 @@ Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset
   SyntheticCruise plant;
   FaultIdentifier identifier(tiltrotor(), config, kDtS);
   identifier.reset(plant.trim());
-  ActuatorLagModel servos(tiltrotor(), kDtS);
+  vehicle::ActuatorLagModel servos(tiltrotor(), kDtS);
   servos.reset(plant.trim());
   ActuatorVector command = plant.trim();
   const int steps = static_cast<int>(std::lround(duration_s / kDtS));

@@ -27,7 +27,6 @@
 #pragma once
 
 #include "vtol/control/wind_estimate.hpp"
-#include "vtol/identification/actuator_lag.hpp"
 #include "vtol/identification/alarm_evidence.hpp"
 #include "vtol/identification/feedback_monitor.hpp"
 #include "vtol/identification/identification_config.hpp"
@@ -35,6 +34,7 @@
 #include "vtol/identification/residual_trigger.hpp"
 #include "vtol/identification/signature_fit.hpp"
 #include "vtol/identification/wrench_residual.hpp"
+#include "vtol/vehicle/actuator_lag.hpp"
 
 namespace vtol::identification {
 
@@ -128,7 +128,7 @@ class FaultIdentifier {
   IdentificationConfig config_;
   vehicle::EffectivenessModel model_;
   double dt_s_;
-  ActuatorLagModel lag_;
+  vehicle::ActuatorLagModel lag_;
   FeedbackMonitor feedback_;
   AlarmEvidence alarms_;
   ResidualPath wing_;
