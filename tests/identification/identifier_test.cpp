@@ -6,6 +6,7 @@
 // residual path sleeps whatever the residual.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -98,9 +99,11 @@ struct SideGust {
   }
 };
 
-// Flies `duration_s`; from `onset_s` on, actuator `stuck` stays at `stuck_rad`.
+// Flies `duration_s`; from `onset_s` on, actuator `stuck` stays at `stuck_rad`, and its
+// command runs away at `runaway_radps` (an allocator driving it to make up for it).
 Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset_s = 0.0, double stuck_rad = 0.0,
-            HeardAlarm alarm = {}, const IdentificationConfig& config = repository_config(), SideGust gust = {}) {
+            HeardAlarm alarm = {}, const IdentificationConfig& config = repository_config(), SideGust gust = {},
+            double runaway_radps = 0.0) {
   SyntheticCruise plant;
   FaultIdentifier identifier(tiltrotor(), config, kDtS);
   identifier.reset(plant.trim());
@@ -115,6 +118,10 @@ Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset
     if (alarm.heard_s >= 0.0 && std::abs(s.time_s - alarm.heard_s) < 0.5 * kDtS) identifier.on_alarm("roll_rate", true, alarm.onset_s);
     identifier.update({&s, command, plant.dynamic_pressure_pa(airspeed_mps)});
     command = plant.command(s.time_s);
+    if (stuck >= 0 && runaway_radps != 0.0 && s.time_s >= onset_s) {
+      const vehicle::ActuatorInfo& a = tiltrotor().actuators[static_cast<std::size_t>(stuck)];
+      command[stuck] = std::clamp(stuck_rad + runaway_radps * (s.time_s - onset_s), a.min, a.max);
+    }
   }
   return {identifier.faults(), identifier.diagnostics()};
 }
@@ -132,6 +139,16 @@ TEST(FaultIdentifier, StuckAileronIsNamedByTheWrenchResidual) {
   const ResidualConfig& c = repository_config().residual;
   EXPECT_GT(f.detected_time_s, onset_s + c.fit_window_s);
   EXPECT_LT(f.detected_time_s, onset_s + c.window_s + c.trigger_persistence_s + c.fit_window_s + 0.05);
+}
+
+TEST(FaultIdentifier, StuckElevatorIsNamedAtItsAngleWhileItsCommandRunsAway) {
+  // The allocator drives the stuck elevator's command away at 2.5 rad/s (cruise_elevator_lock
+  // does): the residual is a mean over its window, so the fit must pair it with the state
+  // over the same window. Paired with the latest command, the angle came out 0.05 rad low.
+  const Outcome o = fly(6.0, 18.0, 10, 4.0, 0.105, {}, repository_config(), {}, -2.5);
+  ASSERT_EQ(o.faults.count, 1);
+  EXPECT_EQ(o.faults.faults[0].actuator, 10);
+  EXPECT_NEAR(o.faults.faults[0].value, 0.105, 0.01);
 }
 
 TEST(FaultIdentifier, StuckElevatorIsNamedWithItsAngle) {

@@ -87,6 +87,38 @@ TEST(SignatureFit, LeftAndRightAileronAreToldApart) {
   EXPECT_GE(right.confidence, repository_config().residual.min_confidence);
 }
 
+TEST(SignatureFit, AHealthySurfaceHeldAtItsStopIsNotNamedStuckThere) {
+  // The allocator holds the left aileron on its stop while the plant gives a little more
+  // than the model says (a back-transition near the stall): the fit's angle lies beyond the
+  // stop. Clamped to the stop, that hypothesis explains nothing: the surface is where it is
+  // commanded. Judged at the unclamped angle it was named stuck at -0.53 in a gusty cruise.
+  Synthetic s;
+  const vehicle::ActuatorInfo& aileron = tiltrotor().actuators[8];
+  SignatureFit fit(tiltrotor(), repository_config());
+  fit.start(kSurfaces);
+  for (int k = 0; k < 25; ++k) {
+    ActuatorVector u = cruise_state();
+    u[8] = aileron.min;
+    const vehicle::EffectivenessMatrix b = s.model.matrix(u, s.q_pa);
+    fit.add(b.col(8) * -0.04 + s.noise(), b, u, s.weights);
+  }
+  const FitDecision d = fit.decide();
+  EXPECT_FALSE(d.accepted && d.actuator == 8) << "named at " << d.value << ", explaining " << d.explained_fraction;
+  // The same change where the surface is commanded inside its travel is a lock 0.04 rad off.
+  SignatureFit inside(tiltrotor(), repository_config());
+  inside.start(kSurfaces);
+  for (int k = 0; k < 25; ++k) {
+    ActuatorVector u = cruise_state();
+    u[8] = -0.3;
+    const vehicle::EffectivenessMatrix b = s.model.matrix(u, s.q_pa);
+    inside.add(b.col(8) * -0.04 + s.noise(), b, u, s.weights);
+  }
+  const FitDecision named = inside.decide();
+  EXPECT_TRUE(named.accepted);
+  EXPECT_EQ(named.actuator, 8);
+  EXPECT_NEAR(named.value, -0.34, 0.01);
+}
+
 TEST(SignatureFit, LostRotorIsALossNearZeroEfficiency) {
   Synthetic s;
   SignatureFit fit(tiltrotor(), repository_config());

@@ -258,7 +258,8 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   diagnostics_.fitting = p.fitting;
   if (!p.fitting) return;
 
-  p.fit.add(p.trigger.change(r), model_.matrix(state_, input.dynamic_pressure_pa), state_, p.trigger.weights(),
+  const ActuatorVector& fit_state = p.residual.window_state();
+  p.fit.add(p.trigger.change(r), model_.matrix(fit_state, input.dynamic_pressure_pa), fit_state, p.trigger.weights(),
             p.fit.wind_hypotheses() ? p.residual.wind_columns(s, wind_.wind_ne_mps()) : WindColumns::Zero());
   const double elapsed_s = time_s - p.fit_start_s;
   if (elapsed_s + 0.5 * dt_s_ < p.config.fit_window_s) return;

@@ -168,11 +168,11 @@ FitDecision SignatureFit::decide() const {
       const TiltSums& t = tilt_sums_[static_cast<std::size_t>(component_[static_cast<std::size_t>(i)])];
       const double lo = min_[static_cast<std::size_t>(i)] - range_margin_rad_, hi = max_[static_cast<std::size_t>(i)] + range_margin_rad_;
       value = t.best_angle(lo, hi);
-      sse = std::max(0.0, t.sse(value));
       if (value <= lo || value >= hi) continue;
+      value = std::clamp(value, min_[static_cast<std::size_t>(i)], max_[static_cast<std::size_t>(i)]);
+      sse = std::max(0.0, t.sse(value));
     } else {
       const double coefficient = s.by / s.bb;
-      sse = std::max(0.0, (rotor ? rr_ : s.yy) - coefficient * s.by);
       value = rotor ? 1.0 - coefficient : coefficient;
       // A rotor keeping more than max_loss_efficiency where its spin-down ends is no loss.
       const bool physical = rotor ? (value >= -efficiency_margin_ && value <= 1.0 + efficiency_margin_ &&
@@ -180,9 +180,14 @@ FitDecision SignatureFit::decide() const {
                                   : (value >= min_[static_cast<std::size_t>(i)] - range_margin_rad_ &&
                                      value <= max_[static_cast<std::size_t>(i)] + range_margin_rad_);
       if (!physical) continue;
+      value = rotor ? std::clamp(value, 0.0, 1.0)
+                    : std::clamp(value, min_[static_cast<std::size_t>(i)], max_[static_cast<std::size_t>(i)]);
+      // The hypothesis is judged at the value it reports: a fit beyond travel, clamped to
+      // its stop, explains only what the stop does (a healthy surface driven against its
+      // stop, where the model falls short of the plant, would otherwise look stuck there).
+      const double c = rotor ? 1.0 - value : value;
+      sse = std::max(0.0, (rotor ? rr_ : s.yy) - 2.0 * c * s.by + c * c * s.bb);
     }
-    value = rotor ? std::clamp(value, 0.0, 1.0)
-                  : std::clamp(value, min_[static_cast<std::size_t>(i)], max_[static_cast<std::size_t>(i)]);
     if (sse < best_sse) {
       second_sse = best_sse;
       d.runner_up = d.actuator;

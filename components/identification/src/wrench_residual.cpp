@@ -24,6 +24,7 @@ void WrenchResidual::reset() {
   filled_ = 0;
   head_ = 0;
   sum_.setZero();
+  state_sum_.setZero();
 }
 
 namespace {
@@ -69,10 +70,15 @@ bool WrenchResidual::update(const sensing::SensorSample& s, const Eigen::Vector2
   const int slots = window_ + 1;
   // The slot about to be overwritten is the sample N steps back (once the ring is full).
   const int oldest = head_;
-  if (filled_ == slots) sum_ -= rhs_[static_cast<std::size_t>(oldest)];
+  if (filled_ == slots) {
+    sum_ -= rhs_[static_cast<std::size_t>(oldest)];
+    state_sum_ -= state_[static_cast<std::size_t>(oldest)];
+  }
   rhs_[static_cast<std::size_t>(head_)] = term;
   gyro_[static_cast<std::size_t>(head_)] = w;
+  state_[static_cast<std::size_t>(head_)] = actuator_state;
   sum_ += term;
+  state_sum_ += actuator_state;
   head_ = (head_ + 1) % slots;
   if (filled_ < slots) ++filled_;
   if (filled_ < slots) return false;
@@ -81,6 +87,7 @@ bool WrenchResidual::update(const sensing::SensorSample& s, const Eigen::Vector2
   // The mean uses the N newest samples: remove the oldest from the sum for the mean.
   const Wrench& oldest_term = rhs_[static_cast<std::size_t>(head_)];
   const Wrench mean = (sum_ - oldest_term) / window_;
+  window_state_ = (state_sum_ - state_[static_cast<std::size_t>(head_)]) / window_;
   const Eigen::Vector3d angular_acceleration = (w - gyro_[static_cast<std::size_t>(head_)]) / (window_ * dt_s_);
   residual_ = mean;
   residual_.tail<3>() += inertia_kgm2_ * angular_acceleration;

@@ -1,6 +1,7 @@
 // Which actuator explains a change of the wrench residual, fitted by least squares over the
 // samples after the trigger. Each hypothesis has one unknown; with b_k the actuator's column
-// of the effectiveness matrix at sample k and u_k its expected (healthy) value:
+// of the effectiveness matrix at sample k and u_k its expected (healthy) value, averaged over
+// the residual's window as the residual is (WrenchResidual::window_state):
 //   lost rotor:    r_k = -a b_k u_k          a = 1 - efficiency
 //   stuck surface: r_k =  b_k (c - u_k)       c = stuck angle, i.e. y_k = r_k + b_k u_k = b_k c
 //   stuck tilt:    r_k = T_k (g(c) - g(u_k))  exact, not linearised (a tilt stuck 45 deg from
@@ -12,7 +13,8 @@
 //   lock: c = sum b'Wy / sum b'Wb,   SSE = sum y'Wy - c sum b'Wy
 //   loss: a = sum g'Wr / sum g'Wg,   g = -b u,   SSE = sum r'Wr - a sum g'Wr
 // The best hypothesis has the smallest SSE; it is accepted when it explains at least
-// min_explained_fraction of sum r'Wr, its confidence 1 - SSE_best / SSE_runner_up reaches
+// min_explained_fraction of sum r'Wr (its SSE taken at the reported value, clamped to
+// travel or to [0, 1]), its confidence 1 - SSE_best / SSE_runner_up reaches
 // min_confidence, and its value is physical (efficiency at least -loss_efficiency_margin and
 // at most 1 + that margin, and where its spin-down ends at most max_loss_efficiency: a
 // rotor that kept more is no loss, a stuck angle within travel plus lock_range_margin_rad). A stuck surface that the command happens not to move

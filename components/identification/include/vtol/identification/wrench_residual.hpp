@@ -45,6 +45,10 @@ class WrenchResidual {
   bool update(const sensing::SensorSample& sample, const Eigen::Vector2d& wind_ne_mps, const ActuatorVector& actuator_state,
               double dynamic_pressure_pa);
   const Wrench& residual() const { return residual_; }
+  // The expected actuator state averaged over the same N samples: the state the residual
+  // was explained with. A fit against it sees no bias from actuators moving within the
+  // window (the allocator drives the healthy ones hard right after a failure).
+  const ActuatorVector& window_state() const { return window_state_; }
   // The explained actuator wrench of the latest sample (tests, diagnostics).
   const Wrench& actuator_wrench() const { return actuator_wrench_; }
   // At this sample's flow in that wind (zero where the estimate is faded out).
@@ -62,7 +66,10 @@ class WrenchResidual {
   int head_ = 0;  // next slot to write
   std::array<Eigen::Vector3d, kMaxWindowSteps + 1> gyro_{};
   std::array<Wrench, kMaxWindowSteps + 1> rhs_{};  // measured-side terms minus explained, per sample
+  std::array<ActuatorVector, kMaxWindowSteps + 1> state_{};  // expected actuator state, per sample
   Wrench sum_ = Wrench::Zero();
+  ActuatorVector state_sum_ = ActuatorVector::Zero();
+  ActuatorVector window_state_ = ActuatorVector::Zero();
   Wrench residual_ = Wrench::Zero();
   Wrench actuator_wrench_ = Wrench::Zero();
 };
