@@ -12,14 +12,16 @@ bool ActuatorFeedback::has(int actuator) const {
 
 OperatingPoint measured_operating_point(const vehicle::VehicleDescription& vehicle,
                                         const vehicle::EffectivenessModel& model, const ActuatorFeedback& feedback,
-                                        const MeasuredAir& air, const ActuatorVector& previous_command) {
+                                        const MeasuredAir& air, const ActuatorVector& previous_command,
+                                        const ActuatorVector& expected_state) {
   OperatingPoint op;
   op.previous_command = previous_command;
   for (int r = 0; r < kRotorCount; ++r) {
-    // Linearise about what the actuators do (feedback, where fitted), else what we asked.
+    // Linearise about what the actuators do (feedback, where fitted), else what they are
+    // expected to do.
     const int thrust = vehicle.thrust_index(r), tilt = vehicle.tilt_index(r);
-    op.rotor_thrust_n[r] = feedback.has(thrust) ? feedback.value[thrust] : previous_command[thrust];
-    op.tilt_rad[r] = feedback.has(tilt) ? feedback.value[tilt] : previous_command[tilt];
+    op.rotor_thrust_n[r] = feedback.has(thrust) ? feedback.value[thrust] : expected_state[thrust];
+    op.tilt_rad[r] = feedback.has(tilt) ? feedback.value[tilt] : expected_state[tilt];
   }
   const double airspeed_mps =
       air.airspeed_valid && std::isfinite(air.airspeed_mps) ? air.airspeed_mps : air.ground_speed_mps;

@@ -21,7 +21,7 @@ MeasuredAir measured_air(const sensing::SensorSample& sample) {
 
 StepAllocator::StepAllocator(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, const SolveClock& clock,
                              SolverKind solver)
-    : vehicle_(vehicle), allocator_(vehicle, config, clock, solver) {}
+    : vehicle_(vehicle), allocator_(vehicle, config, clock, solver), lag_(vehicle, config.control_period_s) {}
 
 const AllocationResult& StepAllocator::step(const Wrench& desired_wrench_body, FlightPhase phase, double tilt_trim_rad,
                                             const sensing::SensorSample& sample, const FaultSet& faults) {
@@ -30,11 +30,17 @@ const AllocationResult& StepAllocator::step(const Wrench& desired_wrench_body, F
   request.phase = phase;
   request.tilt_trim_rad = tilt_trim_rad;
   const ActuatorFeedback feedback = actuator_feedback(sample);
-  const ActuatorVector previous =
-      started_ ? last_.command
-               : startup_command(vehicle_, allocator_.config(), phase, tilt_trim_rad, feedback,
-                                 resumed_from_ ? &*resumed_from_ : nullptr);
-  request.operating_point = measured_operating_point(vehicle_, allocator_.model(), feedback, measured_air(sample), previous);
+  ActuatorVector previous;
+  if (started_) {
+    previous = last_.command;
+    lag_.step(previous);  // in force since the last step
+  } else {
+    previous = startup_command(vehicle_, allocator_.config(), phase, tilt_trim_rad, feedback,
+                               resumed_from_ ? &*resumed_from_ : nullptr);
+    lag_.reset(previous);
+  }
+  request.operating_point =
+      measured_operating_point(vehicle_, allocator_.model(), feedback, measured_air(sample), previous, lag_.expected());
   last_ = allocator_.allocate(request, faults);
   started_ = true;
   return last_;

@@ -28,11 +28,14 @@ struct MeasuredAir {
   double ground_speed_mps = 0.0;  // stands in for a missing airspeed (no wind assumed, as the controller does)
 };
 
-// Rotor thrusts and tilts from feedback where fitted, else from the previous command; the
-// dynamic pressure from the airspeed.
+// Rotor thrusts and tilts from feedback where fitted, else where the commands sent have
+// taken them (`expected_state`: vehicle::ActuatorLagModel; a rotor spins up in 50-100 ms,
+// so the previous command would put the tilt columns' thrust where the rotor is not yet);
+// the dynamic pressure from the airspeed; the change penalty from the previous command.
 OperatingPoint measured_operating_point(const vehicle::VehicleDescription& vehicle,
                                         const vehicle::EffectivenessModel& model, const ActuatorFeedback& feedback,
-                                        const MeasuredAir& air, const ActuatorVector& previous_command);
+                                        const MeasuredAir& air, const ActuatorVector& previous_command,
+                                        const ActuatorVector& expected_state);
 
 // The phase's collective thrust trim per rotor, shared by what the rotors still produce
 // (not limited to a rotor's range).

@@ -1,6 +1,7 @@
 // The allocator as the step graph runs it, one rule for the allocator node and the
 // in-process loop: step k's request is the controller's wrench, phase and tilt trim,
-// linearised about what sensor sample k measures (vtol/allocation/measured_operating_point.hpp),
+// linearised about what sensor sample k measures (vtol/allocation/measured_operating_point.hpp)
+// and, for actuators without feedback, about where the commands sent have taken them,
 // continuing from the last command; the first step (a run's start, an air start, a restart)
 // continues from allocation::startup_command instead, because the plant's initial command
 // is on no topic.
@@ -11,6 +12,7 @@
 #include "vtol/allocation/allocator.hpp"
 #include "vtol/allocation/measured_operating_point.hpp"
 #include "vtol/sensing/sensor_types.hpp"
+#include "vtol/vehicle/actuator_lag.hpp"
 
 namespace vtol::allocation {
 
@@ -38,6 +40,7 @@ class StepAllocator {
  private:
   const vehicle::VehicleDescription& vehicle_;
   Allocator allocator_;
+  vehicle::ActuatorLagModel lag_;  // where the commands sent have taken the actuators
   AllocationResult last_;
   bool started_ = false;
   std::optional<ActuatorVector> resumed_from_;
