@@ -8,6 +8,7 @@
 // it. Each run prints what was identified and when.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -22,6 +23,7 @@ struct Expected {
   identification::FaultKind kind;
   double value_tolerance;  // LOSS: efficiency; LOCK: rad
   double max_delay_s;      // report time - onset
+  bool feedback = true;    // false: config/sensing/no_actuator_feedback.yaml
 };
 
 void PrintTo(const Expected& e, std::ostream* os) { *os << e.scenario; }
@@ -54,11 +56,18 @@ Flown fly_identified(const ScenarioSetup& setup) {
   return f;
 }
 
+// The sensor suite without any actuator feedback (config/sensing/no_actuator_feedback.yaml).
+ScenarioSetup without_feedback(const std::string& scenario) {
+  ScenarioDefinition d = load_scenario_definition(scenario_file_for(scenario));
+  d.files.sensors = "config/sensing/no_actuator_feedback.yaml";
+  return load_scenario_setup(d);
+}
+
 class IdentifiedFailure : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(IdentifiedFailure, NamesTheActuatorKindAndValueAndPasses) {
   const Expected& e = GetParam();
-  const ScenarioSetup setup = load_scenario_setup(scenario_file_for(e.scenario));
+  const ScenarioSetup setup = e.feedback ? load_scenario_setup(scenario_file_for(e.scenario)) : without_feedback(e.scenario);
   ASSERT_EQ(setup.faults.size(), 1u);
   const ScheduledFault& truth = setup.faults.front();
   const Flown f = fly_identified(setup);
@@ -78,15 +87,25 @@ TEST_P(IdentifiedFailure, NamesTheActuatorKindAndValueAndPasses) {
 
 // Tolerances and delays: the feedback path sees a rotor spin down and a tilt servo's
 // potentiometer (tens of ms); the residual path needs its window, trigger persistence and
-// fit window (~0.2 s) and its stuck angle carries the flight model's error against the
-// plant's aerodynamics (a few degrees).
+// fit window (~0.2 s), and its stuck angle is what the fit's first samples see of a servo
+// still slewing to where it stuck: within the pipeline's 2 deg (0.035 rad).
+constexpr double kTwoDegRad = 2.0 * M_PI / 180.0;
 INSTANTIATE_TEST_SUITE_P(
     TableI, IdentifiedFailure,
     ::testing::Values(Expected{"hover_motor_loss", "rotor_front_right", identification::FaultKind::kLoss, 0.02, 0.06},
                       Expected{"hover_tilt_lock", "tilt_front_right", identification::FaultKind::kLock, 0.03, 0.12},
                       Expected{"cruise_motor_loss", "rotor_front_right", identification::FaultKind::kLoss, 0.02, 0.06},
-                      Expected{"cruise_elevator_lock", "elevator", identification::FaultKind::kLock, 0.05, 0.25},
-                      Expected{"cruise_aileron_lock", "aileron_left", identification::FaultKind::kLock, 0.05, 0.25}),
+                      Expected{"cruise_elevator_lock", "elevator", identification::FaultKind::kLock, kTwoDegRad, 0.25},
+                      Expected{"cruise_aileron_lock", "aileron_left", identification::FaultKind::kLock, kTwoDegRad, 0.25}),
+    [](const ::testing::TestParamInfo<Expected>& i) { return std::string(i.param.scenario); });
+
+// The surfaces have no feedback either way; without rotor and tilt feedback the allocator
+// linearises about where its commands have taken them (it rang, and these two failed,
+// when it linearised about its previous command).
+INSTANTIATE_TEST_SUITE_P(
+    TableIWithoutFeedback, IdentifiedFailure,
+    ::testing::Values(Expected{"cruise_elevator_lock", "elevator", identification::FaultKind::kLock, kTwoDegRad, 0.25, false},
+                      Expected{"cruise_aileron_lock", "aileron_left", identification::FaultKind::kLock, kTwoDegRad, 0.25, false}),
     [](const ::testing::TestParamInfo<Expected>& i) { return std::string(i.param.scenario); });
 
 TEST(IdentifiedKnowledge, ReachesTheAllocatorOneStepAfterItsSample) {
@@ -112,12 +131,6 @@ TEST(IdentifiedKnowledge, ReachesTheAllocatorOneStepAfterItsSample) {
   EXPECT_EQ(loop.fault_set().faults[0].kind, allocation::FaultKind::kLoss);
 }
 
-// The sensor suite without any actuator feedback (config/sensing/no_actuator_feedback.yaml).
-ScenarioSetup without_feedback(const std::string& scenario) {
-  ScenarioDefinition d = load_scenario_definition(scenario_file_for(scenario));
-  d.files.sensors = "config/sensing/no_actuator_feedback.yaml";
-  return load_scenario_setup(d);
-}
 
 TEST(WithoutFeedback, MotorLostInCruiseIsNamedByTheWrenchResidual) {
   // No ESC telemetry: the rotors are candidates of the residual fit like the surfaces.
