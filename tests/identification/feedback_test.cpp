@@ -126,6 +126,46 @@ TEST(FeedbackMonitor, HealthyActuatorsWithFastCommandsAreNeverReported) {
   EXPECT_EQ(run.identifier.faults().count, 0);
 }
 
+TEST(FeedbackMonitor, AHealthyRotorSpinningUpLateFromStandstillIsNoLoss) {
+  // After a tilt lock the allocator parked a rotor at 0 N, then asked it for 45 N within a
+  // few steps; in realtime the plant applied each command two periods after the step the
+  // identifier paired it with. Spinning up, the rotor stayed below 0.75 of the expectation
+  // for the whole persistence and was named lost. It is judged once its expected thrust
+  // has settled near the command; then it agrees.
+  FeedbackRun run;
+  ActuatorVector u = hover_command();
+  u[2] = 0.0;
+  run.identifier.reset(u);
+  run.plant.reset(u);
+  ActuatorVector older = u, old = u;
+  for (int k = 1; k <= 250; ++k) {
+    if (k >= 50) u[2] = tiltrotor().rotors[2].max_thrust_n;
+    const ActuatorVector fb = run.plant.step(older);
+    older = old;
+    old = u;
+    const sensing::SensorSample s = hover_sample(k * kDtS, fb);
+    run.identifier.update({&s, u, 0.0});
+  }
+  EXPECT_EQ(run.identifier.faults().count, 0);
+  // Lost instead, the same rotor is named once the spin-up has settled.
+  FeedbackRun lost;
+  u = hover_command();
+  u[2] = 0.0;
+  lost.identifier.reset(u);
+  lost.plant.reset(u);
+  for (int k = 1; k <= 250; ++k) {
+    if (k >= 50) u[2] = tiltrotor().rotors[2].max_thrust_n;
+    ActuatorVector fb = lost.plant.step(u);
+    fb[2] = 0.0;  // it never turns
+    const sensing::SensorSample s = hover_sample(k * kDtS, fb);
+    lost.identifier.update({&s, u, 0.0});
+  }
+  ASSERT_EQ(lost.identifier.faults().count, 1);
+  EXPECT_EQ(lost.identifier.faults().faults[0].actuator, 2);
+  EXPECT_EQ(lost.identifier.faults().faults[0].value, 0.0);
+  EXPECT_LT(lost.identifier.faults().faults[0].detected_time_s, 50 * kDtS + 0.08);
+}
+
 TEST(FaultIdentifier, NonFiniteSamplesAreRejectedAndCounted) {
   FaultIdentifier identifier(tiltrotor(), repository_config(), kDtS);
   const ActuatorVector u = hover_command();

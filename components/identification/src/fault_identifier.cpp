@@ -116,7 +116,7 @@ const IdentifiedFaultSet& FaultIdentifier::update(const IdentifierInput& input) 
   const sensing::SensorSample& s = *input.sample;
   const ActuatorVector& expected = lag_.step(input.applied_command);
 
-  feedback_.update(s.time_s, expected, s);
+  feedback_.update(s.time_s, input.applied_command, expected, s);
   for (int i = 0; i < kActuatorCount; ++i) {
     const FeedbackVerdict& v = feedback_.verdict(i);
     if (v.faulted) record(i, v.kind, v.value, v.confidence, s.time_s, kEvidenceFeedback);

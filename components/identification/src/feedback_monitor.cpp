@@ -25,7 +25,8 @@ void FeedbackMonitor::reset() {
   verdicts_.fill(FeedbackVerdict());
 }
 
-void FeedbackMonitor::update(double time_s, const ActuatorVector& expected, const sensing::SensorSample& sample) {
+void FeedbackMonitor::update(double time_s, const ActuatorVector& command, const ActuatorVector& expected,
+                             const sensing::SensorSample& sample) {
   for (int i = 0; i < kActuatorCount; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (!sample.actuator_feedback_valid[k] || !std::isfinite(sample.actuator_feedback[i])) {
@@ -35,7 +36,7 @@ void FeedbackMonitor::update(double time_s, const ActuatorVector& expected, cons
       continue;
     }
     if (kinds_[k] == vehicle::ActuatorKind::kRotorThrust) {
-      update_rotor(i, time_s, expected[i], sample.actuator_feedback[i]);
+      update_rotor(i, time_s, command[i], expected[i], sample.actuator_feedback[i]);
     } else {
       update_servo(i, time_s, expected[i], sample.actuator_feedback[i]);
     }
@@ -54,7 +55,7 @@ bool FeedbackMonitor::persisted(std::size_t k, double time_s, bool evidence, dou
   return evidence_steps_[k] >= steps;
 }
 
-void FeedbackMonitor::update_rotor(int i, double time_s, double expected_n, double feedback_n) {
+void FeedbackMonitor::update_rotor(int i, double time_s, double command_n, double expected_n, double feedback_n) {
   const auto k = static_cast<std::size_t>(i);
   FeedbackVerdict& v = verdicts_[k];
   if (expected_n < rotor_.min_expected_thrust_n) {
@@ -69,6 +70,12 @@ void FeedbackMonitor::update_rotor(int i, double time_s, double expected_n, doub
     // Refresh the efficiency while the rotor spins down to what it has left: downwards only,
     // so noise and the lag model's transients do not make the report churn.
     if (v.value - ratio >= rotor_.value_update) v.value = ratio;
+    return;
+  }
+  if (expected_n < rotor_.max_thrust_ratio * std::max(0.0, command_n)) {
+    // Still spinning up to a command far above it: no judgement yet (see the header).
+    evidence_steps_[k] = 0;
+    evidence_sum_[k] = 0.0;
     return;
   }
   if (!persisted(k, time_s, ratio <= rotor_.max_thrust_ratio, ratio, rotor_persistence_steps_)) return;

@@ -9,6 +9,13 @@
 //     for persistence_s is stuck: LOCK at its measured position (refreshed, from the position
 //     low-passed with value_time_constant_s, while a locked servo still slews to where it
 //     stuck).
+// A rotor is judged only while its expected thrust has settled near its command (within
+// the loss ratio): spinning up from standstill to several times its thrust, a healthy rotor
+// lags any expectation that is a step or two early by more than the loss ratio for longer
+// than the persistence, and over DDS in realtime the command paired with a sample need not
+// be the one the plant applied then (seen: healthy rotors named lost at 0.71-0.74 in
+// realtime hover_tilt_lock and cruise_elevator_lock). A rotor lost in steady flight is
+// seen as before; one lost during a large command step, once the step has settled.
 // A verdict is latched: a servo that follows again after a lock, or a rotor whose command
 // happens to match its remaining thrust, does not clear it (no evidence of repair can be
 // told from a command that stopped asking). It sees nothing of surfaces without feedback.
@@ -34,13 +41,14 @@ class FeedbackMonitor {
  public:
   FeedbackMonitor(const vehicle::VehicleDescription& vehicle, const IdentificationConfig& config, double dt_s);
 
-  // One sample: `expected` from the lag model (healthy actuators), feedback from the sample.
-  void update(double time_s, const ActuatorVector& expected, const sensing::SensorSample& sample);
+  // One sample: `expected` from the lag model (healthy actuators) for `command`, feedback
+  // from the sample.
+  void update(double time_s, const ActuatorVector& command, const ActuatorVector& expected, const sensing::SensorSample& sample);
   const FeedbackVerdict& verdict(int actuator) const { return verdicts_[static_cast<std::size_t>(actuator)]; }
   void reset();
 
  private:
-  void update_rotor(int i, double time_s, double expected_n, double feedback_n);
+  void update_rotor(int i, double time_s, double command_n, double expected_n, double feedback_n);
   void update_servo(int i, double time_s, double expected_rad, double feedback_rad);
   // Counts consecutive samples of evidence for actuator k (and sums `amount` over them);
   // true once there have been `steps` in a row. A sample without evidence starts over.
