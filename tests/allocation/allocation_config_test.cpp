@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "test_support.hpp"
+#include "vtol/testing/config_text.hpp"
 
 namespace vtol::allocation {
 namespace {
@@ -18,11 +19,7 @@ std::string repository_config_text() {
 
 // The repository config with one line replaced.
 ConfigNode edited(const std::string& from, const std::string& to) {
-  std::string text = repository_config_text();
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return ConfigNode::parse(text, "edited.yaml");
+  return ConfigNode::parse(vtol::testing::with_replaced(repository_config_text(), from, to), "edited.yaml");
 }
 
 void expect_field_error(const ConfigNode& root, const std::string& field) {

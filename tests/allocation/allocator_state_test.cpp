@@ -6,7 +6,7 @@
 
 #include "test_support.hpp"
 #include "vtol/allocation/allocator_state.hpp"
-#include "vtol/common/errors.hpp"
+#include "vtol/testing/config_text.hpp"
 
 namespace vtol::allocation {
 namespace {
@@ -28,12 +28,7 @@ AllocatorState read_back(const std::string& yaml) {
 }
 
 std::string error_of(const std::string& yaml) {
-  try {
-    read_back(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return vtol::testing::config_error_of([&] { read_back(yaml); });
 }
 
 TEST(AllocatorState, WhatIsWrittenReadsBackExactly) {
@@ -49,13 +44,7 @@ TEST(AllocatorState, WhatIsWrittenReadsBackExactly) {
 
 TEST(AllocatorState, ABadFileIsAConfigErrorNamingTheField) {
   const std::string good = to_yaml(a_state(), test_vehicle());
-  auto with = [&](const std::string& from, const std::string& to) {
-    std::string text = good;
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-  };
+  auto with = [&](const std::string& from, const std::string& to) { return vtol::testing::with_replaced(good, from, to); };
   EXPECT_NE(error_of(with("command: [", "command: [1, ")).find("command"), std::string::npos);
   EXPECT_NE(error_of(with("time_s: 15", "time_s: -15")).find("time_s"), std::string::npos);
   EXPECT_NE(error_of(with("command: [-0.33333333333333331", "command: [.nan")).find("command[0]"), std::string::npos);

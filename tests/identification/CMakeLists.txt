@@ -12,7 +12,7 @@ vtol_gtest(vtol_identification_tests
     identifier_test.cpp
     alarm_evidence_test.cpp
     identifier_state_test.cpp
-  DEPS vtol_identification
+  DEPS vtol_identification vtol_test_support
   LABELS identification
   TIMEOUT 60)
 

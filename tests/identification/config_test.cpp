@@ -7,17 +7,13 @@
 #include <string>
 
 #include "support.hpp"
+#include "vtol/testing/config_text.hpp"
 
 namespace vtol::identification::test {
 namespace {
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_identification_config(ConfigNode::parse(text, "ident.yaml"));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return vtol::testing::config_error_of([&] { parse_identification_config(ConfigNode::parse(text, "ident.yaml")); });
 }
 
 // The repository's file with one line replaced.
@@ -25,11 +21,7 @@ std::string repository_text_with(const std::string& from, const std::string& to)
   std::ifstream in(kDefaultIdentificationFile);
   std::stringstream buffer;
   buffer << in.rdbuf();
-  std::string text = buffer.str();
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+  return vtol::testing::with_replaced(buffer.str(), from, to);
 }
 
 TEST(IdentificationConfig, RepositoryFileLoads) {

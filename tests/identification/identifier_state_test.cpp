@@ -8,6 +8,7 @@
 #include "support.hpp"
 #include "vtol/common/fault_evidence.hpp"
 #include "vtol/identification/identifier_state.hpp"
+#include "vtol/testing/config_text.hpp"
 
 namespace vtol::identification::test {
 namespace {
@@ -28,12 +29,7 @@ IdentifierState read_back(const std::string& yaml) {
 }
 
 std::string error_of(const std::string& yaml) {
-  try {
-    read_back(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return vtol::testing::config_error_of([&] { read_back(yaml); });
 }
 
 TEST(IdentifierState, WhatIsWrittenReadsBackExactly) {
@@ -65,13 +61,7 @@ TEST(IdentifierState, NoFaultReadsBackAsNone) {
 
 TEST(IdentifierState, EveryBadFieldIsAConfigErrorNamingIt) {
   const std::string good = to_yaml(two_faults(), tiltrotor());
-  auto with = [&](const std::string& from, const std::string& to) {
-    std::string text = good;
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-  };
+  auto with = [&](const std::string& from, const std::string& to) { return vtol::testing::with_replaced(good, from, to); };
   EXPECT_NE(error_of(with("rotor_front_right", "rotor_middle")).find("faults[0].actuator"), std::string::npos);
   EXPECT_NE(error_of(with("kind: lock", "kind: stuck")).find("faults[1].kind"), std::string::npos);
   EXPECT_NE(error_of(with("value: 0,", "value: 1.5,")).find("faults[0].value"), std::string::npos);
