@@ -31,8 +31,7 @@ void FeedbackMonitor::update(double time_s, const ActuatorVector& command, const
     const auto k = static_cast<std::size_t>(i);
     if (!sample.actuator_feedback_valid[k] || !std::isfinite(sample.actuator_feedback[i])) {
       // Without a value there is no evidence either way; a latched verdict stays.
-      evidence_steps_[k] = 0;
-      evidence_sum_[k] = 0.0;
+      clear_evidence(k);
       continue;
     }
     if (kinds_[k] == vehicle::ActuatorKind::kRotorThrust) {
@@ -43,10 +42,14 @@ void FeedbackMonitor::update(double time_s, const ActuatorVector& command, const
   }
 }
 
+void FeedbackMonitor::clear_evidence(std::size_t k) {
+  evidence_steps_[k] = 0;
+  evidence_sum_[k] = 0.0;
+}
+
 bool FeedbackMonitor::persisted(std::size_t k, double time_s, bool evidence, double amount, int steps) {
   if (!evidence) {
-    evidence_steps_[k] = 0;
-    evidence_sum_[k] = 0.0;
+    clear_evidence(k);
     return false;
   }
   if (evidence_steps_[k] == 0) evidence_start_s_[k] = time_s;
@@ -60,8 +63,7 @@ void FeedbackMonitor::update_rotor(int i, double time_s, double command_n, doubl
   FeedbackVerdict& v = verdicts_[k];
   if (expected_n < rotor_.min_expected_thrust_n) {
     // A rotor asked for (almost) nothing says nothing about its efficiency.
-    evidence_steps_[k] = 0;
-    evidence_sum_[k] = 0.0;
+    clear_evidence(k);
     return;
   }
   const double measured = std::clamp(feedback_n / expected_n, 0.0, 1.0);
@@ -74,8 +76,7 @@ void FeedbackMonitor::update_rotor(int i, double time_s, double command_n, doubl
   }
   if (expected_n < rotor_.max_thrust_ratio * std::max(0.0, command_n)) {
     // Still spinning up to a command far above it: no judgement yet (see the header).
-    evidence_steps_[k] = 0;
-    evidence_sum_[k] = 0.0;
+    clear_evidence(k);
     return;
   }
   if (!persisted(k, time_s, ratio <= rotor_.max_thrust_ratio, ratio, rotor_persistence_steps_)) return;

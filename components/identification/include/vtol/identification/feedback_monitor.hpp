@@ -53,6 +53,7 @@ class FeedbackMonitor {
   // Counts consecutive samples of evidence for actuator k (and sums `amount` over them);
   // true once there have been `steps` in a row. A sample without evidence starts over.
   bool persisted(std::size_t k, double time_s, bool evidence, double amount, int steps);
+  void clear_evidence(std::size_t k);  // no run of evidence for actuator k any more
 
   RotorLossConfig rotor_;
   ServoLockConfig servo_;
