@@ -134,7 +134,7 @@ case "$component" in
     ;;
   sensing)
     secure_as sensing
-    exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints "${chain[@]}"
+    exec "$(exe vtol-sensing)" --config "$sensors_file" --vehicle "$vehicle_file" --expect-setpoints --expect-commands "${chain[@]}"
     ;;
   identifier)
     secure_as identifier

@@ -56,6 +56,79 @@ detector:
     - {name: airspeed,   output: airspeed.measured,   inputs: [{signal: airspeed.commanded,   nb: 3}], min_sigma: 0.1,
        regime: [{signal: height.measured, min_abs: 1.5, hold_s: 3.0}, {signal: airspeed.measured, min_abs: 10.0, hold_s: 1.0}]}
 
+    # Actuator-to-motion pairs (the seed's multi-input future work): each body rate from the
+    # commands of the actuators that move it (sensing's commanded-only actuator signals, the
+    # command in force at the sample), one model per flight phase: the phase is the scheduling
+    # variable, as the same rotor command moves the vehicle differently in hover and in cruise,
+    # and the transitions between them (tilts and airspeed sweeping) are no phase of either.
+    # A command the actuator does not follow (a lost rotor, a stuck surface) is seen twice: as
+    # motion the commands do not explain at the onset, and as an explained motion that does not
+    # come when the allocator changes that actuator's command after identification. The
+    # 0.006 rad/s floor is 2x the one-command pairs': the models learn a still hover's spread,
+    # and at 0.003 a braking hover at 5 m/s (the wing's pitching moment, which no linear
+    # command model holds) came within 0.1 of the threshold. An alarm needs 1.5 rad/s^2 of
+    # angular acceleration the commands do not explain, over the 0.5 s window.
+    - name: roll_rate_hover
+      output: roll_rate.measured
+      inputs: &rotor_commands
+        - {signal: rotor_front_right.commanded, nb: 2}
+        - {signal: rotor_rear_left.commanded, nb: 2}
+        - {signal: rotor_front_left.commanded, nb: 2}
+        - {signal: rotor_rear_right.commanded, nb: 2}
+      min_sigma: 0.006
+      regime: &hover_phase
+        - {signal: height.measured, min_abs: 1.5, hold_s: 3.0}
+        - {signal: phase.commanded, min_abs: 0.5, max_abs: 1.5, hold_s: 1.0}   # FlightPhase multirotor
+    - {name: pitch_rate_hover, output: pitch_rate.measured, inputs: *rotor_commands, min_sigma: 0.006, regime: *hover_phase}
+    - name: yaw_rate_hover
+      output: yaw_rate.measured
+      inputs:
+        - {signal: rotor_front_right.commanded, nb: 2}
+        - {signal: rotor_rear_left.commanded, nb: 2}
+        - {signal: rotor_front_left.commanded, nb: 2}
+        - {signal: rotor_rear_right.commanded, nb: 2}
+        - {signal: tilt_front_right.commanded, nb: 2}
+        - {signal: tilt_rear_left.commanded, nb: 2}
+        - {signal: tilt_front_left.commanded, nb: 2}
+        - {signal: tilt_rear_right.commanded, nb: 2}
+      min_sigma: 0.006
+      regime: *hover_phase
+    - name: roll_rate_cruise
+      output: roll_rate.measured
+      inputs:
+        - {signal: rotor_front_right.commanded, nb: 2}
+        - {signal: rotor_rear_left.commanded, nb: 2}
+        - {signal: rotor_front_left.commanded, nb: 2}
+        - {signal: rotor_rear_right.commanded, nb: 2}
+        - {signal: aileron_left.commanded, nb: 2}
+        - {signal: aileron_right.commanded, nb: 2}
+      min_sigma: 0.006
+      regime: &cruise_phase
+        - {signal: height.measured, min_abs: 1.5, hold_s: 3.0}
+        - {signal: phase.commanded, min_abs: 2.5, max_abs: 3.5, hold_s: 1.0}   # FlightPhase fixed wing
+    - name: pitch_rate_cruise
+      output: pitch_rate.measured
+      inputs:
+        - {signal: rotor_front_right.commanded, nb: 2}
+        - {signal: rotor_rear_left.commanded, nb: 2}
+        - {signal: rotor_front_left.commanded, nb: 2}
+        - {signal: rotor_rear_right.commanded, nb: 2}
+        - {signal: elevator.commanded, nb: 2}
+      min_sigma: 0.006
+      regime: *cruise_phase
+    - name: yaw_rate_cruise
+      output: yaw_rate.measured
+      inputs:
+        - {signal: rotor_front_right.commanded, nb: 2}
+        - {signal: rotor_rear_left.commanded, nb: 2}
+        - {signal: rotor_front_left.commanded, nb: 2}
+        - {signal: rotor_rear_right.commanded, nb: 2}
+        - {signal: rudder.commanded, nb: 2}
+        - {signal: aileron_left.commanded, nb: 2}
+        - {signal: aileron_right.commanded, nb: 2}
+      min_sigma: 0.006
+      regime: *cruise_phase
+
 # How the main job hosts the pairs (deploy/run.sh, deploy/docker-compose.yml): one
 # vtol-detector process per entry, each a lockstep participant acknowledging under its id.
 # One process per pair, the shape of the detection paper (pairs are independent); group
@@ -71,3 +144,9 @@ processes:
   - {id: detector_velocity_y, pairs: [velocity_y]}
   - {id: detector_velocity_z, pairs: [velocity_z]}
   - {id: detector_airspeed,   pairs: [airspeed]}
+  - {id: detector_roll_rate_hover,   pairs: [roll_rate_hover]}
+  - {id: detector_pitch_rate_hover,  pairs: [pitch_rate_hover]}
+  - {id: detector_yaw_rate_hover,    pairs: [yaw_rate_hover]}
+  - {id: detector_roll_rate_cruise,  pairs: [roll_rate_cruise]}
+  - {id: detector_pitch_rate_cruise, pairs: [pitch_rate_cruise]}
+  - {id: detector_yaw_rate_cruise,   pairs: [yaw_rate_cruise]}

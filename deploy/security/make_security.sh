@@ -46,7 +46,7 @@ declare -A pub sub
 pub[plant]="VehicleState ActuatorState SimStep SimEnd ComponentStatus"    # sim/node/plant_node.cpp
 sub[plant]="ActuatorCommand FaultInjection StepAck"
 pub[sensing]="SensorData SignalFrame $host_pub"                           # components/sensing/node
-sub[sensing]="VehicleState ActuatorState ControlSetpoint $host_sub"
+sub[sensing]="VehicleState ActuatorState ControlSetpoint ActuatorCommand $host_sub"
 pub[controller]="WrenchSetpoint ControlSetpoint $host_pub"                # components/control/node
 sub[controller]="SensorData AllocationStatus $host_sub"
 pub[allocator]="ActuatorCommand AllocationStatus $host_pub"               # components/allocation/node

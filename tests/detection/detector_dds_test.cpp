@@ -175,7 +175,7 @@ TEST_F(DetectorProcess, BadFramesAreRejectedCountedAndReported) {
   send(0, 50'000'000, none);                                                        // accepted
   send(1, 100'000'000, [](vtol_msg_SignalFrame& x) { x.pairs[0].measured = NAN; });  // non-finite
   send(2, 50'000'000, none);                                                        // stamp not increasing
-  send(3, 150'000'000, [](vtol_msg_SignalFrame& x) { x.count = 17; });              // malformed
+  send(3, 150'000'000, [](vtol_msg_SignalFrame& x) { x.count = vtol_msg_MAX_SIGNAL_PAIRS + 1; });  // malformed
   send(4, 200'000'000, [](vtol_msg_SignalFrame& x) {                                // accepted: NaN only in
     x.pairs[1].valid = false;                                                       // an invalid pair
     x.pairs[1].measured = NAN;

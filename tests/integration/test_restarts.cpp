@@ -332,7 +332,7 @@ TEST_F(Restarts, InLockstepAnIdentifierKilledAfterItsReportKeepsItForAnAllocator
   EXPECT_NE(allocator.find("FaultReports heard by source: identifier 1"), std::string::npos) << allocator;
 }
 
-// One of the ten detector processes (the roll pair's) killed after the motor loss: the
+// One of the detector processes (the roll pair's) killed after the motor loss: the
 // supervisor restarts it, the plant waits for its step (it is a lockstep component) and the
 // new instance rejoins the step from its first frame on, re-fitting its model from scratch;
 // the flight is as unkilled.
@@ -350,11 +350,21 @@ TEST_F(Restarts, InLockstepADetectorKilledAfterTheFailureIsRestartedAndRejoinsTh
   EXPECT_EQ(plant_log.find("detector_roll is gone"), std::string::npos) << plant_log;
 }
 
+// The detector processes the shipped detection file hosts (deploy/run.sh starts one per entry).
+std::size_t configured_detector_processes() {
+  ChildProcess list({vtol::testing::bin_path("vtol-detector"), "--config", "config/detection/tiltrotor.yaml", "--list-processes"});
+  std::size_t count = 0;
+  while (list.read_line(10s)) ++count;
+  return count;
+}
+
 // Every detector process killed at once (as a host-wide kill or an OOM would): each death is
 // seen and each one restarted after its own back-off. The supervisor's `wait -n` used to
 // report one of children that die together and drop the rest: 1 of the 10 was restarted,
 // the other 9 stayed dead unlogged (and in lockstep the plant then dropped them from its step).
-TEST_F(Restarts, InLockstepTenDetectorsKilledAtOnceAreEachRestarted) {
+TEST_F(Restarts, InLockstepEveryDetectorKilledAtOnceIsRestarted) {
+  const std::size_t detectors = configured_detector_processes();
+  ASSERT_GE(detectors, 2u) << "the detection file hosts fewer than two detector processes";
   int killed = -1;
   const int rc = vtol::testing::run_main_job("hover_motor_loss", "known", out_, {},
                                              [&](const std::string& line, ChildProcess&) {
@@ -362,13 +372,13 @@ TEST_F(Restarts, InLockstepTenDetectorsKilledAtOnceAreEachRestarted) {
                                                  killed = vtol::testing::kill_on_my_domain("vtol-detector");
                                                }
                                              });
-  ASSERT_EQ(killed, 10) << "the ten detector processes were not all found";
+  ASSERT_EQ(killed, static_cast<int>(detectors)) << "the detector processes were not all found";
   EXPECT_EQ(rc, 0) << "the main job did not pass";
   const std::string summary = read_file(out_ + "/hover_motor_loss/known/summary.json");
   ASSERT_FALSE(summary.empty()) << "no summary";
   EXPECT_EQ(json_value(summary, "passed"), "true") << summary;
   const std::vector<Restart> restarts = restarts_in(summary);
-  EXPECT_EQ(restarts.size(), 10u) << summary;
+  EXPECT_EQ(restarts.size(), detectors) << summary;
   for (const Restart& r : restarts) EXPECT_EQ(r.component.rfind("detector_", 0), 0u) << summary;
   const std::string log = read_file(out_ + "/hover_motor_loss/known/logs/supervision.log");
   std::size_t deaths = 0, relaunches = 0;
@@ -377,8 +387,8 @@ TEST_F(Restarts, InLockstepTenDetectorsKilledAtOnceAreEachRestarted) {
     ++deaths;
   }
   for (std::size_t at = log.find(" restarted (pid "); at != std::string::npos; at = log.find(" restarted (pid ", at + 1)) ++relaunches;
-  EXPECT_EQ(deaths, 10u) << log;
-  EXPECT_EQ(relaunches, 10u) << log;
+  EXPECT_EQ(deaths, detectors) << log;
+  EXPECT_EQ(relaunches, detectors) << log;
   const std::string plant_log = read_file(out_ + "/hover_motor_loss/known/logs/plant.log");
   EXPECT_EQ(plant_log.find(" is gone"), std::string::npos) << "the plant dropped a detector from its step:\n" << plant_log;
 }

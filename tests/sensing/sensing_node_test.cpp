@@ -1,6 +1,7 @@
 // vtol-sensing as a real process over real DDS, this test playing the plant (and the
 // controller's setpoints): one SensorData, SignalFrame and ack per step; pairs invalid
-// until a setpoint exists; with --expect-setpoints step k waits for the setpoint of k-1;
+// until a setpoint exists; with --expect-setpoints step k waits for the setpoint of k-1,
+// with --expect-commands for the ActuatorCommand of k-1, which the frame carries;
 // non-finite truth rejected, counted and the last good sample held; a repeated step
 // answered again without touching the noise; exit on the final step; bad config exits 2.
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include <optional>
 #include <thread>
 
+#include "allocation.h"
 #include "vtol/common/endpoint.hpp"
 #include "vtol/common/lockstep.hpp"
 #include "truth_messages.hpp"
@@ -36,7 +38,7 @@ class FakePlant {
  public:
   explicit FakePlant(bus::Participant& p)
       : vehicle_state_(p, "VehicleState"), actuator_state_(p, "ActuatorState"), sim_step_(p, "SimStep"), sim_end_(p, "SimEnd"),
-        setpoint_(p, "ControlSetpoint"), sensor_data_(p, "SensorData"), signal_frame_(p, "SignalFrame"),
+        setpoint_(p, "ControlSetpoint"), command_(p, "ActuatorCommand"), sensor_data_(p, "SensorData"), signal_frame_(p, "SignalFrame"),
         status_(p, "ComponentStatus"), barrier_(p, {"sensing"}) {}
 
   bool wait_discovered() { return barrier_.wait_discovered(15.0); }
@@ -96,6 +98,15 @@ class FakePlant {
     setpoint_.write(sp);
   }
 
+  // The allocator's command of `step`: `count` actuators, actuator i at i + offset.
+  void write_command(std::uint64_t step, int count, double offset) {
+    vtol_msg_ActuatorCommand c{};
+    bus::stamp(c, step, static_cast<std::int64_t>(step) * kPeriod_ns, "allocator");
+    c.count = count;
+    for (int i = 0; i < count; ++i) c.command[i] = i + offset;
+    command_.write(c);
+  }
+
   // The newest sample of `step` that arrives within the timeout.
   template <typename T>
   static std::optional<T> sample_of(bus::Reader<T>& reader, std::uint64_t step, double timeout_s = 2.0) {
@@ -124,6 +135,7 @@ class FakePlant {
   bus::Writer<vtol_msg_SimStep> sim_step_;
   bus::Writer<vtol_msg_SimStep> sim_end_;
   bus::Writer<vtol_msg_ControlSetpoint> setpoint_;
+  bus::Writer<vtol_msg_ActuatorCommand> command_;
   bus::Reader<vtol_msg_SensorData> sensor_data_;
   bus::Reader<vtol_msg_SignalFrame> signal_frame_;
   bus::Reader<vtol_msg_ComponentStatus> status_;
@@ -167,8 +179,12 @@ TEST_F(SensingNode, AnswersEachStepAndPairsOnlyOnceASetpointExists) {
     EXPECT_NEAR(data->position_ned_m[2], -10.0, 4.0);           // GNSS vertical noise 0.8 m
     const auto frame = plant->signal_frame(k);
     ASSERT_TRUE(frame);
-    ASSERT_EQ(frame->count, 11);  // sensing::kSignalPairCount: ten pairs and the height
+    // sensing::kSignalPairCount (ten pairs and the height), the phase, the 12 actuators
+    ASSERT_EQ(frame->count, 24);
     EXPECT_STREQ(frame->pairs[0].name, "roll");
+    EXPECT_STREQ(frame->pairs[11].name, "phase");
+    EXPECT_STREQ(frame->pairs[12].name, "rotor_front_right");
+    EXPECT_STREQ(frame->pairs[23].name, "rudder");
     // No commanded motion yet: pairs are not a fake perfect tracking, they are invalid.
     for (int i = 0; i < frame->count; ++i) EXPECT_FALSE(frame->pairs[i].valid) << frame->pairs[i].name;
   }
@@ -199,6 +215,37 @@ TEST_F(SensingNode, WithExpectSetpointsStepWaitsForTheSetpointOfTheStepBefore) {
   EXPECT_DOUBLE_EQ(frame->pairs[0].commanded, -0.05);
   sensing->signal(SIGTERM);
   EXPECT_EQ(sensing->wait(10s), 0);
+}
+
+TEST_F(SensingNode, WithExpectCommandsStepWaitsForTheCommandOfTheStepBeforeAndCarriesIt) {
+  auto sensing = start_sensing({"--expect-commands"});
+  ASSERT_TRUE(plant->step(0));
+  const auto first = plant->signal_frame(0);
+  ASSERT_TRUE(first);
+  for (int i = 12; i < 24; ++i) EXPECT_FALSE(first->pairs[i].valid) << "no command yet: " << first->pairs[i].name;
+  plant->write_step(1, FakePlant::hover_truth(1));
+  EXPECT_FALSE(plant->acked_within(1, 0.5)) << "step 1 answered before the command of step 0";
+  plant->write_command(0, 12, 0.5);
+  EXPECT_TRUE(plant->acked_within(1, 5.0));
+  const auto frame = plant->signal_frame(1);
+  ASSERT_TRUE(frame);
+  for (int i = 0; i < 12; ++i) {
+    const vtol_msg_SignalPair& a = frame->pairs[12 + i];
+    EXPECT_TRUE(a.valid) << a.name;
+    EXPECT_DOUBLE_EQ(a.commanded, i + 0.5) << a.name;
+  }
+  // A command for another actuator count is rejected and counted; the last good one stays.
+  plant->write_command(1, 7, 100.0);
+  ASSERT_TRUE(plant->step(2));
+  const auto held = plant->signal_frame(2);
+  ASSERT_TRUE(held);
+  EXPECT_DOUBLE_EQ(held->pairs[12].commanded, 0.5);
+  plant->write_command(2, 12, 1.5);
+  ASSERT_TRUE(plant->step(3, FakePlant::hover_truth(3), true));
+  EXPECT_EQ(sensing->wait(10s), 0);
+  const auto status = plant->last_status();
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->rejected_samples, 1u);
 }
 
 TEST_F(SensingNode, NonFiniteTruthIsRejectedCountedAndTheLastGoodSampleHeld) {

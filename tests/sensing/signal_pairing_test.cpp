@@ -115,5 +115,65 @@ TEST(SignalPairing, NonFiniteValuesMakeThePairInvalidNotNan) {
   EXPECT_TRUE(pair_named(f, "pitch").valid);
 }
 
+CommandedActuators three_actuators() {
+  CommandedActuators a;
+  a.names = {"rotor_front_right", "tilt_front_right", "elevator"};
+  return a;
+}
+
+TEST(SignalPairing, ActuatorCommandsAndThePhaseFollowThePairsAsCommandedOnlySignals) {
+  CommandedActuators actuators = three_actuators();
+  SignalFrame f;
+  write_signal_frame(nullptr, distinct_sample(), f, &actuators);
+  ASSERT_EQ(f.signals.size(), 15u);
+  EXPECT_EQ(f.signals[11].name, "phase");
+  EXPECT_EQ(f.signals[14].name, "elevator");
+  // No setpoint, no command yet: nothing is valid, not even a zero command.
+  for (const SignalSample& x : f.signals) EXPECT_FALSE(x.valid) << x.name;
+
+  actuators.command = {12.5, 0.3, -0.05};
+  write_signal_frame(nullptr, distinct_sample(), f, &actuators);
+  EXPECT_FALSE(pair_named(f, "phase").valid);
+  EXPECT_TRUE(pair_named(f, "tilt_front_right").valid) << "a command needs no setpoint";
+
+  const ControlSetpoint sp = distinct_setpoint();
+  write_signal_frame(&sp, distinct_sample(), f, &actuators);
+  ASSERT_EQ(f.signals.size(), 15u);
+  EXPECT_TRUE(pair_named(f, "roll").valid);
+  EXPECT_TRUE(pair_named(f, "phase").valid);
+  EXPECT_EQ(pair_named(f, "phase").commanded, 3.0);  // FlightPhase::kFixedWing
+  const double expected[] = {12.5, 0.3, -0.05};
+  for (int i = 0; i < 3; ++i) {
+    const SignalSample& a = f.signals[static_cast<std::size_t>(12 + i)];
+    EXPECT_EQ(a.name, actuators.names[static_cast<std::size_t>(i)]);
+    EXPECT_TRUE(a.valid) << a.name;
+    EXPECT_EQ(a.commanded, expected[i]) << a.name;
+    EXPECT_EQ(a.measured, 0.0) << a.name << ": an actuator command is commanded only";
+  }
+}
+
+TEST(SignalPairing, ANonFiniteActuatorCommandIsAnInvalidSignalNotNan) {
+  CommandedActuators actuators = three_actuators();
+  actuators.command = {12.5, std::numeric_limits<double>::quiet_NaN(), -0.05};
+  const ControlSetpoint sp = distinct_setpoint();
+  SignalFrame f;
+  write_signal_frame(&sp, distinct_sample(), f, &actuators);
+  const SignalSample& tilt = pair_named(f, "tilt_front_right");
+  EXPECT_FALSE(tilt.valid);
+  EXPECT_TRUE(std::isfinite(tilt.commanded));
+  EXPECT_TRUE(pair_named(f, "elevator").valid);
+}
+
+TEST(SignalPairing, TheVehicleNamesItsActuatorSignals) {
+  vehicle::VehicleDescription v;
+  v.actuators = {{"rotor_front_right", vehicle::ActuatorKind::kRotorThrust, 0, 0.0, 30.0, 100.0},
+                 {"rudder", vehicle::ActuatorKind::kSurface, 3, -0.5, 0.5, 2.0}};
+  const CommandedActuators a = commanded_actuators_of(v);
+  ASSERT_EQ(a.names.size(), 2u);
+  EXPECT_EQ(a.names[0], "rotor_front_right");
+  EXPECT_EQ(a.names[1], "rudder");
+  EXPECT_TRUE(a.command.empty());
+}
+
 }  // namespace
 }  // namespace vtol::sensing

@@ -42,6 +42,7 @@ ClosedLoop::ClosedLoop(const ScenarioSetup& setup, const ClosedLoopOptions& opti
   }
   if (options_.detectors) {
     detectors_ = std::make_unique<detection::RateLimitedBank>(setup.detection.bank, setup.detection.frame_rate_hz);
+    commanded_ = sensing::commanded_actuators_of(setup.vehicle);
   }
   if (options_.record_trace) trace_.reserve(static_cast<std::size_t>(total_steps_) + 1);
 }
@@ -143,7 +144,11 @@ bool ClosedLoop::step() {
 void ClosedLoop::watch(const sensing::SensorSample& sample, double time_s) {
   alarm_changes_.clear();
   if (!detectors_) return;
-  sensing::write_signal_frame(last_setpoint_ ? &*last_setpoint_ : nullptr, sample, frame_);
+  if (steps_ > 0) {
+    const allocation::ActuatorVector& last = allocator_.last_command();
+    commanded_.command.assign(last.data(), last.data() + commanded_.names.size());
+  }
+  sensing::write_signal_frame(last_setpoint_ ? &*last_setpoint_ : nullptr, sample, frame_, &commanded_);
   frame_.stamp_ns = static_cast<std::int64_t>(std::llround(time_s * 1e9));
   if (detectors_->step(frame_) != detection::FrameOutcome::kStepped) return;
   for (const detection::AlarmEvent& e : detectors_->result().events) {

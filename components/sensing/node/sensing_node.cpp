@@ -11,13 +11,14 @@
 namespace vtol::sensing {
 
 SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& config, const vehicle::VehicleDescription& vehicle,
-                         bus::HostOptions options, bool expect_setpoints)
+                         bus::HostOptions options, bool expect_setpoints, bool expect_commands)
     : host_(participant, std::move(options)),
       model_(config, vehicle),
       vehicle_state_(host_.trigger<vtol_msg_VehicleState>("VehicleState")),
       actuator_state_(host_.input<vtol_msg_ActuatorState>("ActuatorState")),
       sensor_data_(participant, "SensorData"),
-      signal_frame_(participant, "SignalFrame") {
+      signal_frame_(participant, "SignalFrame"),
+      actuators_(commanded_actuators_of(vehicle)) {
   host_.join(actuator_state_, 0, bus::Await::kAlways);
   // Setpoints pair the signals whenever they come; with expect_setpoints step k also waits for
   // k-1's, in lockstep only. In realtime that wait is a round trip to the controller within one
@@ -26,6 +27,24 @@ SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& conf
   auto& setpoints =
       host_.input<vtol_msg_ControlSetpoint>("ControlSetpoint", [this](const vtol_msg_ControlSetpoint& s) { return on_setpoint(s); });
   if (expect_setpoints) host_.join(setpoints, -1, bus::Await::kLockstepOnly);
+  // The command of step k-1 is the one the plant applied to reach step k: in lockstep it has
+  // been written before the truth of k, so waiting for it costs no round trip.
+  auto& commands =
+      host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand", [this](const vtol_msg_ActuatorCommand& c) { return on_command(c); });
+  if (expect_commands) host_.join(commands, -1, bus::Await::kLockstepOnly);
+}
+
+bool SensingNode::on_command(const vtol_msg_ActuatorCommand& c) {
+  if (c.count == static_cast<std::int32_t>(actuators_.names.size())) {
+    actuators_.command.assign(c.command, c.command + c.count);
+  } else {
+    ++rejected_commands_;
+    if (rejected_commands_ <= 10) {
+      host_.log().warn("ActuatorCommand of step " + std::to_string(c.header.step) + " has " + std::to_string(c.count) +
+                       " actuators, expected " + std::to_string(actuators_.names.size()) + ": rejected, the last good one held");
+    }
+  }
+  return true;  // held either way: it still releases the next step
 }
 
 bool SensingNode::on_setpoint(const vtol_msg_ControlSetpoint& s) {
@@ -50,7 +69,7 @@ void SensingNode::step(const bus::StepContext& ctx) {
   }
   // Acknowledged even without an output: a plant with nothing valid to measure must not stall here.
   if (rejected && !have_output_) return;
-  write_signal_frame(commanded_ ? &*commanded_ : nullptr, sample, frame_);
+  write_signal_frame(commanded_ ? &*commanded_ : nullptr, sample, frame_, &actuators_);
   frame_.stamp_ns = ctx.stamp_ns;  // the step's stamp, exactly
   const std::string& id = host_.options().id;
   to_message(sample, last_data_);
@@ -70,12 +89,12 @@ void SensingNode::resend(const bus::StepContext& ctx) {
 bus::ComponentHealth SensingNode::health() const {
   bus::ComponentHealth h;
   const std::uint64_t rejected_truth = model_.rejected_inputs();
-  h.rejected_samples = rejected_truth + rejected_setpoints_;
+  h.rejected_samples = rejected_truth + rejected_setpoints_ + rejected_commands_;
   h.deadline_misses = host_.counters().skipped;
   h.degraded = h.rejected_samples > 0;
-  char text[160];
-  std::snprintf(text, sizeof text, "rejected %" PRIu64 " truth, %" PRIu64 " setpoints; %" PRIu64 " steps skipped", rejected_truth,
-                rejected_setpoints_, host_.counters().skipped);
+  char text[200];
+  std::snprintf(text, sizeof text, "rejected %" PRIu64 " truth, %" PRIu64 " setpoints, %" PRIu64 " commands; %" PRIu64 " steps skipped",
+                rejected_truth, rejected_setpoints_, rejected_commands_, host_.counters().skipped);
   h.message = text;
   return h;
 }

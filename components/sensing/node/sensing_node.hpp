@@ -1,11 +1,12 @@
 // The sensing node: the sensor suite (SensorModel) and the signal pairing on the component
 // host.
 //
-//   VehicleState k + ActuatorState k (+ ControlSetpoint k-1)  ->  SensorData k, SignalFrame k,
-//                                                                 StepAck k
+//   VehicleState k + ActuatorState k (+ ControlSetpoint k-1, ActuatorCommand k-1)
+//                                                    ->  SensorData k, SignalFrame k, StepAck k
 // A step is computed once, when the plant's truth of that step is complete and, with
 // `expect_setpoints`, the controller's setpoint of the step before has arrived (not needed
-// at the first step). A repeated step (the plant re-sends on a barrier timeout) re-sends the
+// at the first step); with `expect_commands` also the allocator's ActuatorCommand of the step
+// before, which the frame carries as the command in force while the sample was taken. A repeated step (the plant re-sends on a barrier timeout) re-sends the
 // outputs and the ack without touching the noise streams. If a newer truth arrives while a
 // step waits (realtime mode, a dropped sample), the waiting step is skipped and counted, so
 // plant, sensing and controller never wait on each other in a circle.
@@ -13,11 +14,13 @@
 // Pairs come from the newest ControlSetpoint; before the first one every pair is marked
 // invalid. Non-finite truth is rejected and counted (the last good sample is held and
 // re-stamped; nothing is published while there is none); a setpoint with non-finite values
-// or an attitude out of range is rejected and counted.
+// or an attitude out of range is rejected and counted, and so is an ActuatorCommand with the
+// wrong actuator count (the last good one is held; a non-finite entry is an invalid signal).
 #pragma once
 
 #include <optional>
 
+#include "allocation.h"
 #include "vtol/common/component_host.hpp"
 #include "vtol/sensing/sensor_config.hpp"
 #include "vtol/sensing/sensor_model.hpp"
@@ -28,9 +31,10 @@ namespace vtol::sensing {
 
 class SensingNode final : public bus::StepComponent {
  public:
-  // expect_setpoints: wait for ControlSetpoint k-1 before step k.
+  // expect_setpoints / expect_commands: in lockstep, wait for ControlSetpoint / ActuatorCommand
+  // k-1 before step k.
   SensingNode(bus::Participant& participant, const SensorConfig& config, const vehicle::VehicleDescription& vehicle,
-              bus::HostOptions options, bool expect_setpoints);
+              bus::HostOptions options, bool expect_setpoints, bool expect_commands = false);
   int run() { return host_.run(*this); }
 
   void step(const bus::StepContext& ctx) override;
@@ -39,6 +43,7 @@ class SensingNode final : public bus::StepComponent {
 
  private:
   bool on_setpoint(const vtol_msg_ControlSetpoint& s);
+  bool on_command(const vtol_msg_ActuatorCommand& c);
 
   bus::ComponentHost host_;
   SensorModel model_;
@@ -52,7 +57,9 @@ class SensingNode final : public bus::StepComponent {
   SignalFrame frame_;  // reused step to step
   vtol_msg_SignalFrame last_frame_{};
   std::optional<ControlSetpoint> commanded_;
+  CommandedActuators actuators_;            // names, and the newest good ActuatorCommand
   std::uint64_t rejected_setpoints_ = 0;
+  std::uint64_t rejected_commands_ = 0;
   std::uint64_t truth_rejected_logged_ = 0;
 };
 

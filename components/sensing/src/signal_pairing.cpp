@@ -18,14 +18,41 @@ bool commands_airspeed(FlightPhase phase) {
 
 }  // namespace
 
+CommandedActuators commanded_actuators_of(const vehicle::VehicleDescription& vehicle) {
+  CommandedActuators out;
+  for (const vehicle::ActuatorInfo& a : vehicle.actuators) out.names.push_back(a.name);
+  return out;
+}
+
 static std::int64_t stamp_of(const SensorSample& s) { return static_cast<std::int64_t>(std::llround(s.time_s * 1e9)); }
 
-void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& s, SignalFrame& frame) {
+// A commanded-only signal: its value in `commanded`, valid when there is one and it is finite.
+static void write_commanded(SignalSample& signal, const std::string& name, bool present, double value) {
+  if (signal.name != name) signal.name = name;
+  signal.valid = present && std::isfinite(value);
+  signal.commanded = signal.valid ? value : 0.0;
+  signal.measured = 0.0;
+}
+
+static void write_commanded_actuators(const ControlSetpoint* setpoint, const CommandedActuators& actuators, SignalFrame& frame) {
+  write_commanded(frame.signals[kSignalPairCount], "phase", setpoint != nullptr,
+                  setpoint ? static_cast<double>(static_cast<int>(setpoint->phase)) : 0.0);
+  const bool commanded = actuators.command.size() == actuators.names.size();
+  for (std::size_t i = 0; i < actuators.names.size(); ++i) {
+    write_commanded(frame.signals[kSignalPairCount + 1 + i], actuators.names[i], commanded, commanded ? actuators.command[i] : 0.0);
+  }
+}
+
+void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& s, SignalFrame& frame, const CommandedActuators* actuators) {
   frame.stamp_ns = stamp_of(s);
-  frame.signals.resize(kSignalPairCount);
+  frame.signals.resize(kSignalPairCount + (actuators ? 1 + actuators->names.size() : 0));
   for (int i = 0; i < kSignalPairCount; ++i) frame.signals[static_cast<std::size_t>(i)].name = kSignalPairNames[i];
+  if (actuators) write_commanded_actuators(setpoint, *actuators, frame);
   if (!setpoint) {
-    for (SignalSample& pair : frame.signals) pair.commanded = pair.measured = 0.0, pair.valid = false;
+    for (int i = 0; i < kSignalPairCount; ++i) {
+      SignalSample& pair = frame.signals[static_cast<std::size_t>(i)];
+      pair.commanded = pair.measured = 0.0, pair.valid = false;
+    }
     return;
   }
   const ControlSetpoint& sp = *setpoint;

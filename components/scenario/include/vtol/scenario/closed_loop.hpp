@@ -34,6 +34,7 @@
 #include "vtol/identification/fault_identifier.hpp"
 #include "vtol/scenario/scenario_judge.hpp"
 #include "vtol/scenario/scenario_setup.hpp"
+#include "vtol/sensing/signal_pairing.hpp"
 #include "vtol/sensing/sensor_model.hpp"
 #include "vtol/sim/tiltrotor_plant.hpp"
 
@@ -127,6 +128,7 @@ class ClosedLoop {
   std::optional<ControlSetpoint> last_setpoint_;   // the setpoint of step k-1, sensing's pairing
   std::vector<AlarmChange> alarm_changes_;
   SignalFrame frame_;                              // the detectors' frame, reused step to step
+  sensing::CommandedActuators commanded_;          // the command of step k-1, as sensing pairs it
   unsigned identified_revision_ = 0;
   int known_faults_ = 0;
   Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();  // saturation feedback

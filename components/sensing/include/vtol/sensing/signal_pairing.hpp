@@ -12,11 +12,22 @@
 //   roll_rate, pitch_rate, yaw_rate  commanded body rates vs gyro
 //   height                      commanded altitude vs GNSS height above the origin (up
 //                               positive, valid with GNSS); also the detectors' airborne gate
+// then commanded-only signals (value in `commanded`, `measured` 0):
+//   phase                       the controller's flight phase (FlightPhase's number), the
+//                               scheduling variable of pairs that hold in one phase only
+//   one per actuator, named as in the vehicle file (rotor thrust N, tilt and surface angle
+//                               rad): the command in force while the sample was taken (the
+//                               allocator's previous one), the inputs of pairs that model
+//                               the motion from what the actuators were told to do
 // A pair with a non-finite commanded or measured value is marked invalid, never passed on.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "vtol/common/signal_frame.hpp"
 #include "vtol/sensing/sensor_types.hpp"
+#include "vtol/vehicle/vehicle_description.hpp"
 
 namespace vtol::sensing {
 
@@ -24,11 +35,22 @@ constexpr int kSignalPairCount = 11;
 // Names in frame order.
 extern const char* const kSignalPairNames[kSignalPairCount];
 
+// The actuator commands a frame carries: names in actuator order and the command in force;
+// `command` empty until the allocator has sent one (the signals are then invalid).
+struct CommandedActuators {
+  std::vector<std::string> names;
+  std::vector<double> command;
+};
+// The names of `vehicle`'s actuators, no command yet.
+CommandedActuators commanded_actuators_of(const vehicle::VehicleDescription& vehicle);
+
 // The frame of `sample` paired with `setpoint`, written into `frame` in place (its storage
 // is reused: the per-step path of sensing and the in-process loop allocates nothing after the
 // first frame). Without a setpoint (no commanded motion yet) every pair is named and none
 // valid: a commanded value equal to the measurement would look like perfect tracking.
-void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& sample, SignalFrame& frame);
+// With `actuators`, the phase and actuator signals follow the pairs.
+void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& sample, SignalFrame& frame,
+                        const CommandedActuators* actuators = nullptr);
 
 // The same, as new frames.
 SignalFrame pair_signals(const ControlSetpoint& setpoint, const SensorSample& sample);
