@@ -26,8 +26,9 @@ profiles:
     depth: 1
     deadline_ms: 100
     liveliness_lease_ms: 500
-  # The plant's command reader: a command from a second writer (a rogue's, a restarted
-  # allocator's first) is not overwritten unseen before the plant takes it. The plant still
+  # The command readers that need a given step's command (the plant's; the ActuatorCommand
+  # joins of sensing, identifier and scenario): a command from a second writer (a rogue's, a
+  # restarted allocator's first) is not overwritten unseen before it is taken. The plant still
   # applies only the newest (realtime) or its own step's (lockstep).
   command_every:
     reliability: reliable

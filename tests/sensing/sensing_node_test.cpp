@@ -234,13 +234,16 @@ TEST_F(SensingNode, WithExpectCommandsStepWaitsForTheCommandOfTheStepBeforeAndCa
     EXPECT_TRUE(a.valid) << a.name;
     EXPECT_DOUBLE_EQ(a.commanded, i + 0.5) << a.name;
   }
-  // A command for another actuator count is rejected and counted; the last good one stays.
+  // A command for another actuator count is rejected and counted, and releases nothing.
   plant->write_command(1, 7, 100.0);
+  plant->write_step(2, FakePlant::hover_truth(2));
+  EXPECT_FALSE(plant->acked_within(2, 0.5)) << "a rejected command released step 2";
+  plant->write_command(1, 12, 1.5);
   ASSERT_TRUE(plant->step(2));
-  const auto held = plant->signal_frame(2);
-  ASSERT_TRUE(held);
-  EXPECT_DOUBLE_EQ(held->pairs[12].commanded, 0.5);
-  plant->write_command(2, 12, 1.5);
+  const auto next = plant->signal_frame(2);
+  ASSERT_TRUE(next);
+  EXPECT_DOUBLE_EQ(next->pairs[12].commanded, 1.5);
+  plant->write_command(2, 12, 2.5);
   ASSERT_TRUE(plant->step(3, FakePlant::hover_truth(3), true));
   EXPECT_EQ(sensing->wait(10s), 0);
   const auto status = plant->last_status();

@@ -33,8 +33,8 @@ IdentifierNode::IdentifierNode(bus::Participant& participant, const vehicle::Veh
       host_(participant, std::move(options)),
       identifier_(vehicle, config, dt_s),
       sensors_(host_.trigger<vtol_msg_SensorData>("SensorData")),
-      commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand",
-                                                       [this](const vtol_msg_ActuatorCommand& c) { return accept_command(c); })),
+      commands_(host_.input<vtol_msg_ActuatorCommand>(
+          "ActuatorCommand", [this](const vtol_msg_ActuatorCommand& c) { return accept_command(c); }, "command_every")),
       fault_writer_(participant, "FaultReport"),
       kept_(std::move(state_file), [&vehicle](const ConfigNode& root) { return parse_identifier_state(root, vehicle); }) {
   // Lockstep: step k is released by ActuatorCommand k (see the header); realtime: at once.

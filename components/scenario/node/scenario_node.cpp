@@ -42,7 +42,7 @@ ScenarioNode::ScenarioNode(bus::Participant& participant, const ScenarioRun& set
                                                     return true;
                                                   })),
       setpoints_(host_.input<vtol_msg_ControlSetpoint>("ControlSetpoint")),
-      commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand")),
+      commands_(host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand", {}, "command_every")),
       fault_writer_(participant, "FaultReport"),
       statuses_(participant, "ComponentStatus", "component_status_log"),
       pipeline_(setup.faults, setup.vehicle),

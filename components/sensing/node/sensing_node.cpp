@@ -30,21 +30,22 @@ SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& conf
   // The command of step k-1 is the one the plant applied to reach step k: in lockstep it has
   // been written before the truth of k, so waiting for it costs no round trip.
   auto& commands =
-      host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand", [this](const vtol_msg_ActuatorCommand& c) { return on_command(c); });
+      host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand", [this](const vtol_msg_ActuatorCommand& c) { return on_command(c); },
+                                            "command_every");
   if (expect_commands) host_.join(commands, -1, bus::Await::kLockstepOnly);
 }
 
 bool SensingNode::on_command(const vtol_msg_ActuatorCommand& c) {
   if (c.count == static_cast<std::int32_t>(actuators_.names.size())) {
     actuators_.command.assign(c.command, c.command + c.count);
-  } else {
-    ++rejected_commands_;
-    if (rejected_commands_ <= 10) {
-      host_.log().warn("ActuatorCommand of step " + std::to_string(c.header.step) + " has " + std::to_string(c.count) +
-                       " actuators, expected " + std::to_string(actuators_.names.size()) + ": rejected, the last good one held");
-    }
+    return true;
   }
-  return true;  // held either way: it still releases the next step
+  ++rejected_commands_;
+  if (rejected_commands_ <= 10) {
+    host_.log().warn("ActuatorCommand of step " + std::to_string(c.header.step) + " has " + std::to_string(c.count) +
+                     " actuators, expected " + std::to_string(actuators_.names.size()) + ": rejected, the last good one held");
+  }
+  return false;  // not held: it releases no step (a stray writer's step must not stand for the allocator's)
 }
 
 bool SensingNode::on_setpoint(const vtol_msg_ControlSetpoint& s) {

@@ -15,7 +15,8 @@
 // invalid. Non-finite truth is rejected and counted (the last good sample is held and
 // re-stamped; nothing is published while there is none); a setpoint with non-finite values
 // or an attitude out of range is rejected and counted, and so is an ActuatorCommand with the
-// wrong actuator count (the last good one is held; a non-finite entry is an invalid signal).
+// wrong actuator count (not held, so it releases no step; a non-finite entry is an invalid
+// signal).
 #pragma once
 
 #include <optional>

@@ -119,8 +119,9 @@ class HostInput {
 template <typename T>
 class StepInput final : public HostInput {
  public:
-  StepInput(Participant& p, const std::string& topic, std::function<bool(const T&)> on_sample)
-      : reader_(p, topic), on_sample_(std::move(on_sample)) {}
+  // `profile`: a QoS profile of config/qos.yaml other than the topic's for this reader.
+  StepInput(Participant& p, const std::string& topic, std::function<bool(const T&)> on_sample, const std::string& profile = "")
+      : reader_(p, topic, profile), on_sample_(std::move(on_sample)) {}
 
   // The sample of exactly this step, if held.
   const T* at(uint64_t step) const {
@@ -242,9 +243,12 @@ class ComponentHost {
     return in;
   }
   // An input read by step; join() says which of its steps each computed step awaits.
+  // `profile` overrides the topic's QoS profile for this reader: "command_every" for an
+  // ActuatorCommand join, whose keep-last-1 reader would let a second writer's sample (a
+  // rogue's, a restarted allocator's) overwrite the step's command before it is taken.
   template <typename T>
-  StepInput<T>& input(const std::string& topic, std::function<bool(const T&)> on_sample = {}) {
-    return add(std::make_unique<StepInput<T>>(participant_, topic, std::move(on_sample)));
+  StepInput<T>& input(const std::string& topic, std::function<bool(const T&)> on_sample = {}, const std::string& profile = "") {
+    return add(std::make_unique<StepInput<T>>(participant_, topic, std::move(on_sample), profile));
   }
   // Step k awaits `input`'s sample of step k + offset (offset 0 or -1). A k-1 join is not
   // awaited for the first step computed or after a gap (its partner was never asked for).
