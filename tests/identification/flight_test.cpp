@@ -108,6 +108,46 @@ INSTANTIATE_TEST_SUITE_P(
                       Expected{"cruise_aileron_lock", "aileron_left", identification::FaultKind::kLock, kTwoDegRad, 0.25, false}),
     [](const ::testing::TestParamInfo<Expected>& i) { return std::string(i.param.scenario); });
 
+// The first alarm raised at or after `from_s` ("" when none), and whether any came before.
+struct FirstAlarm {
+  std::string pair;
+  double time_s = 0.0;
+  bool before = false;
+};
+
+FirstAlarm fly_to_first_alarm(const ScenarioSetup& setup, double onset_s) {
+  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, false, true});
+  FirstAlarm first;
+  while (loop.step() && first.pair.empty()) {
+    for (const AlarmChange& a : loop.alarm_changes()) {
+      if (!a.raised) continue;
+      if (a.time_s < onset_s) {
+        first.before = true;
+      } else if (first.pair.empty()) {
+        first.pair = a.pair;
+        first.time_s = a.time_s;
+      }
+    }
+  }
+  return first;
+}
+
+// Named in 0.17 s and recovered before tracking degrades, these two raise no alarm of a
+// commanded-vs-measured pair; the actuator-to-motion pairs see the command the failed
+// actuator does not follow (config/detection/tiltrotor.yaml).
+TEST(DetectorsInFlight, ActuatorToMotionPairsAlarmWithinTwoSecondsOfFailuresTheyAloneSee) {
+  for (const char* scenario : {"cruise_aileron_lock", "cruise_motor_loss"}) {
+    const ScenarioSetup setup = without_feedback(scenario);
+    const double onset_s = setup.faults.front().at_time_s;
+    const FirstAlarm first = fly_to_first_alarm(setup, onset_s);
+    std::printf("%s without feedback: first alarm %s at %.2f s\n", scenario, first.pair.c_str(), first.time_s);
+    EXPECT_FALSE(first.before) << scenario << ": an alarm before the onset";
+    ASSERT_FALSE(first.pair.empty()) << scenario << ": no alarm";
+    EXPECT_LE(first.time_s - onset_s, 2.0) << scenario;
+    EXPECT_NE(first.pair.find("_cruise"), std::string::npos) << scenario << ": first alarm " << first.pair;
+  }
+}
+
 TEST(IdentifiedKnowledge, ReachesTheAllocatorOneStepAfterItsSample) {
   // As a vtol-identifier's FaultReport k does in lockstep: what sample k shows is
   // allocated with from step k+1 on, never earlier.
