@@ -4,9 +4,9 @@
 //                [--expect-commands]
 //                [host flags: --id sensing --lockstep-id sensing --no-lockstep ...]
 //
-// VehicleState + ActuatorState (+ ControlSetpoint, ActuatorCommand) -> SensingNode -> SensorData, SignalFrame,
-// StepAck. Prints `ready` once its endpoints exist; exits 0 after the plant's final step or
-// on SIGTERM, 2 on a bad flag or config file.
+// VehicleState + ActuatorState (+ ControlSetpoint, ActuatorCommand) -> SensingNode ->
+// SensorData, SignalFrame, StepAck. Prints `ready` once its endpoints exist; exits 0 after
+// the plant's final step or on SIGTERM, 2 on a bad flag or config file.
 #include <cstdio>
 
 #include "sensing_node.hpp"

@@ -6,10 +6,11 @@
 // A step is computed once, when the plant's truth of that step is complete and, with
 // `expect_setpoints`, the controller's setpoint of the step before has arrived (not needed
 // at the first step); with `expect_commands` also the allocator's ActuatorCommand of the step
-// before, which the frame carries as the command in force while the sample was taken. A repeated step (the plant re-sends on a barrier timeout) re-sends the
-// outputs and the ack without touching the noise streams. If a newer truth arrives while a
-// step waits (realtime mode, a dropped sample), the waiting step is skipped and counted, so
-// plant, sensing and controller never wait on each other in a circle.
+// before, which the frame carries as the command in force while the sample was taken. A
+// repeated step (the plant re-sends on a barrier timeout) re-sends the outputs and the ack
+// without touching the noise streams. If a newer truth arrives while a step waits (realtime
+// mode, a dropped sample), the waiting step is skipped and counted, so plant, sensing and
+// controller never wait on each other in a circle.
 //
 // Pairs come from the newest ControlSetpoint; before the first one every pair is marked
 // invalid. Non-finite truth is rejected and counted (the last good sample is held and
@@ -35,7 +36,7 @@ class SensingNode final : public bus::StepComponent {
   // expect_setpoints / expect_commands: in lockstep, wait for ControlSetpoint / ActuatorCommand
   // k-1 before step k.
   SensingNode(bus::Participant& participant, const SensorConfig& config, const vehicle::VehicleDescription& vehicle,
-              bus::HostOptions options, bool expect_setpoints, bool expect_commands = false);
+              bus::HostOptions options, bool expect_setpoints, bool expect_commands);
   int run() { return host_.run(*this); }
 
   void step(const bus::StepContext& ctx) override;
