@@ -129,10 +129,35 @@ detector:
       min_sigma: 0.006
       regime: *cruise_phase
 
+    # Actuator feedback pairs (sensing's `<actuator>_fb`: the command in force beside the ESC
+    # thrust estimate or the servo position, valid only where that sensor is fitted, so without
+    # feedback these pairs see nothing and cost nothing). The detection paper's commanded vs
+    # measured pair at the actuator itself: the command-to-feedback model is the actuator's own
+    # lag (rotor spin-up 12.5-25 ms, servo 30-40 ms, both inside the 20 ms model step and na 2),
+    # so a lost motor or a servo that runs away or stops raises the pair within its hold, before
+    # the vehicle has moved. Floors at ~3x the window mean's sensor noise: ESC speed noise
+    # 5 rad/s is 0.16 N of thrust estimate per sample at hover speed (dT = 2 k w dw), 0.03 N over
+    # the window; a position sensor's 0.005 rad is 0.001 rad over the window. An alarm needs a
+    # mean error of 0.5 N (4 % of a hover rotor's thrust) or 0.015 rad (0.9 deg).
+    - {name: rotor_front_right_fb, output: rotor_front_right_fb.measured, inputs: [{signal: rotor_front_right_fb.commanded, nb: 3}], na: 0, min_sigma: 0.2}
+    - {name: rotor_rear_left_fb, output: rotor_rear_left_fb.measured, inputs: [{signal: rotor_rear_left_fb.commanded, nb: 3}], na: 0, min_sigma: 0.2}
+    - {name: rotor_front_left_fb, output: rotor_front_left_fb.measured, inputs: [{signal: rotor_front_left_fb.commanded, nb: 3}], na: 0, min_sigma: 0.2}
+    - {name: rotor_rear_right_fb, output: rotor_rear_right_fb.measured, inputs: [{signal: rotor_rear_right_fb.commanded, nb: 3}], na: 0, min_sigma: 0.2}
+    - {name: tilt_front_right_fb, output: tilt_front_right_fb.measured, inputs: [{signal: tilt_front_right_fb.commanded, nb: 3}], na: 0, min_sigma: 0.006}
+    - {name: tilt_rear_left_fb, output: tilt_rear_left_fb.measured, inputs: [{signal: tilt_rear_left_fb.commanded, nb: 3}], na: 0, min_sigma: 0.006}
+    - {name: tilt_front_left_fb, output: tilt_front_left_fb.measured, inputs: [{signal: tilt_front_left_fb.commanded, nb: 3}], na: 0, min_sigma: 0.006}
+    - {name: tilt_rear_right_fb, output: tilt_rear_right_fb.measured, inputs: [{signal: tilt_rear_right_fb.commanded, nb: 3}], na: 0, min_sigma: 0.006}
+    - {name: aileron_left_fb, output: aileron_left_fb.measured, inputs: [{signal: aileron_left_fb.commanded, nb: 3}], na: 0, min_sigma: 0.006}
+    - {name: aileron_right_fb, output: aileron_right_fb.measured, inputs: [{signal: aileron_right_fb.commanded, nb: 3}], na: 0, min_sigma: 0.006}
+    - {name: elevator_fb, output: elevator_fb.measured, inputs: [{signal: elevator_fb.commanded, nb: 3}], na: 0, min_sigma: 0.006}
+    - {name: rudder_fb, output: rudder_fb.measured, inputs: [{signal: rudder_fb.commanded, nb: 3}], na: 0, min_sigma: 0.006}
+
 # How the main job hosts the pairs (deploy/run.sh, deploy/docker-compose.yml): one
 # vtol-detector process per entry, each a lockstep participant acknowledging under its id.
 # One process per pair, the shape of the detection paper (pairs are independent); group
-# pairs into one entry to save processes on a small flight computer.
+# pairs into one entry to save processes on a small flight computer. The twelve feedback
+# pairs share one process: each is a two-parameter actuator check on one signal pair, and a
+# process apiece would add twelve lockstep participants for the work of one.
 processes:
   - {id: detector_roll,       pairs: [roll]}
   - {id: detector_pitch,      pairs: [pitch]}
@@ -150,3 +175,7 @@ processes:
   - {id: detector_roll_rate_cruise,  pairs: [roll_rate_cruise]}
   - {id: detector_pitch_rate_cruise, pairs: [pitch_rate_cruise]}
   - {id: detector_yaw_rate_cruise,   pairs: [yaw_rate_cruise]}
+  - id: detector_actuator_feedback
+    pairs: [rotor_front_right_fb, rotor_rear_left_fb, rotor_front_left_fb, rotor_rear_right_fb,
+            tilt_front_right_fb, tilt_rear_left_fb, tilt_front_left_fb, tilt_rear_right_fb,
+            aileron_left_fb, aileron_right_fb, elevator_fb, rudder_fb]

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "vtol/scenario/closed_loop.hpp"
 
@@ -145,6 +147,42 @@ TEST(DetectorsInFlight, ActuatorToMotionPairsAlarmWithinTwoSecondsOfFailuresThey
     ASSERT_FALSE(first.pair.empty()) << scenario << ": no alarm";
     EXPECT_LE(first.time_s - onset_s, 2.0) << scenario;
     EXPECT_NE(first.pair.find("_cruise"), std::string::npos) << scenario << ": first alarm " << first.pair;
+  }
+}
+
+// Every alarm raised over the whole flight: pair and time.
+std::vector<std::pair<std::string, double>> fly_collecting_raises(const ScenarioSetup& setup) {
+  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, false, true});
+  std::vector<std::pair<std::string, double>> raises;
+  while (loop.step()) {
+    for (const AlarmChange& a : loop.alarm_changes()) {
+      if (a.raised) raises.emplace_back(a.pair, a.time_s);
+    }
+  }
+  return raises;
+}
+
+bool is_feedback_pair(const std::string& pair) { return pair.size() > 3 && pair.compare(pair.size() - 3, 3, "_fb") == 0; }
+
+// The actuator-level pair (command in force vs the servo's potentiometer) sees the tilt run
+// away from its command before the vehicle has moved much, and names no other actuator's
+// pair first; without the potentiometer the pair has no samples and can say nothing.
+TEST(DetectorsInFlight, AFeedbackPairSeesARunawayTiltServoOnlyWhereItsPositionIsMeasured) {
+  const ScenarioSetup with = load_scenario_setup(scenario_file_for("hover_tilt_lock"));
+  const double onset_s = with.faults.front().at_time_s;
+  std::string first_feedback_pair;
+  double first_feedback_s = 0.0;
+  for (const auto& [pair, time_s] : fly_collecting_raises(with)) {
+    if (!is_feedback_pair(pair)) continue;
+    EXPECT_GE(time_s, onset_s) << pair << " raised before the onset";
+    if (first_feedback_pair.empty()) first_feedback_pair = pair, first_feedback_s = time_s;
+  }
+  std::printf("hover_tilt_lock with feedback: first feedback-pair alarm %s at %.2f s\n", first_feedback_pair.c_str(), first_feedback_s);
+  EXPECT_EQ(first_feedback_pair, "tilt_front_right_fb");
+  EXPECT_LE(first_feedback_s - onset_s, 2.0);
+
+  for (const auto& [pair, time_s] : fly_collecting_raises(without_feedback("hover_tilt_lock"))) {
+    EXPECT_FALSE(is_feedback_pair(pair)) << pair << " at " << time_s << " s without any actuator feedback";
   }
 }
 

@@ -179,12 +179,15 @@ TEST_F(SensingNode, AnswersEachStepAndPairsOnlyOnceASetpointExists) {
     EXPECT_NEAR(data->position_ned_m[2], -10.0, 4.0);           // GNSS vertical noise 0.8 m
     const auto frame = plant->signal_frame(k);
     ASSERT_TRUE(frame);
-    // sensing::kSignalPairCount (ten pairs and the height), the phase, the 12 actuators
-    ASSERT_EQ(frame->count, 24);
+    // sensing::kSignalPairCount (ten pairs and the height), the phase, the 12 actuators'
+    // commands, then their feedback pairs
+    ASSERT_EQ(frame->count, 36);
     EXPECT_STREQ(frame->pairs[0].name, "roll");
     EXPECT_STREQ(frame->pairs[11].name, "phase");
     EXPECT_STREQ(frame->pairs[12].name, "rotor_front_right");
     EXPECT_STREQ(frame->pairs[23].name, "rudder");
+    EXPECT_STREQ(frame->pairs[24].name, "rotor_front_right_fb");
+    EXPECT_STREQ(frame->pairs[35].name, "rudder_fb");
     // No commanded motion yet: pairs are not a fake perfect tracking, they are invalid.
     for (int i = 0; i < frame->count; ++i) EXPECT_FALSE(frame->pairs[i].valid) << frame->pairs[i].name;
   }

@@ -118,6 +118,7 @@ TEST(SignalPairing, NonFiniteValuesMakeThePairInvalidNotNan) {
 CommandedActuators three_actuators() {
   CommandedActuators a;
   a.names = {"rotor_front_right", "tilt_front_right", "elevator"};
+  a.feedback_names = {"rotor_front_right_fb", "tilt_front_right_fb", "elevator_fb"};
   return a;
 }
 
@@ -125,9 +126,11 @@ TEST(SignalPairing, ActuatorCommandsAndThePhaseFollowThePairsAsCommandedOnlySign
   CommandedActuators actuators = three_actuators();
   SignalFrame f;
   write_signal_frame(nullptr, distinct_sample(), f, &actuators);
-  ASSERT_EQ(f.signals.size(), 15u);
+  ASSERT_EQ(f.signals.size(), 18u);
   EXPECT_EQ(f.signals[11].name, "phase");
   EXPECT_EQ(f.signals[14].name, "elevator");
+  EXPECT_EQ(f.signals[15].name, "rotor_front_right_fb");
+  EXPECT_EQ(f.signals[17].name, "elevator_fb");
   // No setpoint, no command yet: nothing is valid, not even a zero command.
   for (const SignalSample& x : f.signals) EXPECT_FALSE(x.valid) << x.name;
 
@@ -138,7 +141,7 @@ TEST(SignalPairing, ActuatorCommandsAndThePhaseFollowThePairsAsCommandedOnlySign
 
   const ControlSetpoint sp = distinct_setpoint();
   write_signal_frame(&sp, distinct_sample(), f, &actuators);
-  ASSERT_EQ(f.signals.size(), 15u);
+  ASSERT_EQ(f.signals.size(), 18u);
   EXPECT_TRUE(pair_named(f, "roll").valid);
   EXPECT_TRUE(pair_named(f, "phase").valid);
   EXPECT_EQ(pair_named(f, "phase").commanded, 3.0);  // FlightPhase::kFixedWing
@@ -150,6 +153,44 @@ TEST(SignalPairing, ActuatorCommandsAndThePhaseFollowThePairsAsCommandedOnlySign
     EXPECT_EQ(a.commanded, expected[i]) << a.name;
     EXPECT_EQ(a.measured, 0.0) << a.name << ": an actuator command is commanded only";
   }
+}
+
+TEST(SignalPairing, AFeedbackPairHoldsTheCommandBesideTheFeedbackOnlyWhereFeedbackIsFitted) {
+  CommandedActuators actuators = three_actuators();
+  SensorSample s = distinct_sample();
+  s.actuator_feedback_valid[0] = true;  // ESC thrust estimate
+  s.actuator_feedback[0] = 11.75;
+  s.actuator_feedback_valid[1] = true;  // tilt potentiometer
+  s.actuator_feedback[1] = 0.28;
+  // elevator: no position sensor; its reading is stale garbage that must not show
+  s.actuator_feedback[2] = 99.0;
+  const ControlSetpoint sp = distinct_setpoint();
+  SignalFrame f;
+  write_signal_frame(&sp, s, f, &actuators);
+  for (const char* name : {"rotor_front_right_fb", "tilt_front_right_fb", "elevator_fb"}) {
+    EXPECT_FALSE(pair_named(f, name).valid) << name << ": no command yet";
+  }
+
+  actuators.command = {12.5, 0.3, -0.05};
+  write_signal_frame(&sp, s, f, &actuators);
+  const SignalSample& rotor = pair_named(f, "rotor_front_right_fb");
+  EXPECT_TRUE(rotor.valid);
+  EXPECT_EQ(rotor.commanded, 12.5);
+  EXPECT_EQ(rotor.measured, 11.75);
+  const SignalSample& tilt = pair_named(f, "tilt_front_right_fb");
+  EXPECT_TRUE(tilt.valid);
+  EXPECT_EQ(tilt.commanded, 0.3);
+  EXPECT_EQ(tilt.measured, 0.28);
+  const SignalSample& elevator = pair_named(f, "elevator_fb");
+  EXPECT_FALSE(elevator.valid) << "no sensor, no pair";
+  EXPECT_EQ(elevator.measured, 0.0);
+  EXPECT_TRUE(pair_named(f, "elevator").valid) << "the command alone stays a signal";
+
+  s.actuator_feedback[1] = std::numeric_limits<double>::infinity();
+  write_signal_frame(&sp, s, f, &actuators);
+  EXPECT_FALSE(pair_named(f, "tilt_front_right_fb").valid) << "a non-finite reading is no sample";
+  EXPECT_TRUE(std::isfinite(pair_named(f, "tilt_front_right_fb").measured));
+  EXPECT_TRUE(pair_named(f, "tilt_front_right").valid);
 }
 
 TEST(SignalPairing, ANonFiniteActuatorCommandIsAnInvalidSignalNotNan) {
@@ -172,6 +213,8 @@ TEST(SignalPairing, TheVehicleNamesItsActuatorSignals) {
   ASSERT_EQ(a.names.size(), 2u);
   EXPECT_EQ(a.names[0], "rotor_front_right");
   EXPECT_EQ(a.names[1], "rudder");
+  EXPECT_EQ(a.feedback_names[0], "rotor_front_right_fb");
+  EXPECT_EQ(a.feedback_names[1], "rudder_fb");
   EXPECT_TRUE(a.command.empty());
 }
 

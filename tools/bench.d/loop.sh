@@ -59,14 +59,17 @@ for arg, label in (("0", "roundtrip"), ("1", "roundtrip_listener")):
     print(f"dds/{label}_p99_us\t{b['p99_us']:.1f}\tus\tdds/ddsperf_p99_us\t{sys.argv[3]}")
 PY
 
-# The detection config with its pairs hosted by N processes (contiguous groups, same order).
+# The detection config with its pairs hosted by N processes (contiguous groups, same order),
+# the pairs as the detector itself lists them.
 hosted_by() {
-  python3 - "$detection" "$1" <<'PY'
-import math, re, sys
+  local listed
+  listed=$("$bin/vtol-detector" --config "$detection" --list-processes)
+  python3 - "$detection" "$1" "$listed" <<'PY'
+import math, sys
 lines = open(sys.argv[1]).read().split("\n")
 n = int(sys.argv[2])
 start = lines.index("processes:")
-pairs = [p.strip() for line in lines[start + 1:] for m in [re.search(r"pairs: \[([^\]]*)\]", line)] if m for p in m.group(1).split(",")]
+pairs = [p for line in sys.argv[3].splitlines() for p in line.split()[1].split(",")]
 size = math.ceil(len(pairs) / n)
 groups = [pairs[i:i + size] for i in range(0, len(pairs), size)]
 print("\n".join(lines[:start + 1] + [f"  - {{id: detector_group{i}, pairs: [{', '.join(g)}]}}" for i, g in enumerate(groups)]))

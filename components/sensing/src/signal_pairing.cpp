@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 namespace vtol::sensing {
 
@@ -20,7 +21,10 @@ bool commands_airspeed(FlightPhase phase) {
 
 CommandedActuators commanded_actuators_of(const vehicle::VehicleDescription& vehicle) {
   CommandedActuators out;
-  for (const vehicle::ActuatorInfo& a : vehicle.actuators) out.names.push_back(a.name);
+  for (const vehicle::ActuatorInfo& a : vehicle.actuators) {
+    out.names.push_back(a.name);
+    out.feedback_names.push_back(a.name + "_fb");
+  }
   return out;
 }
 
@@ -34,20 +38,32 @@ static void write_commanded(SignalSample& signal, const std::string& name, bool 
   signal.measured = 0.0;
 }
 
-static void write_commanded_actuators(const ControlSetpoint* setpoint, const CommandedActuators& actuators, SignalFrame& frame) {
+static void write_commanded_actuators(const ControlSetpoint* setpoint, const CommandedActuators& actuators, const SensorSample& s,
+                                      SignalFrame& frame) {
   write_commanded(frame.signals[kSignalPairCount], "phase", setpoint != nullptr,
                   setpoint ? static_cast<double>(static_cast<int>(setpoint->phase)) : 0.0);
-  const bool commanded = actuators.command.size() == actuators.names.size();
-  for (std::size_t i = 0; i < actuators.names.size(); ++i) {
-    write_commanded(frame.signals[kSignalPairCount + 1 + i], actuators.names[i], commanded, commanded ? actuators.command[i] : 0.0);
+  const std::size_t n = actuators.names.size();
+  if (actuators.feedback_names.size() != n) throw std::invalid_argument("CommandedActuators: a feedback name per actuator");
+  const bool commanded = actuators.command.size() == n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double command = commanded ? actuators.command[i] : 0.0;
+    write_commanded(frame.signals[kSignalPairCount + 1 + i], actuators.names[i], commanded, command);
+    // The feedback pair: no pair without both the command and a fitted sensor's reading.
+    SignalSample& fb = frame.signals[kSignalPairCount + 1 + n + i];
+    if (fb.name != actuators.feedback_names[i]) fb.name = actuators.feedback_names[i];
+    const bool fitted = i < static_cast<std::size_t>(kMaxActuators) && s.actuator_feedback_valid[i];
+    const double measured = fitted ? s.actuator_feedback[static_cast<Eigen::Index>(i)] : 0.0;
+    fb.valid = commanded && fitted && std::isfinite(command) && std::isfinite(measured);
+    fb.commanded = fb.valid ? command : 0.0;
+    fb.measured = fb.valid ? measured : 0.0;
   }
 }
 
 void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& s, SignalFrame& frame, const CommandedActuators* actuators) {
   frame.stamp_ns = stamp_of(s);
-  frame.signals.resize(kSignalPairCount + (actuators ? 1 + actuators->names.size() : 0));
+  frame.signals.resize(kSignalPairCount + (actuators ? 1 + 2 * actuators->names.size() : 0));
   for (int i = 0; i < kSignalPairCount; ++i) frame.signals[static_cast<std::size_t>(i)].name = kSignalPairNames[i];
-  if (actuators) write_commanded_actuators(setpoint, *actuators, frame);
+  if (actuators) write_commanded_actuators(setpoint, *actuators, s, frame);
   if (!setpoint) {
     for (int i = 0; i < kSignalPairCount; ++i) {
       SignalSample& pair = frame.signals[static_cast<std::size_t>(i)];

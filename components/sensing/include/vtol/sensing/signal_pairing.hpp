@@ -19,6 +19,10 @@
 //                               rad): the command in force while the sample was taken (the
 //                               allocator's previous one), the inputs of pairs that model
 //                               the motion from what the actuators were told to do
+// and last one pair per actuator, named `<actuator>_fb`: that command beside the actuator's
+//                               feedback (ESC thrust estimate N, servo position rad), valid
+//                               only where that feedback is fitted; the pair of a command
+//                               the actuator itself does not follow
 // A pair with a non-finite commanded or measured value is marked invalid, never passed on.
 #pragma once
 
@@ -36,9 +40,11 @@ constexpr int kSignalPairCount = 11;
 extern const char* const kSignalPairNames[kSignalPairCount];
 
 // The actuator commands a frame carries: names in actuator order and the command in force;
-// `command` empty until the allocator has sent one (the signals are then invalid).
+// `command` empty until the allocator has sent one (the signals are then invalid). Build it
+// with commanded_actuators_of: a frame is refused without a feedback name per actuator.
 struct CommandedActuators {
   std::vector<std::string> names;
+  std::vector<std::string> feedback_names;  // `<name>_fb`, the feedback pairs' names
   std::vector<double> command;
 };
 // The names of `vehicle`'s actuators, no command yet.
@@ -48,7 +54,7 @@ CommandedActuators commanded_actuators_of(const vehicle::VehicleDescription& veh
 // is reused: the per-step path of sensing and the in-process loop allocates nothing after the
 // first frame). Without a setpoint (no commanded motion yet) every pair is named and none
 // valid: a commanded value equal to the measurement would look like perfect tracking.
-// With `actuators`, the phase and actuator signals follow the pairs.
+// With `actuators`, the phase, actuator and actuator-feedback signals follow the pairs.
 void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& sample, SignalFrame& frame,
                         const CommandedActuators* actuators = nullptr);
 
