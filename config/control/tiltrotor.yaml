@@ -86,6 +86,8 @@ transition:
   back_transition_end_speed_mps: 1.5
   crab_zero_airspeed_mps: 6.0        # the crab into the wind (wind, below) faded in between
   crab_full_airspeed_mps: 12.0       # these airspeeds; none in the rotor-borne phases
+  hover_entry_blend_s: 1.0           # the back-transition's attitude setpoint (wing-trim pitch)
+                                     # ramps into the multirotor law's over this, not a step
 
 # Wing-borne flight: total-energy speed/height control, L1 line following.
 fixed_wing:

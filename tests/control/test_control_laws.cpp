@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "closed_loop.hpp"
+#include "vtol/control/attitude_blend.hpp"
 #include "vtol/control/l1_guidance.hpp"
 #include "vtol/control/rotation.hpp"
 #include "vtol/control/thrust_vector.hpp"
@@ -143,6 +144,27 @@ TEST(TotalEnergy, AtTrimItAsksForDragAndTheTrimPitch) {
   const EnergyCommand slow = fresh.update(in, 0.004);
   EXPECT_GT(slow.thrust_n, 9.0);
   EXPECT_LT(slow.pitch_setpoint_rad, 0.02);
+}
+
+}  // namespace
+}  // namespace vtol::control
+
+namespace vtol::control {
+namespace {
+
+TEST(AttitudeBlend, StartsAtTheOldSetpointAndReachesTheNewLawsWithinItsDuration) {
+  const Eigen::Quaterniond from(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
+  const Eigen::Quaterniond to = Eigen::Quaterniond::Identity();
+  AttitudeBlend blend;
+  EXPECT_TRUE(blend.apply(to, 0.004).isApprox(to)) << "not started: the new law's own";
+  blend.start(from, 1.0);
+  EXPECT_NEAR(blend.apply(to, 0.5).angularDistance(from), 0.0, 1e-12);
+  EXPECT_NEAR(blend.apply(to, 0.25).angularDistance(to), 0.05, 1e-9) << "half way after half the time";
+  EXPECT_NEAR(blend.apply(to, 0.25).angularDistance(to), 0.025, 1e-9);
+  EXPECT_FALSE(blend.active());
+  EXPECT_TRUE(blend.apply(to, 0.004).isApprox(to));
+  blend.start(from, 0.0);
+  EXPECT_TRUE(blend.apply(to, 0.004).isApprox(to)) << "a zero duration is a step";
 }
 
 }  // namespace

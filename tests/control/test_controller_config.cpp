@@ -62,6 +62,7 @@ TEST(ControllerConfig, OutOfRangeAndInconsistentValuesNameTheField) {
   EXPECT_EQ(error_with("transition", "tilt_schedule_start_airspeed_mps", "15").field(),
             "transition.tilt_schedule_start_airspeed_mps");
   EXPECT_EQ(error_with("fixed_wing", "energy_rate_gain", "1.5").field(), "fixed_wing.energy_rate_gain");
+  EXPECT_EQ(error_with("transition", "hover_entry_blend_s", "-1").field(), "transition.hover_entry_blend_s");
   EXPECT_EQ(error_with("landing", "touchdown_vertical_speed_mps", "0.9").field(), "landing.touchdown_vertical_speed_mps");
 }
 

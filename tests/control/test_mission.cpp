@@ -4,6 +4,7 @@
 // transition, and the touchdown.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -142,6 +143,43 @@ TEST_F(FullMission, RotorLiftFadesAsWingLiftBuildsInTheTransition) {
   EXPECT_GT(lift_slow, 0.9 * weight_n);
   EXPECT_LT(lift_fast, 0.2 * weight_n);
   EXPECT_GT(max_forward_n, 0.5 * repository_vehicle().mass_kg * repository_controller_config().transition.forward_accel_mps2);
+}
+
+// Where the back-transition ends, the multirotor law takes the attitude from the wing
+// trim's pitch to its own thrust-vector attitude: blended over transition.hover_entry_blend_s,
+// not stepped (a step there cost a three-rotor vehicle 18-25 deg of attitude error).
+double largest_setpoint_step_at_hover_entry_rad(const ClosedLoop& loop) {
+  const auto& log = loop.log();
+  for (std::size_t i = 1; i < log.size(); ++i) {
+    if (log[i - 1].output.setpoint.phase == FlightPhase::kTransitionToMultirotor &&
+        log[i].output.setpoint.phase == FlightPhase::kMultirotor) {
+      double largest = 0.0;
+      for (std::size_t k = i; k < std::min(log.size(), i + 50); ++k) {
+        const Eigen::Quaterniond a = quaternion_from_euler_rpy(log[k - 1].output.setpoint.euler_rpy_rad);
+        const Eigen::Quaterniond b = quaternion_from_euler_rpy(log[k].output.setpoint.euler_rpy_rad);
+        largest = std::max(largest, a.angularDistance(b));
+      }
+      return largest;
+    }
+  }
+  return -1.0;  // no hover entry
+}
+
+TEST_F(FullMission, TheAttitudeSetpointRampsIntoTheHoverWhereTheBackTransitionEnds) {
+  ASSERT_TRUE(completed_);
+  const double with_blend = largest_setpoint_step_at_hover_entry_rad(*loop_);
+  ControllerConfig stepped = repository_controller_config();
+  stepped.transition.hover_entry_blend_s = 0.0;
+  TestAeroModel aero;
+  aero.enabled = true;
+  ClosedLoop without(stepped, mission_from_yaml(kMission), aero, state_at({0, 0, 0}));
+  without.run_until([&](const LoopSample&) { return without.controller().status().mission_complete; }, 400.0);
+  const double without_blend = largest_setpoint_step_at_hover_entry_rad(without);
+  std::cout << "hover entry: largest setpoint step " << with_blend * 180.0 / M_PI << " deg blended, "
+            << without_blend * 180.0 / M_PI << " deg stepped\n";
+  ASSERT_GE(with_blend, 0.0) << "no hover entry after the back-transition";
+  ASSERT_GT(without_blend, 0.02) << "the stepped setpoint makes no step here: the case tests nothing";
+  EXPECT_LT(with_blend, 0.25 * without_blend);
 }
 
 TEST(MissionRobustness, CompletesWithA40msLagOnTheWrench) {

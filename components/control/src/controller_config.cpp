@@ -98,7 +98,8 @@ TransitionConfig parse_transition(const ConfigNode& n, const vehicle::VehicleDes
   n.allow_only({"tilt_schedule_start_airspeed_mps", "tilt_fixed_wing_rad", "tilt_complete_tolerance_rad",
                           "forward_accel_mps2", "decel_mps2", "max_horizontal_accel_mps2", "min_pitch_rad",
                           "max_pitch_rad", "lift_share_gain_per_s", "max_roll_rad", "cross_track_gain_per_s", "max_lateral_speed_mps",
-                          "back_transition_end_speed_mps", "crab_zero_airspeed_mps", "crab_full_airspeed_mps"});
+                          "back_transition_end_speed_mps", "crab_zero_airspeed_mps", "crab_full_airspeed_mps",
+                          "hover_entry_blend_s"});
   TransitionConfig c;
   c.tilt_schedule_start_airspeed_mps = n.get_double_in("tilt_schedule_start_airspeed_mps", 0.0, 100.0);
   if (c.tilt_schedule_start_airspeed_mps >= v.envelope.transition_airspeed_mps) {
@@ -123,6 +124,7 @@ TransitionConfig parse_transition(const ConfigNode& n, const vehicle::VehicleDes
   c.back_transition_end_speed_mps = n.get_positive("back_transition_end_speed_mps");
   c.crab_zero_airspeed_mps = n.get_double_in("crab_zero_airspeed_mps", 0.0, 50.0);
   c.crab_full_airspeed_mps = n.get_double_in("crab_full_airspeed_mps", 0.0, 50.0);
+  c.hover_entry_blend_s = n.get_double_in("hover_entry_blend_s", 0.0, 10.0);
   if (c.crab_full_airspeed_mps <= c.crab_zero_airspeed_mps) {
     n.fail("crab_full_airspeed_mps", "must be above crab_zero_airspeed_mps");
   }

@@ -57,6 +57,11 @@ void FlightController::on_phase_change(FlightPhase from, FlightPhase to, const M
         rotor_borne_.reset(state_);
         attitude_.reset();
       }
+      if (from == FlightPhase::kTransitionToMultirotor) {
+        hover_entry_.start(last_attitude_setpoint_, config_.transition.hover_entry_blend_s);
+      } else {
+        hover_entry_.cancel();
+      }
       break;
     case FlightPhase::kTransitionToFixedWing:
       rotor_borne_.engage_transition(state_, target);
@@ -134,6 +139,7 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
     case FlightPhase::kMultirotor:
     case FlightPhase::kLanding:
       command = rotor_borne_.multirotor(state_, target, dt);
+      command.attitude_setpoint = hover_entry_.apply(command.attitude_setpoint, dt);
       break;
     case FlightPhase::kTransitionToFixedWing:
     case FlightPhase::kTransitionToMultirotor:
@@ -144,6 +150,7 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
       break;
   }
 
+  last_attitude_setpoint_ = command.attitude_setpoint;
   next.wrench.phase = phase_;
   next.setpoint.phase = phase_;
   if (phase_ != FlightPhase::kGround) {

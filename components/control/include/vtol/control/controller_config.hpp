@@ -81,6 +81,9 @@ struct TransitionConfig {
   // phases hold the line's heading).
   double crab_zero_airspeed_mps;
   double crab_full_airspeed_mps;
+  // The attitude setpoint at the end of the back-transition (the wing trim's pitch) blends
+  // into the multirotor law's over this time instead of stepping to it (0: step).
+  double hover_entry_blend_s;
 };
 
 // Total-energy speed/height control and L1 lateral guidance of the wing-borne phase.

@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "vtol/control/airframe_aero_estimate.hpp"
+#include "vtol/control/attitude_blend.hpp"
 #include "vtol/control/attitude_controller.hpp"
 #include "vtol/control/controller_config.hpp"
 #include "vtol/control/controller_io.hpp"
@@ -101,6 +102,8 @@ class FlightController {
   Eigen::Vector3d unallocated_moment_body_nm_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d clamped_positive_ = Eigen::Vector3d::Zero();  // last step's own moment limit
   Eigen::Vector3d clamped_negative_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond last_attitude_setpoint_ = Eigen::Quaterniond::Identity();  // the previous step's law's
+  AttitudeBlend hover_entry_;  // from the back-transition's attitude into the multirotor law's
 };
 
 }  // namespace vtol::control
