@@ -45,6 +45,7 @@ void FlightController::derive_state(const SensorEstimate& sample) {
 }
 
 void FlightController::on_phase_change(FlightPhase from, FlightPhase to, const MissionTarget& target) {
+  if (to != FlightPhase::kMultirotor && to != FlightPhase::kLanding) hover_entry_.cancel();  // only the rotor-borne law blends
   switch (to) {
     case FlightPhase::kGround:
       rotor_borne_.reset(state_);
@@ -57,10 +58,10 @@ void FlightController::on_phase_change(FlightPhase from, FlightPhase to, const M
         rotor_borne_.reset(state_);
         attitude_.reset();
       }
+      // Into the rotor-borne law from the back-transition: blend from its attitude. A blend
+      // under way runs on from hover into landing (the same law).
       if (from == FlightPhase::kTransitionToMultirotor) {
         hover_entry_.start(last_attitude_setpoint_, config_.transition.hover_entry_blend_s);
-      } else {
-        hover_entry_.cancel();
       }
       break;
     case FlightPhase::kTransitionToFixedWing:
