@@ -11,10 +11,12 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <utility>
+#include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "vtol/scenario/closed_loop.hpp"
+#include "vtol/sensing/signal_pairing.hpp"
 
 namespace vtol::scenario {
 namespace {
@@ -110,6 +112,27 @@ INSTANTIATE_TEST_SUITE_P(
                       Expected{"cruise_aileron_lock", "aileron_left", identification::FaultKind::kLock, kTwoDegRad, 0.25, false}),
     [](const ::testing::TestParamInfo<Expected>& i) { return std::string(i.param.scenario); });
 
+struct Raise {
+  std::string pair;
+  double time_s = 0.0;
+};
+
+// The alarms raised in flight, in order; with `stop_from_s`, the flight ends at the first
+// one raised at or after it.
+std::vector<Raise> fly_collecting_raises(const ScenarioSetup& setup, std::optional<double> stop_from_s = std::nullopt) {
+  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, false, true});
+  std::vector<Raise> raises;
+  bool stop = false;
+  while (!stop && loop.step()) {
+    for (const AlarmChange& a : loop.alarm_changes()) {
+      if (!a.raised) continue;
+      raises.push_back({a.pair, a.time_s});
+      if (stop_from_s && a.time_s >= *stop_from_s) stop = true;
+    }
+  }
+  return raises;
+}
+
 // The first alarm raised at or after `from_s` ("" when none), and whether any came before.
 struct FirstAlarm {
   std::string pair;
@@ -118,17 +141,13 @@ struct FirstAlarm {
 };
 
 FirstAlarm fly_to_first_alarm(const ScenarioSetup& setup, double onset_s) {
-  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, false, true});
   FirstAlarm first;
-  while (loop.step() && first.pair.empty()) {
-    for (const AlarmChange& a : loop.alarm_changes()) {
-      if (!a.raised) continue;
-      if (a.time_s < onset_s) {
-        first.before = true;
-      } else if (first.pair.empty()) {
-        first.pair = a.pair;
-        first.time_s = a.time_s;
-      }
+  for (const Raise& r : fly_collecting_raises(setup, onset_s)) {
+    if (r.time_s < onset_s) {
+      first.before = true;
+    } else if (first.pair.empty()) {
+      first.pair = r.pair;
+      first.time_s = r.time_s;
     }
   }
   return first;
@@ -150,19 +169,11 @@ TEST(DetectorsInFlight, ActuatorToMotionPairsAlarmWithinTwoSecondsOfFailuresThey
   }
 }
 
-// Every alarm raised over the whole flight: pair and time.
-std::vector<std::pair<std::string, double>> fly_collecting_raises(const ScenarioSetup& setup) {
-  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, false, true});
-  std::vector<std::pair<std::string, double>> raises;
-  while (loop.step()) {
-    for (const AlarmChange& a : loop.alarm_changes()) {
-      if (a.raised) raises.emplace_back(a.pair, a.time_s);
-    }
-  }
-  return raises;
+// Whether `pair` is one of the vehicle's actuator feedback pairs (sensing's names).
+bool is_feedback_pair(const ScenarioSetup& setup, const std::string& pair) {
+  const std::vector<std::string> names = sensing::commanded_actuators_of(setup.vehicle).feedback_names;
+  return std::find(names.begin(), names.end(), pair) != names.end();
 }
-
-bool is_feedback_pair(const std::string& pair) { return pair.size() > 3 && pair.compare(pair.size() - 3, 3, "_fb") == 0; }
 
 // The actuator-level pair (command in force vs the servo's potentiometer) sees the tilt run
 // away from its command before the vehicle has moved much, and names no other actuator's
@@ -172,17 +183,18 @@ TEST(DetectorsInFlight, AFeedbackPairSeesARunawayTiltServoOnlyWhereItsPositionIs
   const double onset_s = with.faults.front().at_time_s;
   std::string first_feedback_pair;
   double first_feedback_s = 0.0;
-  for (const auto& [pair, time_s] : fly_collecting_raises(with)) {
-    if (!is_feedback_pair(pair)) continue;
-    EXPECT_GE(time_s, onset_s) << pair << " raised before the onset";
-    if (first_feedback_pair.empty()) first_feedback_pair = pair, first_feedback_s = time_s;
+  for (const Raise& r : fly_collecting_raises(with)) {
+    if (!is_feedback_pair(with, r.pair)) continue;
+    EXPECT_GE(r.time_s, onset_s) << r.pair << " raised before the onset";
+    if (first_feedback_pair.empty()) first_feedback_pair = r.pair, first_feedback_s = r.time_s;
   }
   std::printf("hover_tilt_lock with feedback: first feedback-pair alarm %s at %.2f s\n", first_feedback_pair.c_str(), first_feedback_s);
   EXPECT_EQ(first_feedback_pair, "tilt_front_right_fb");
   EXPECT_LE(first_feedback_s - onset_s, 2.0);
 
-  for (const auto& [pair, time_s] : fly_collecting_raises(without_feedback("hover_tilt_lock"))) {
-    EXPECT_FALSE(is_feedback_pair(pair)) << pair << " at " << time_s << " s without any actuator feedback";
+  const ScenarioSetup without = without_feedback("hover_tilt_lock");
+  for (const Raise& r : fly_collecting_raises(without)) {
+    EXPECT_FALSE(is_feedback_pair(without, r.pair)) << r.pair << " at " << r.time_s << " s without any actuator feedback";
   }
 }
 

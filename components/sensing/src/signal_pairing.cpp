@@ -30,32 +30,30 @@ CommandedActuators commanded_actuators_of(const vehicle::VehicleDescription& veh
 
 static std::int64_t stamp_of(const SensorSample& s) { return static_cast<std::int64_t>(std::llround(s.time_s * 1e9)); }
 
-// A commanded-only signal: its value in `commanded`, valid when there is one and it is finite.
-static void write_commanded(SignalSample& signal, const std::string& name, bool present, double value) {
+// A named signal, valid when present and both values are finite; an invalid one carries
+// zeros, never a NaN.
+static void write_signal(SignalSample& signal, const std::string& name, bool present, double commanded, double measured) {
   if (signal.name != name) signal.name = name;
-  signal.valid = present && std::isfinite(value);
-  signal.commanded = signal.valid ? value : 0.0;
-  signal.measured = 0.0;
+  signal.valid = present && std::isfinite(commanded) && std::isfinite(measured);
+  signal.commanded = signal.valid ? commanded : 0.0;
+  signal.measured = signal.valid ? measured : 0.0;
 }
 
 static void write_commanded_actuators(const ControlSetpoint* setpoint, const CommandedActuators& actuators, const SensorSample& s,
                                       SignalFrame& frame) {
-  write_commanded(frame.signals[kSignalPairCount], "phase", setpoint != nullptr,
-                  setpoint ? static_cast<double>(static_cast<int>(setpoint->phase)) : 0.0);
+  // Commanded-only signals: the value in `commanded`, `measured` 0.
+  write_signal(frame.signals[kSignalPairCount], "phase", setpoint != nullptr,
+               setpoint ? static_cast<double>(static_cast<int>(setpoint->phase)) : 0.0, 0.0);
   const std::size_t n = actuators.names.size();
   if (actuators.feedback_names.size() != n) throw std::invalid_argument("CommandedActuators: a feedback name per actuator");
   const bool commanded = actuators.command.size() == n;
   for (std::size_t i = 0; i < n; ++i) {
     const double command = commanded ? actuators.command[i] : 0.0;
-    write_commanded(frame.signals[kSignalPairCount + 1 + i], actuators.names[i], commanded, command);
+    write_signal(frame.signals[kSignalPairCount + 1 + i], actuators.names[i], commanded, command, 0.0);
     // The feedback pair: no pair without both the command and a fitted sensor's reading.
-    SignalSample& fb = frame.signals[kSignalPairCount + 1 + n + i];
-    if (fb.name != actuators.feedback_names[i]) fb.name = actuators.feedback_names[i];
     const bool fitted = i < static_cast<std::size_t>(kMaxActuators) && s.actuator_feedback_valid[i];
-    const double measured = fitted ? s.actuator_feedback[static_cast<Eigen::Index>(i)] : 0.0;
-    fb.valid = commanded && fitted && std::isfinite(command) && std::isfinite(measured);
-    fb.commanded = fb.valid ? command : 0.0;
-    fb.measured = fb.valid ? measured : 0.0;
+    write_signal(frame.signals[kSignalPairCount + 1 + n + i], actuators.feedback_names[i], commanded && fitted, command,
+                 fitted ? s.actuator_feedback[static_cast<Eigen::Index>(i)] : 0.0);
   }
 }
 
