@@ -129,6 +129,36 @@ detector:
       min_sigma: 0.006
       regime: *cruise_phase
 
+    # Force pairs: the accelerometer's body specific force from the actuator commands, a static
+    # model (na 0: no past output to absorb a force that persists). At rest in a hover the body
+    # force is the rotors' thrust and nothing else: x from the tilts (T sin(tilt), linear near
+    # upright at hover thrust), z from the rotor commands. A tilt that runs away or stops turns
+    # its rotor's thrust where no command put it, and the error persists until the allocator
+    # is told; the body rates only see the moment, which the attitude loop cancels. Scored only
+    # while the controller commands near-rest (1.5 m/s horizontal, 1 m/s vertical): the wing's
+    # drag and lift in a 2 m/s climb or at the end of a back-transition are forces this model
+    # has no input for (1 N of vertical drag at the end of a climb raised these pairs in
+    # nominal flight). Commanded, not measured, velocity: a failure's own sink (1.5 m/s after a
+    # tilt runs away) must not close the gate. Floors at 3x the window mean's accelerometer
+    # noise (0.05 m/s^2 per sample, 0.01 over the window): an alarm needs 0.15 m/s^2, 0.75 N,
+    # a hover rotor tilted 3.6 deg from its command.
+    - name: force_x_hover
+      output: accel_x.measured
+      na: 0
+      inputs:
+        - {signal: tilt_front_right.commanded, nb: 2}
+        - {signal: tilt_rear_left.commanded, nb: 2}
+        - {signal: tilt_front_left.commanded, nb: 2}
+        - {signal: tilt_rear_right.commanded, nb: 2}
+      min_sigma: 0.03
+      regime: &hover_at_rest
+        - {signal: height.measured, min_abs: 1.5, hold_s: 3.0}
+        - {signal: phase.commanded, min_abs: 0.5, max_abs: 1.5, hold_s: 1.0}   # FlightPhase multirotor
+        - {signal: velocity_x.commanded, max_abs: 1.5, hold_s: 2.0}
+        - {signal: velocity_y.commanded, max_abs: 1.5, hold_s: 2.0}
+        - {signal: velocity_z.commanded, max_abs: 1.0, hold_s: 2.0}
+    - {name: force_z_hover, output: accel_z.measured, na: 0, inputs: *rotor_commands, min_sigma: 0.03, regime: *hover_at_rest}
+
     # Actuator feedback pairs (sensing's `<actuator>_fb`: the command in force beside the ESC
     # thrust estimate or the servo position, valid only where that sensor is fitted, so without
     # feedback these pairs see nothing and cost nothing). The detection paper's commanded vs
@@ -157,7 +187,8 @@ detector:
 # One process per pair, the shape of the detection paper (pairs are independent); group
 # pairs into one entry to save processes on a small flight computer. The twelve feedback
 # pairs share one process: each is a two-parameter actuator check on one signal pair, and a
-# process apiece would add twelve lockstep participants for the work of one.
+# process apiece would add twelve lockstep participants for the work of one. The two force
+# pairs share one: they are the x and z rows of one model of the rotors' thrust, with one gate.
 processes:
   - {id: detector_roll,       pairs: [roll]}
   - {id: detector_pitch,      pairs: [pitch]}
@@ -175,6 +206,7 @@ processes:
   - {id: detector_roll_rate_cruise,  pairs: [roll_rate_cruise]}
   - {id: detector_pitch_rate_cruise, pairs: [pitch_rate_cruise]}
   - {id: detector_yaw_rate_cruise,   pairs: [yaw_rate_cruise]}
+  - {id: detector_force_hover,       pairs: [force_x_hover, force_z_hover]}
   - id: detector_actuator_feedback
     pairs: [rotor_front_right_fb, rotor_rear_left_fb, rotor_front_left_fb, rotor_rear_right_fb,
             tilt_front_right_fb, tilt_rear_left_fb, tilt_front_left_fb, tilt_rear_right_fb,

@@ -198,6 +198,21 @@ TEST(DetectorsInFlight, AFeedbackPairSeesARunawayTiltServoOnlyWhereItsPositionIs
   }
 }
 
+// Without the potentiometer the tilt's runaway still turns its rotor's thrust forward, which
+// the accelerometer measures and the tilt commands do not explain: a force pair (config/
+// detection/tiltrotor.yaml, scored only in a hover at rest) alarms first, within the 2 s, and
+// nothing alarms before the onset.
+TEST(DetectorsInFlight, AForcePairSeesARunawayTiltServoWithoutItsFeedback) {
+  const ScenarioSetup setup = without_feedback("hover_tilt_lock");
+  const double onset_s = setup.faults.front().at_time_s;
+  const FirstAlarm first = fly_to_first_alarm(setup, onset_s);
+  std::printf("hover_tilt_lock without feedback: first alarm %s at %.2f s\n", first.pair.c_str(), first.time_s);
+  EXPECT_FALSE(first.before) << "an alarm before the onset";
+  ASSERT_FALSE(first.pair.empty()) << "no alarm";
+  EXPECT_EQ(first.pair.rfind("force_", 0), 0u) << "first alarm " << first.pair;
+  EXPECT_LE(first.time_s - onset_s, 2.0);
+}
+
 TEST(IdentifiedKnowledge, ReachesTheAllocatorOneStepAfterItsSample) {
   // As a vtol-identifier's FaultReport k does in lockstep: what sample k shows is
   // allocated with from step k+1 on, never earlier.

@@ -179,15 +179,17 @@ TEST_F(SensingNode, AnswersEachStepAndPairsOnlyOnceASetpointExists) {
     EXPECT_NEAR(data->position_ned_m[2], -10.0, 4.0);           // GNSS vertical noise 0.8 m
     const auto frame = plant->signal_frame(k);
     ASSERT_TRUE(frame);
-    // sensing::kSignalPairCount (ten pairs and the height), the phase, the 12 actuators'
-    // commands, then their feedback pairs
-    ASSERT_EQ(frame->count, 36);
+    // sensing::kSignalPairCount (ten pairs, the height, the three specific forces), the phase,
+    // the 12 actuators' commands, then their feedback pairs
+    ASSERT_EQ(frame->count, 39);
     EXPECT_STREQ(frame->pairs[0].name, "roll");
-    EXPECT_STREQ(frame->pairs[11].name, "phase");
-    EXPECT_STREQ(frame->pairs[12].name, "rotor_front_right");
-    EXPECT_STREQ(frame->pairs[23].name, "rudder");
-    EXPECT_STREQ(frame->pairs[24].name, "rotor_front_right_fb");
-    EXPECT_STREQ(frame->pairs[35].name, "rudder_fb");
+    EXPECT_STREQ(frame->pairs[11].name, "accel_x");
+    EXPECT_STREQ(frame->pairs[13].name, "accel_z");
+    EXPECT_STREQ(frame->pairs[14].name, "phase");
+    EXPECT_STREQ(frame->pairs[15].name, "rotor_front_right");
+    EXPECT_STREQ(frame->pairs[26].name, "rudder");
+    EXPECT_STREQ(frame->pairs[27].name, "rotor_front_right_fb");
+    EXPECT_STREQ(frame->pairs[38].name, "rudder_fb");
     // No commanded motion yet: pairs are not a fake perfect tracking, they are invalid.
     for (int i = 0; i < frame->count; ++i) EXPECT_FALSE(frame->pairs[i].valid) << frame->pairs[i].name;
   }
@@ -220,12 +222,16 @@ TEST_F(SensingNode, WithExpectSetpointsStepWaitsForTheSetpointOfTheStepBefore) {
   EXPECT_EQ(sensing->wait(10s), 0);
 }
 
+// Where a frame's actuator commands start: sensing's 14 pairs (sensing::kSignalPairCount),
+// then the phase.
+constexpr int kFirstActuatorSignal = 15;
+
 TEST_F(SensingNode, WithExpectCommandsStepWaitsForTheCommandOfTheStepBeforeAndCarriesIt) {
   auto sensing = start_sensing({"--expect-commands"});
   ASSERT_TRUE(plant->step(0));
   const auto first = plant->signal_frame(0);
   ASSERT_TRUE(first);
-  for (int i = 12; i < 24; ++i) EXPECT_FALSE(first->pairs[i].valid) << "no command yet: " << first->pairs[i].name;
+  for (int i = kFirstActuatorSignal; i < kFirstActuatorSignal + 12; ++i) EXPECT_FALSE(first->pairs[i].valid) << "no command yet: " << first->pairs[i].name;
   plant->write_step(1, FakePlant::hover_truth(1));
   EXPECT_FALSE(plant->acked_within(1, 0.5)) << "step 1 answered before the command of step 0";
   plant->write_command(0, 12, 0.5);
@@ -233,7 +239,7 @@ TEST_F(SensingNode, WithExpectCommandsStepWaitsForTheCommandOfTheStepBeforeAndCa
   const auto frame = plant->signal_frame(1);
   ASSERT_TRUE(frame);
   for (int i = 0; i < 12; ++i) {
-    const vtol_msg_SignalPair& a = frame->pairs[12 + i];
+    const vtol_msg_SignalPair& a = frame->pairs[kFirstActuatorSignal + i];
     EXPECT_TRUE(a.valid) << a.name;
     EXPECT_DOUBLE_EQ(a.commanded, i + 0.5) << a.name;
   }
@@ -245,7 +251,7 @@ TEST_F(SensingNode, WithExpectCommandsStepWaitsForTheCommandOfTheStepBeforeAndCa
   ASSERT_TRUE(plant->step(2));
   const auto next = plant->signal_frame(2);
   ASSERT_TRUE(next);
-  EXPECT_DOUBLE_EQ(next->pairs[12].commanded, 1.5);
+  EXPECT_DOUBLE_EQ(next->pairs[kFirstActuatorSignal].commanded, 1.5);
   plant->write_command(2, 12, 2.5);
   ASSERT_TRUE(plant->step(3, FakePlant::hover_truth(3), true));
   EXPECT_EQ(sensing->wait(10s), 0);

@@ -27,6 +27,7 @@ SensorSample distinct_sample() {
   s.euler_rpy_rad = Eigen::Vector3d(0.21, 0.22, 0.23);
   s.velocity_ned_mps = Eigen::Vector3d(16.5, 1.4, -0.2);
   s.gyro_body_radps = Eigen::Vector3d(0.04, 0.05, 0.06);
+  s.accel_body_mps2 = Eigen::Vector3d(0.7, -0.3, -9.6);
   s.airspeed_mps = 17.6;
   s.airspeed_valid = true;
   s.gnss_valid = true;
@@ -46,11 +47,12 @@ TEST(SignalPairing, PairsCarryTheRightSignals) {
   SensorSample s = distinct_sample();
   s.position_ned_m.z() = -19.25;
   const SignalFrame f = pair_signals(sp, s);
-  ASSERT_EQ(f.signals.size(), 11u);
+  ASSERT_EQ(f.signals.size(), 14u);
   EXPECT_EQ(f.stamp_ns, 400'000'000);
-  const char* expected_names[] = {"roll",       "pitch",    "yaw",       "velocity_x", "velocity_y",
-                                  "velocity_z", "airspeed", "roll_rate", "pitch_rate", "yaw_rate", "height"};
-  for (int i = 0; i < 11; ++i) {
+  const char* expected_names[] = {"roll",       "pitch",      "yaw",       "velocity_x", "velocity_y",
+                                  "velocity_z", "airspeed",   "roll_rate", "pitch_rate", "yaw_rate",
+                                  "height",     "accel_x",    "accel_y",   "accel_z"};
+  for (int i = 0; i < 14; ++i) {
     EXPECT_EQ(f.signals[i].name, expected_names[i]);
     EXPECT_LE(f.signals[i].name.size(), 23u);  // the topic's string bound
     EXPECT_TRUE(f.signals[i].valid) << f.signals[i].name;
@@ -62,6 +64,9 @@ TEST(SignalPairing, PairsCarryTheRightSignals) {
     EXPECT_EQ(f.signals[3 + axis].measured, s.velocity_ned_mps[axis]);
     EXPECT_EQ(f.signals[7 + axis].commanded, sp.body_rate_radps[axis]);
     EXPECT_EQ(f.signals[7 + axis].measured, s.gyro_body_radps[axis]);
+    // Measured only: the accelerometer's specific force, nothing commanded.
+    EXPECT_EQ(f.signals[11 + axis].commanded, 0.0);
+    EXPECT_EQ(f.signals[11 + axis].measured, s.accel_body_mps2[axis]);
   }
   EXPECT_EQ(pair_named(f, "airspeed").commanded, 18.0);
   EXPECT_EQ(pair_named(f, "airspeed").measured, 17.6);
@@ -106,13 +111,15 @@ TEST(SignalPairing, NonFiniteValuesMakeThePairInvalidNotNan) {
   sp.body_rate_radps.y() = std::numeric_limits<double>::quiet_NaN();
   SensorSample s = distinct_sample();
   s.euler_rpy_rad.x() = std::numeric_limits<double>::infinity();
+  s.accel_body_mps2.z() = std::numeric_limits<double>::quiet_NaN();
   const SignalFrame f = pair_signals(sp, s);
-  for (const char* name : {"pitch_rate", "roll"}) {
+  for (const char* name : {"pitch_rate", "roll", "accel_z"}) {
     const SignalSample& p = pair_named(f, name);
     EXPECT_FALSE(p.valid) << name;
     EXPECT_TRUE(std::isfinite(p.commanded) && std::isfinite(p.measured)) << name;
   }
   EXPECT_TRUE(pair_named(f, "pitch").valid);
+  EXPECT_TRUE(pair_named(f, "accel_x").valid);
 }
 
 CommandedActuators three_actuators() {
@@ -126,11 +133,12 @@ TEST(SignalPairing, ActuatorCommandsAndThePhaseFollowThePairsAsCommandedOnlySign
   CommandedActuators actuators = three_actuators();
   SignalFrame f;
   write_signal_frame(nullptr, distinct_sample(), f, &actuators);
-  ASSERT_EQ(f.signals.size(), 18u);
-  EXPECT_EQ(f.signals[11].name, "phase");
-  EXPECT_EQ(f.signals[14].name, "elevator");
-  EXPECT_EQ(f.signals[15].name, "rotor_front_right_fb");
-  EXPECT_EQ(f.signals[17].name, "elevator_fb");
+  constexpr std::size_t kPhase = kSignalPairCount;  // the pairs first, then the phase
+  ASSERT_EQ(f.signals.size(), kPhase + 7);
+  EXPECT_EQ(f.signals[kPhase].name, "phase");
+  EXPECT_EQ(f.signals[kPhase + 3].name, "elevator");
+  EXPECT_EQ(f.signals[kPhase + 4].name, "rotor_front_right_fb");
+  EXPECT_EQ(f.signals[kPhase + 6].name, "elevator_fb");
   // No setpoint, no command yet: nothing is valid, not even a zero command.
   for (const SignalSample& x : f.signals) EXPECT_FALSE(x.valid) << x.name;
 
@@ -141,13 +149,13 @@ TEST(SignalPairing, ActuatorCommandsAndThePhaseFollowThePairsAsCommandedOnlySign
 
   const ControlSetpoint sp = distinct_setpoint();
   write_signal_frame(&sp, distinct_sample(), f, &actuators);
-  ASSERT_EQ(f.signals.size(), 18u);
+  ASSERT_EQ(f.signals.size(), kPhase + 7);
   EXPECT_TRUE(pair_named(f, "roll").valid);
   EXPECT_TRUE(pair_named(f, "phase").valid);
   EXPECT_EQ(pair_named(f, "phase").commanded, 3.0);  // FlightPhase::kFixedWing
   const double expected[] = {12.5, 0.3, -0.05};
   for (int i = 0; i < 3; ++i) {
-    const SignalSample& a = f.signals[static_cast<std::size_t>(12 + i)];
+    const SignalSample& a = f.signals[kPhase + 1 + static_cast<std::size_t>(i)];
     EXPECT_EQ(a.name, actuators.names[static_cast<std::size_t>(i)]);
     EXPECT_TRUE(a.valid) << a.name;
     EXPECT_EQ(a.commanded, expected[i]) << a.name;

@@ -8,7 +8,7 @@ namespace vtol::sensing {
 
 const char* const kSignalPairNames[kSignalPairCount] = {"roll",       "pitch",      "yaw",      "velocity_x", "velocity_y",
                                                         "velocity_z", "airspeed",   "roll_rate", "pitch_rate", "yaw_rate",
-                                                        "height"};
+                                                        "height",     "accel_x",    "accel_y",  "accel_z"};
 
 namespace {
 
@@ -73,15 +73,18 @@ void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& s, 
   const double yaw_measured = sp.euler_rpy_rad.z() + std::remainder(s.euler_rpy_rad.z() - sp.euler_rpy_rad.z(), 2.0 * M_PI);
   const double commanded[kSignalPairCount] = {sp.euler_rpy_rad.x(),   sp.euler_rpy_rad.y(),   sp.euler_rpy_rad.z(),   sp.velocity_ned_mps.x(),
                                               sp.velocity_ned_mps.y(), sp.velocity_ned_mps.z(), sp.airspeed_mps,        sp.body_rate_radps.x(),
-                                              sp.body_rate_radps.y(),  sp.body_rate_radps.z(),  sp.altitude_m};
+                                              sp.body_rate_radps.y(),  sp.body_rate_radps.z(),  sp.altitude_m,
+                                              0.0,                     0.0,                     0.0};
   const double measured[kSignalPairCount] = {s.euler_rpy_rad.x(),   s.euler_rpy_rad.y(),   yaw_measured,          s.velocity_ned_mps.x(),
                                              s.velocity_ned_mps.y(), s.velocity_ned_mps.z(), s.airspeed_mps,        s.gyro_body_radps.x(),
-                                             s.gyro_body_radps.y(),  s.gyro_body_radps.z(),  -s.position_ned_m.z()};
+                                             s.gyro_body_radps.y(),  s.gyro_body_radps.z(),  -s.position_ned_m.z(),
+                                             s.accel_body_mps2.x(),  s.accel_body_mps2.y(),  s.accel_body_mps2.z()};
   const bool available[kSignalPairCount] = {true,         true,         true,
                                             s.gnss_valid, s.gnss_valid, s.gnss_valid,
                                             s.airspeed_valid && commands_airspeed(sp.phase),
                                             true,         true,         true,
-                                            s.gnss_valid};
+                                            s.gnss_valid,
+                                            true,         true,         true};
   for (int i = 0; i < kSignalPairCount; ++i) {
     SignalSample& pair = frame.signals[static_cast<std::size_t>(i)];
     pair.valid = available[i] && std::isfinite(commanded[i]) && std::isfinite(measured[i]);

@@ -12,6 +12,12 @@
 //   roll_rate, pitch_rate, yaw_rate  commanded body rates vs gyro
 //   height                      commanded altitude vs GNSS height above the origin (up
 //                               positive, valid with GNSS); also the detectors' airborne gate
+//   accel_x, _y, _z             measured only (`commanded` 0): the accelerometer's body FRD
+//                               specific force, m/s^2 (the names the ALFA bank gives the
+//                               IMU's), the force the rotors and the air produce per unit
+//                               mass; pairs model it from the actuator commands (a tilt that
+//                               does not follow its command turns its rotor's thrust where
+//                               no command put it)
 // then commanded-only signals (value in `commanded`, `measured` 0):
 //   phase                       the controller's flight phase (FlightPhase's number), the
 //                               scheduling variable of pairs that hold in one phase only
@@ -35,7 +41,7 @@
 
 namespace vtol::sensing {
 
-constexpr int kSignalPairCount = 11;
+constexpr int kSignalPairCount = 14;
 // Names in frame order.
 extern const char* const kSignalPairNames[kSignalPairCount];
 
