@@ -15,5 +15,5 @@ vtol_library(vtol_common_util
 vtol_library(vtol_common_dds
   SOURCES src/qos.cpp src/participant.cpp src/endpoint.cpp src/waitset.cpp src/shutdown.cpp
           src/sample_format.cpp src/lockstep.cpp src/component_host.cpp src/step_trace.cpp src/idl_enums.cpp
-          src/signal_frame_message.cpp src/control_setpoint_message.cpp
+          src/signal_frame_message.cpp src/control_setpoint_message.cpp src/actuator_command_check.cpp
   DEPS vtol_common_util vtol_idl_reflection CycloneDDS::ddsc Threads::Threads)

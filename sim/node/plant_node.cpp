@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "plant_messages.hpp"
+#include "vtol/common/actuator_command_check.hpp"
 #include "vtol/common/endpoint.hpp"
 #include "vtol/common/lockstep.hpp"
 #include "vtol/common/log.hpp"
@@ -158,12 +159,12 @@ void PlantNode::Impl::apply(const vtol_msg_ActuatorCommand& c) {
   const CommandReport r = plant.apply_command(from_message(c));
   if (r.accepted && r.rejected_nonfinite == 0 && r.clamped == 0) return;
   if (!worth_logging(++bad_commands)) return;
-  const std::string from = "step " + std::to_string(step) + ": ActuatorCommand from '" + c.header.source + "'";
-  if (!r.accepted) {
-    log.warn(from + " rejected: " + std::to_string(c.count) + " values for " + std::to_string(plant.vehicle().actuator_count()) +
-             " actuators");
+  const std::string at = "step " + std::to_string(step) + ": ";
+  if (!r.accepted) {  // the plant refuses a command only for its actuator count
+    const std::optional<std::string> mismatch = actuator_count_mismatch(c, plant.vehicle().actuator_count());
+    log.warn(at + mismatch.value_or("ActuatorCommand") + ": rejected, the last good command held");
   } else {
-    log.warn(from + ": " + std::to_string(r.rejected_nonfinite) + " NaN/Inf values rejected (previous value held), " +
+    log.warn(at + "ActuatorCommand from '" + c.header.source + "': " + std::to_string(r.rejected_nonfinite) + " NaN/Inf values rejected (previous value held), " +
              std::to_string(r.clamped) + " clamped to the actuator range");
   }
 }

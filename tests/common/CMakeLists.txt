@@ -33,3 +33,8 @@ vtol_gtest(test_common_control_setpoint_message
   SOURCES test_control_setpoint_message.cpp
   DEPS vtol_common_dds
   LABELS common)
+
+vtol_gtest(test_common_actuator_command_check
+  SOURCES test_actuator_command_check.cpp
+  DEPS vtol_common_dds
+  LABELS common)

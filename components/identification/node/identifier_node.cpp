@@ -2,6 +2,7 @@
 #include "identifier_node.hpp"
 
 #include "sensing_messages.hpp"
+#include "vtol/common/actuator_command_check.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -58,10 +59,10 @@ void IdentifierNode::hold_alarm(const vtol_msg_Alarm& a) {
 
 
 bool IdentifierNode::accept_command(const vtol_msg_ActuatorCommand& c) {
-  if (c.count == kActuatorCount) return true;
+  const std::optional<std::string> mismatch = actuator_count_mismatch(c, kActuatorCount);
+  if (!mismatch) return true;
   ++rejected_commands_;
-  host_.log().warn("ActuatorCommand of step " + std::to_string(c.header.step) + " has " + std::to_string(c.count) +
-                   " actuators, expected " + std::to_string(kActuatorCount) + "; ignored");
+  host_.log().warn(*mismatch + "; ignored");
   return false;
 }
 

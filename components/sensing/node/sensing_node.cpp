@@ -5,6 +5,7 @@
 
 #include "sensing_messages.hpp"
 #include "truth_messages.hpp"
+#include "vtol/common/actuator_command_check.hpp"
 #include "vtol/common/control_setpoint_message.hpp"
 #include "vtol/common/signal_frame_message.hpp"
 
@@ -36,15 +37,13 @@ SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& conf
 }
 
 bool SensingNode::on_command(const vtol_msg_ActuatorCommand& c) {
-  if (c.count == static_cast<std::int32_t>(actuators_.names.size())) {
+  const std::optional<std::string> mismatch = actuator_count_mismatch(c, static_cast<int>(actuators_.names.size()));
+  if (!mismatch) {
     actuators_.command.assign(c.command, c.command + c.count);
     return true;
   }
   ++rejected_commands_;
-  if (rejected_commands_ <= 10) {
-    host_.log().warn("ActuatorCommand of step " + std::to_string(c.header.step) + " has " + std::to_string(c.count) +
-                     " actuators, expected " + std::to_string(actuators_.names.size()) + ": rejected, the last good one held");
-  }
+  if (rejected_commands_ <= 10) host_.log().warn(*mismatch + ": rejected, the last good one held");
   return false;  // not held: it releases no step (a stray writer's step must not stand for the allocator's)
 }
 
