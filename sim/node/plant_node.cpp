@@ -164,8 +164,8 @@ void PlantNode::Impl::apply(const vtol_msg_ActuatorCommand& c) {
     const std::optional<std::string> mismatch = actuator_count_mismatch(c, plant.vehicle().actuator_count());
     log.warn(at + mismatch.value_or("ActuatorCommand") + ": rejected, the last good command held");
   } else {
-    log.warn(at + "ActuatorCommand from '" + c.header.source + "': " + std::to_string(r.rejected_nonfinite) + " NaN/Inf values rejected (previous value held), " +
-             std::to_string(r.clamped) + " clamped to the actuator range");
+    log.warn(at + "ActuatorCommand from '" + c.header.source + "': " + std::to_string(r.rejected_nonfinite) +
+             " NaN/Inf values rejected (previous value held), " + std::to_string(r.clamped) + " clamped to the actuator range");
   }
 }
 

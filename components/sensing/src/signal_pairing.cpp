@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <string_view>
 
 namespace vtol::sensing {
 
@@ -32,7 +33,7 @@ static std::int64_t stamp_of(const SensorSample& s) { return static_cast<std::in
 
 // A named signal, valid when present and both values are finite; an invalid one carries
 // zeros, never a NaN.
-static void write_signal(SignalSample& signal, const std::string& name, bool present, double commanded, double measured) {
+static void write_signal(SignalSample& signal, std::string_view name, bool present, double commanded, double measured) {
   if (signal.name != name) signal.name = name;
   signal.valid = present && std::isfinite(commanded) && std::isfinite(measured);
   signal.commanded = signal.valid ? commanded : 0.0;
@@ -60,13 +61,9 @@ static void write_commanded_actuators(const ControlSetpoint* setpoint, const Com
 void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& s, SignalFrame& frame, const CommandedActuators* actuators) {
   frame.stamp_ns = stamp_of(s);
   frame.signals.resize(kSignalPairCount + (actuators ? 1 + 2 * actuators->names.size() : 0));
-  for (int i = 0; i < kSignalPairCount; ++i) frame.signals[static_cast<std::size_t>(i)].name = kSignalPairNames[i];
   if (actuators) write_commanded_actuators(setpoint, *actuators, s, frame);
   if (!setpoint) {
-    for (int i = 0; i < kSignalPairCount; ++i) {
-      SignalSample& pair = frame.signals[static_cast<std::size_t>(i)];
-      pair.commanded = pair.measured = 0.0, pair.valid = false;
-    }
+    for (int i = 0; i < kSignalPairCount; ++i) write_signal(frame.signals[static_cast<std::size_t>(i)], kSignalPairNames[i], false, 0.0, 0.0);
     return;
   }
   const ControlSetpoint& sp = *setpoint;
@@ -86,10 +83,7 @@ void write_signal_frame(const ControlSetpoint* setpoint, const SensorSample& s, 
                                             s.gnss_valid,
                                             true,         true,         true};
   for (int i = 0; i < kSignalPairCount; ++i) {
-    SignalSample& pair = frame.signals[static_cast<std::size_t>(i)];
-    pair.valid = available[i] && std::isfinite(commanded[i]) && std::isfinite(measured[i]);
-    pair.commanded = pair.valid ? commanded[i] : 0.0;
-    pair.measured = pair.valid ? measured[i] : 0.0;
+    write_signal(frame.signals[static_cast<std::size_t>(i)], kSignalPairNames[i], available[i], commanded[i], measured[i]);
   }
 }
 
