@@ -6,6 +6,7 @@ vtol_library(vtol_allocation
     src/allocation_config.cpp
     src/fault_set.cpp
     src/allocation_problem.cpp
+    src/idle_tilt_aim.cpp
     src/measured_operating_point.cpp
     src/allocator_state.cpp
     src/allocation_solver.cpp

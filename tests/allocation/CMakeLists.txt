@@ -5,7 +5,7 @@ vtol_gtest(allocation_core_test
   DEPS vtol_allocation_scenarios vtol_test_support
   LABELS allocation)
 vtol_gtest(allocation_solver_test
-  SOURCES allocator_test.cpp solver_agreement_test.cpp property_test.cpp recovery_test.cpp
+  SOURCES allocator_test.cpp solver_agreement_test.cpp property_test.cpp recovery_test.cpp idle_tilt_aim_test.cpp
   DEPS vtol_allocation_scenarios
   LABELS allocation
   TIMEOUT 180)

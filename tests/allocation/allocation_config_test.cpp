@@ -53,6 +53,8 @@ TEST(AllocationConfig, ErrorsNameTheField) {
   expect_field_error(edited("    mu_init: 1.0e-9  ", "    mu_init: 2.0  "), "ipopt.relinearised_start.mu_init");
   expect_field_error(edited("    warm_start_mult_bound_push: 1.0e-9  #", "    #"),
                      "ipopt.relinearised_start.warm_start_mult_bound_push");
+  expect_field_error(edited("    transition_to_mc: true\n", "    transition_to_mc: maybe\n"), "weak_actuators.idle_tilt_aim.transition_to_mc");
+  expect_field_error(edited("    landing: false\n", "\n"), "weak_actuators.idle_tilt_aim.landing");
   // The exact formulation is never re-linearised: the section has no such field.
   expect_field_error(edited("ipopt_nlp:  ", "ipopt_nlp:\n  relinearised_start: {mu_init: 1.0e-9}\n  "),
                      "ipopt_nlp.relinearised_start");

@@ -155,12 +155,15 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
   c.lost_rotor_tilt_rad = faults.get_double_in("lost_rotor_tilt_rad", -M_PI, M_PI);
 
   const ConfigNode weak = root["weak_actuators"];
-  weak.allow_only({"surface_authority", "surface_hold_weight", "idle_thrust_fraction", "idle_tilt_hold_weight"});
+  weak.allow_only({"surface_authority", "surface_hold_weight", "idle_thrust_fraction", "idle_tilt_hold_weight",
+                   "idle_tilt_aim"});
   c.surface_authority = weak.get_double_in("surface_authority", 0.0, 10.0);
   c.surface_hold_weight = weak.get_double_in("surface_hold_weight", 0.0, 1e10);
   c.idle_thrust_fraction = weak.get_double_in("idle_thrust_fraction", 0.0, 1.0);
   const ConfigNode idle_hold = weak["idle_tilt_hold_weight"];
   for (int p = 0; p < kFlightPhaseCount; ++p) c.idle_tilt_hold_weight[p] = idle_hold.get_double_in(kPhaseKeys[p], 0.0, 1e10);
+  const ConfigNode idle_aim = weak["idle_tilt_aim"];
+  for (int p = 0; p < kFlightPhaseCount; ++p) c.idle_tilt_aim[p] = idle_aim.get_bool(kPhaseKeys[p]);
 
   c.active_bound_tolerance = root.get_double_in("active_bound_tolerance", 0.0, 0.1);
   c.active_set_max_iterations = static_cast<int>(root.get_int_in("active_set_max_iterations", 1, 10000));

@@ -77,7 +77,7 @@ AllocationProblemBuilder::AllocationProblemBuilder(const vehicle::VehicleDescrip
 }
 
 void AllocationProblemBuilder::build(const AllocationRequest& request, const FaultEffect& faults,
-                                     AllocationProblem& p) const {
+                                     const TiltTrimOverride& tilt_trims, AllocationProblem& p) const {
   const OperatingPoint& op = request.operating_point;
   const double dt_s = config_.control_period_s;
   p.removed_mask = faults.removed_mask;
@@ -90,7 +90,11 @@ void AllocationProblemBuilder::build(const AllocationRequest& request, const Fau
   p.wrench_scale = wrench_scale_;
   for (int j = 0; j < 6; ++j) p.sigma[j] = 1.0 / std::sqrt(config_.tracking_penalty * config_.axis_priority[j]);
 
-  const ActuatorVector u_trim = trim_command(vehicle_, config_, request.phase, request.tilt_trim_rad, faults.efficiency);
+  ActuatorVector u_trim = trim_command(vehicle_, config_, request.phase, request.tilt_trim_rad, faults.efficiency);
+  for (int r = 0; r < kRotorCount; ++r) {
+    const int tilt = vehicle_.tilt_index(r);
+    if (tilt_trims.aimed[r]) u_trim[tilt] = std::clamp(tilt_trims.tilt_rad[r], min_[tilt], max_[tilt]);
+  }
   ActuatorVector u0;
   for (int r = 0; r < kRotorCount; ++r) {
     u0[vehicle_.thrust_index(r)] = op.rotor_thrust_n[r];

@@ -50,6 +50,13 @@ weak_actuators:                # hold their trim (extra trim weight hold x s^2, 
     fixed_wing: 0.0
     transition_to_mc: 0.0
     landing: 1.0e4
+  idle_tilt_aim:               # after a saturated step, an idle rotor's tilt turns to where its thrust would cut the unmet
+    ground: false              # wrench (vtol/allocation/idle_tilt_aim.hpp): at zero thrust the linearised problem has no
+    multirotor: false          # column for the tilt, and a rotor scheduled 30 deg forward stayed idle while the vehicle
+    transition_to_fw: true     # could not brake (a front tilt locked in the back-transition). Not rotor-borne, where an
+    fixed_wing: false          # idle rotor's tilt is held (above)
+    transition_to_mc: true
+    landing: false
 
 relinearisation:               # sequential QP: linearise again about the solution's rotor thrusts when they land far
   max_passes: 1                # from the measured ones the problem was linearised about (one pass removes the

@@ -87,6 +87,9 @@ struct AllocationConfig {
   double surface_hold_weight = 0.0;
   double idle_thrust_fraction = 0.0;  // 0: off
   std::array<double, kFlightPhaseCount> idle_tilt_hold_weight{};
+  // By flight phase: after a saturated step, an idle rotor's tilt trim is the tilt at which
+  // its thrust would cut the unmet wrench (idle_tilt_aim.hpp), not the schedule.
+  std::array<bool, kFlightPhaseCount> idle_tilt_aim{};
   double active_bound_tolerance = 1e-6;  // fraction of an actuator's range
   int active_set_max_iterations = 100;
   // Sequential QP: where the solution's rotor thrusts land farther than

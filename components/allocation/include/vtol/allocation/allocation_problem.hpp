@@ -18,6 +18,8 @@
 // Removed actuators have zero columns and lo = hi = their (rate-limited) park command.
 // w_i grows for a surface in still air and the tilt of an idle rotor (config
 // `weak_actuators`): they hold their trim instead of following a saturated axis to a stop.
+// xt_i of an idle rotor's tilt is, after a saturated step and where the config says, the
+// tilt at which its thrust would cut the unmet wrench (idle_tilt_aim.hpp), not the schedule.
 // It builds numbers; solving is the solvers' business.
 #pragma once
 
@@ -27,6 +29,7 @@
 #include "vtol/allocation/allocation_config.hpp"
 #include "vtol/allocation/allocation_types.hpp"
 #include "vtol/allocation/fault_set.hpp"
+#include "vtol/allocation/tilt_trim_override.hpp"
 #include "vtol/vehicle/effectiveness.hpp"
 
 namespace vtol::allocation {
@@ -89,8 +92,10 @@ class AllocationProblemBuilder {
   AllocationProblemBuilder(const vehicle::VehicleDescription& vehicle, const vehicle::EffectivenessModel& model,
                            const AllocationConfig& config);
 
-  // Fills `problem` for one step (no allocation). The request must be finite.
-  void build(const AllocationRequest& request, const FaultEffect& faults, AllocationProblem& problem) const;
+  // Fills `problem` for one step (no allocation). The request must be finite. `tilt_trims`
+  // replaces the scheduled tilt trim of the rotors it aims (idle_tilt_aim.hpp).
+  void build(const AllocationRequest& request, const FaultEffect& faults, const TiltTrimOverride& tilt_trims,
+             AllocationProblem& problem) const;
 
  private:
   const vehicle::VehicleDescription& vehicle_;

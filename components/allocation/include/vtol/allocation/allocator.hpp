@@ -18,6 +18,9 @@
 // where the rotor points. Without it the three-rotor hover's
 // commands fall into a limit cycle that the exact formulation does not have
 // (docs/SCENARIOS.md).
+// After a saturated step the tilt of a rotor left idle beside working ones is aimed where
+// its thrust would help (idle_tilt_aim.hpp): at zero thrust the linearised problem cannot
+// see that turning it and powering it together would.
 // The command is always finite and within the position and rate limits.
 // It reads no clock of its own (the budget's clock is injected). Its own per-step work
 // allocates nothing (fixed-size problem, solvers with fixed-capacity storage); Ipopt, when
@@ -31,6 +34,7 @@
 #include "vtol/allocation/allocation_solver.hpp"
 #include "vtol/allocation/allocation_types.hpp"
 #include "vtol/allocation/fault_set.hpp"
+#include "vtol/allocation/idle_tilt_aim.hpp"
 #include "vtol/allocation/solve_clock.hpp"
 #include "vtol/vehicle/effectiveness.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
@@ -77,6 +81,7 @@ class Allocator {
   FaultEffect fault_effect_;
   AllocationProblem problem_;
   AllocationProblem relinearised_problem_;  // the next pass's problem, swapped in when it converges
+  TiltTrimOverride tilt_aims_;              // idle rotors' tilt trims from the last solved step
   AllocationResult result_;
   ActuatorVector last_command_;
 };
