@@ -14,6 +14,7 @@ vtol_library(vtol_control
     src/controller_memory.cpp
     src/mission_tracker.cpp
     src/navigation_filter.cpp
+    src/attitude_filter.cpp
     src/rotation.cpp
     src/sensor_estimate.cpp
     src/rotor_borne_law.cpp

@@ -130,6 +130,14 @@ navigation:
   acceleration_time_constant_s: 0.2
   airspeed_time_constant_s: 0.1
 
+# Attitude: the sensor's attitude (an estimator's output, with 0.002 rad of roll and pitch and
+# 0.005 rad of heading noise per 250 Hz sample) carried along the gyro and pulled towards the
+# sensor with this time constant (vtol/control/attitude_filter.hpp). Passed through, the
+# heading noise alone asked ~0.1 N m of yaw moment noise at every step; at 0.2 s it is a
+# tenth, and the gyro bias (0.002 rad/s) leaves 0.0004 rad.
+attitude_estimate:
+  time_constant_s: 0.2
+
 # Horizontal wind: GNSS velocity less the pitot's airspeed along the nose, low-passed, while
 # the airspeed is above min_airspeed_mps (held below). The wing-borne and transition laws
 # point the nose along the air-relative course, a crab into the wind: in a 3 m/s crosswind

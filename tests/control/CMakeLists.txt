@@ -15,6 +15,7 @@ vtol_gtest(vtol_control_tests
     test_controller_config.cpp
     test_aero_estimate.cpp
     test_control_laws.cpp
+    test_attitude_filter.cpp
   DEPS vtol_control
   LABELS control
   TIMEOUT 120)

@@ -64,6 +64,7 @@ TEST(ControllerConfig, OutOfRangeAndInconsistentValuesNameTheField) {
   EXPECT_EQ(error_with("fixed_wing", "energy_rate_gain", "1.5").field(), "fixed_wing.energy_rate_gain");
   EXPECT_EQ(error_with("transition", "hover_entry_blend_s", "-1").field(), "transition.hover_entry_blend_s");
   EXPECT_EQ(error_with("landing", "touchdown_vertical_speed_mps", "0.9").field(), "landing.touchdown_vertical_speed_mps");
+  EXPECT_EQ(error_with("attitude_estimate", "time_constant_s", "-0.1").field(), "attitude_estimate.time_constant_s");
 }
 
 TEST(ControllerConfig, AMisspeltKeyIsAnErrorNotIgnored) {

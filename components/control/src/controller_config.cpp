@@ -197,7 +197,7 @@ NavigationConfig parse_navigation(const ConfigNode& n) {
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
   root.allow_only({"dt_s", "quaternion_norm_tolerance", "max_moment_body_nm", "moment_saturation_tolerance_nm", "attitude_multirotor",
                              "attitude_fixed_wing", "multirotor", "landing", "transition", "fixed_wing",
-                             "aero_estimate", "navigation", "wind"});
+                             "aero_estimate", "navigation", "attitude_estimate", "wind"});
   ControllerConfig c;
   c.source_file = root.file();
   c.dt_s = root.get_double_in("dt_s", 1e-4, 0.1);
@@ -212,6 +212,9 @@ ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::
   c.fixed_wing = parse_fixed_wing(root["fixed_wing"]);
   c.aero_estimate = parse_aero_estimate(root["aero_estimate"]);
   c.navigation = parse_navigation(root["navigation"]);
+  const ConfigNode attitude_estimate = root["attitude_estimate"];
+  attitude_estimate.allow_only({"time_constant_s"});
+  c.attitude_time_constant_s = attitude_estimate.get_double_in("time_constant_s", 0.0, 5.0);
   c.wind = parse_wind(root["wind"]);
   return c;
 }

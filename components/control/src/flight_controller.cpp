@@ -14,6 +14,7 @@ FlightController::FlightController(const ControllerConfig& config, const vehicle
       gravity_mps2_(vehicle.gravity_mps2),
       aero_(vehicle, config.aero_estimate),
       navigation_(config.navigation),
+      attitude_estimate_(config.attitude_time_constant_s),
       wind_(config.wind),
       tracker_(std::move(mission), config, vehicle),
       rotor_borne_(config, vehicle, aero_),
@@ -23,7 +24,7 @@ FlightController::FlightController(const ControllerConfig& config, const vehicle
 
 void FlightController::derive_state(const SensorEstimate& sample) {
   FlightState& s = state_;
-  s.attitude = quaternion_from_wxyz(sample.attitude_q_wxyz);
+  s.attitude = attitude_estimate_.update(quaternion_from_wxyz(sample.attitude_q_wxyz), sample.gyro_body_radps, config_.dt_s);
   s.body_to_ned = s.attitude.toRotationMatrix();
   s.euler_rpy_rad = euler_rpy_from_quaternion(s.attitude);
   s.rate_body_radps = sample.gyro_body_radps;

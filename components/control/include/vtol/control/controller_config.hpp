@@ -132,6 +132,7 @@ struct ControllerConfig {
   FixedWingConfig fixed_wing;
   AeroEstimateConfig aero_estimate;
   NavigationConfig navigation;              // GNSS/accelerometer position and velocity filter
+  double attitude_time_constant_s = 0.0;    // gyro/attitude complementary filter (attitude_filter.hpp)
   WindEstimateConfig wind;                  // horizontal wind, for the heading into it
 };
 

@@ -26,6 +26,7 @@
 #include "vtol/control/controller_memory.hpp"
 #include "vtol/control/mission.hpp"
 #include "vtol/control/mission_tracker.hpp"
+#include "vtol/control/attitude_filter.hpp"
 #include "vtol/control/navigation_filter.hpp"
 #include "vtol/control/rotor_borne_law.hpp"
 #include "vtol/control/sensor_check.hpp"
@@ -87,6 +88,7 @@ class FlightController {
   double gravity_mps2_;
   AirframeAeroEstimate aero_;
   NavigationFilter navigation_;
+  AttitudeFilter attitude_estimate_;
   WindEstimate wind_;
   MissionTracker tracker_;
   RotorBorneLaw rotor_borne_;
