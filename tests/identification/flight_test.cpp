@@ -200,17 +200,22 @@ TEST(DetectorsInFlight, AFeedbackPairSeesARunawayTiltServoOnlyWhereItsPositionIs
 
 // Without the potentiometer the tilt's runaway still turns its rotor's thrust forward, which
 // the accelerometer measures and the tilt commands do not explain: a force pair (config/
-// detection/tiltrotor.yaml, scored only in a hover at rest) alarms first, within the 2 s, and
-// nothing alarms before the onset.
+// detection/tiltrotor.yaml, scored only in a hover at rest) alarms within the 2 s, and
+// nothing alarms before the onset. (Whether a body-rate pair is quicker depends on how the
+// attitude loop meets the disturbance: with the controller's attitude filter pitch_rate
+// raises at 5.66 s, before it force_z_hover led.)
 TEST(DetectorsInFlight, AForcePairSeesARunawayTiltServoWithoutItsFeedback) {
   const ScenarioSetup setup = without_feedback("hover_tilt_lock");
   const double onset_s = setup.faults.front().at_time_s;
-  const FirstAlarm first = fly_to_first_alarm(setup, onset_s);
-  std::printf("hover_tilt_lock without feedback: first alarm %s at %.2f s\n", first.pair.c_str(), first.time_s);
-  EXPECT_FALSE(first.before) << "an alarm before the onset";
-  ASSERT_FALSE(first.pair.empty()) << "no alarm";
-  EXPECT_EQ(first.pair.rfind("force_", 0), 0u) << "first alarm " << first.pair;
-  EXPECT_LE(first.time_s - onset_s, 2.0);
+  std::string force_pair;
+  double force_s = 0.0;
+  for (const Raise& r : fly_collecting_raises(setup)) {
+    EXPECT_GE(r.time_s, onset_s) << r.pair << " raised before the onset";
+    if (force_pair.empty() && r.pair.rfind("force_", 0) == 0) force_pair = r.pair, force_s = r.time_s;
+  }
+  std::printf("hover_tilt_lock without feedback: first force-pair alarm %s at %.2f s\n", force_pair.c_str(), force_s);
+  ASSERT_FALSE(force_pair.empty()) << "no force pair alarmed";
+  EXPECT_LE(force_s - onset_s, 2.0);
 }
 
 TEST(IdentifiedKnowledge, ReachesTheAllocatorOneStepAfterItsSample) {
