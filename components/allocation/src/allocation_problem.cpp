@@ -144,10 +144,9 @@ void AllocationProblemBuilder::build(const AllocationRequest& request, const Fau
       hold(i, 1.0 - p.b_normalised.col(i).cwiseAbs().maxCoeff() / config_.surface_authority, config_.surface_hold_weight);
     }
   }
-  const double rotor_trim_n = thrust_trim_n(vehicle_, config_, request.phase, faults.efficiency);
-  if (config_.idle_thrust_fraction > 0.0 && rotor_trim_n > 0.0) {
+  const double idle_n = idle_thrust_n(vehicle_, config_, request.phase, faults.efficiency);
+  if (idle_n > 0.0) {
     for (int r = 0; r < kRotorCount; ++r) {
-      const double idle_n = config_.idle_thrust_fraction * rotor_trim_n;
       hold(vehicle_.tilt_index(r), 1.0 - u0[vehicle_.thrust_index(r)] / idle_n,
            config_.idle_tilt_hold_weight[static_cast<int>(request.phase)]);
     }

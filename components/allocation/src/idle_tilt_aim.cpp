@@ -12,12 +12,12 @@ TiltTrimOverride aim_idle_tilts(const vehicle::VehicleDescription& vehicle, cons
                                 const AllocationConfig& config, FlightPhase phase, const AllocationProblem& solved,
                                 const ActuatorVector& x) {
   TiltTrimOverride aim;
-  if (!config.idle_tilt_aim[static_cast<std::size_t>(phase)] || config.idle_thrust_fraction <= 0.0) return aim;
+  const double idle_n = idle_thrust_n(vehicle, config, phase, solved.efficiency);
+  if (!config.idle_tilt_aim[static_cast<std::size_t>(phase)] || idle_n <= 0.0) return aim;
   const Wrench error = solved.normalised_residual(x);
   if (error.lpNorm<Eigen::Infinity>() <= config.saturation_tolerance) return aim;
   // lambda = W s in the normalised wrench, divided once more by the scale to act on newtons.
   const Wrench lambda = error.cwiseQuotient(solved.sigma.cwiseAbs2()).cwiseQuotient(solved.wrench_scale);
-  const double idle_n = config.idle_thrust_fraction * thrust_trim_n(vehicle, config, phase, solved.efficiency);
   const ActuatorVector u = solved.command(x);
   // A rotor stranded beside working ones. With every rotor idle the vehicle flies on its wing
   // by the schedule (the start of a back-transition brakes on drag until the tilts come up):

@@ -36,6 +36,11 @@ double thrust_trim_n(const vehicle::VehicleDescription& vehicle, const Allocatio
   return efficiency_sum > 0.0 ? fraction * vehicle.weight_n() / efficiency_sum : 0.0;
 }
 
+double idle_thrust_n(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
+                     const vehicle::ActuatorEfficiency& efficiency) {
+  return config.idle_thrust_fraction * thrust_trim_n(vehicle, config, phase, efficiency);
+}
+
 ActuatorVector trim_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
                             double tilt_trim_rad, const vehicle::ActuatorEfficiency& efficiency) {
   const double thrust_n = thrust_trim_n(vehicle, config, phase, efficiency);

@@ -42,6 +42,11 @@ OperatingPoint measured_operating_point(const vehicle::VehicleDescription& vehic
 double thrust_trim_n(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
                      const vehicle::ActuatorEfficiency& efficiency);
 
+// Below this thrust a rotor is idle (config `weak_actuators.idle_thrust_fraction` of the
+// phase's thrust trim; 0 where either is 0): its tilt is held or aimed (allocation_config.hpp).
+double idle_thrust_n(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,
+                     const vehicle::ActuatorEfficiency& efficiency);
+
 // The trim of Eq. 1 (u_trim): the phase's collective thrust shared by what the rotors still
 // produce, the scheduled tilt, the configured surface trim; within the actuators' limits.
 ActuatorVector trim_command(const vehicle::VehicleDescription& vehicle, const AllocationConfig& config, FlightPhase phase,

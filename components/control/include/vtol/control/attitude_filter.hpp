@@ -22,12 +22,9 @@ class AttitudeFilter {
  public:
   explicit AttitudeFilter(double time_constant_s) : time_constant_s_(time_constant_s) {}
 
-  // One step: the sensor's body-to-NED attitude and the body rates over the step. The first
-  // call (and the first after reset()) starts from the sensor's attitude.
+  // One step: the sensor's body-to-NED attitude and the body rates over the step; returns
+  // the estimate. The first call starts from the sensor's attitude.
   const Eigen::Quaterniond& update(const Eigen::Quaterniond& sensor_body_to_ned, const Eigen::Vector3d& gyro_body_radps, double dt_s);
-
-  const Eigen::Quaterniond& body_to_ned() const { return body_to_ned_; }
-  void reset() { started_ = false; }
 
  private:
   double time_constant_s_;
