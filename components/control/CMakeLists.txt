@@ -2,6 +2,7 @@
 # rotor-borne, transition and wing-borne phases, mission sequencing, airframe aero estimate.
 vtol_library(vtol_control
   SOURCES
+    src/air_velocity.cpp
     src/airframe_aero_estimate.cpp
     src/attitude_controller.cpp
     src/controller_config.cpp

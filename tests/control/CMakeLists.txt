@@ -14,6 +14,7 @@ vtol_gtest(vtol_control_tests
     test_controller_memory.cpp
     test_controller_config.cpp
     test_aero_estimate.cpp
+    test_air_velocity.cpp
     test_control_laws.cpp
     test_attitude_filter.cpp
   DEPS vtol_control

@@ -9,6 +9,7 @@
 #include "vtol/control/attitude_blend.hpp"
 #include "vtol/control/l1_guidance.hpp"
 #include "vtol/control/rotation.hpp"
+#include "vtol/control/rotor_borne_law.hpp"
 #include "vtol/control/thrust_vector.hpp"
 #include "vtol/control/tilt_schedule.hpp"
 #include "vtol/control/total_energy_controller.hpp"
@@ -118,6 +119,37 @@ TEST(WingBorneLaw, InACrosswindTheNoseCrabsIntoTheWind) {
   s.wind_ne_mps.setZero();  // still air: the nose on the ground course
   EXPECT_NEAR(euler_rpy_from_quaternion(WingBorneLaw(config, vehicle, aero).update(s, target, config.dt_s).attitude_setpoint).z(),
               0.0, 1e-9);
+}
+
+// Braking into a 4 m/s headwind at 3 m/s over the ground: the wing lifts more the more the
+// body pitches up. The multirotor law's attitude setpoint is the wanted force's direction;
+// it must not depend on the measured pitch through the airframe estimate, or the pitch-up
+// lifts, the lift tilts the force, and the setpoint runs away.
+TEST(RotorBorneLaw, TheMultirotorAttitudeSetpointDoesNotChaseTheWingsLiftAtTheMeasuredPitch) {
+  const auto& vehicle = test::repository_vehicle();
+  const ControllerConfig config = test::repository_controller_config();
+  const AirframeAeroEstimate aero(vehicle, config.aero_estimate);
+  MissionTarget target;
+  target.phase = FlightPhase::kMultirotor;
+  target.position_ned_m = Eigen::Vector3d(2, 0, -10);
+  target.max_horizontal_speed_mps = config.multirotor.max_horizontal_speed_mps;
+  auto setpoint_at_pitch = [&](double pitch_rad) {
+    FlightState s;
+    s.position_ned_m = Eigen::Vector3d(0, 0, -10);
+    s.velocity_ned_mps = Eigen::Vector3d(3, 0, 0);
+    s.airspeed_mps = 7.0;
+    s.euler_rpy_rad = Eigen::Vector3d(0, pitch_rad, 0);
+    s.attitude = quaternion_from_euler_rpy(s.euler_rpy_rad);
+    s.body_to_ned = s.attitude.toRotationMatrix();
+    s.aero = aero.estimate(s.body_to_ned.transpose() * s.velocity_ned_mps * (7.0 / 3.0), 7.0, Eigen::Vector3d::Zero());
+    RotorBorneLaw law(config, vehicle, aero);
+    return law.multirotor(s, target, config.dt_s).attitude_setpoint;
+  };
+  const Eigen::Quaterniond level = setpoint_at_pitch(0.0);
+  const Eigen::Quaterniond pitched = setpoint_at_pitch(0.3);
+  EXPECT_NEAR(level.angularDistance(pitched), 0.0, 1e-9);
+  // It brakes: the nose up, against the motion.
+  EXPECT_GT(euler_rpy_from_quaternion(level).y(), 0.05);
 }
 
 TEST(TotalEnergy, AtTrimItAsksForDragAndTheTrimPitch) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vtol/common/euler_range.hpp"
+#include "vtol/control/air_velocity.hpp"
 #include "vtol/control/rotation.hpp"
 
 namespace vtol::control {
@@ -42,7 +43,8 @@ void FlightController::derive_state(const SensorEstimate& sample) {
   s.airspeed_mps = navigation_.airspeed_mps();
   if (sample.airspeed_valid) wind_.update(s.velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps, config_.dt_s);
   s.wind_ne_mps = wind_.wind_ne_mps();
-  s.aero = aero_.estimate(s.body_to_ned.transpose() * s.velocity_ned_mps, s.airspeed_mps, s.rate_body_radps);
+  s.air_velocity_ned_mps = air_velocity_ned_mps(s.velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps);
+  s.aero = aero_.estimate(s.body_to_ned.transpose() * s.air_velocity_ned_mps, s.airspeed_mps, s.rate_body_radps);
 }
 
 void FlightController::on_phase_change(FlightPhase from, FlightPhase to, const MissionTarget& target) {
@@ -174,7 +176,7 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
     // at cruise (the wing's roll damping is as large as J K_rate) and, where the estimate
     // overrates the damping, overshoots the commanded rate.
     const Eigen::Vector3d airflow_setpoint_body =
-        command.attitude_setpoint.conjugate() * state_.velocity_ned_mps;
+        command.attitude_setpoint.conjugate() * state_.air_velocity_ned_mps;
     const Eigen::Vector3d aero_moment =
         aero_.estimate(airflow_setpoint_body, state_.airspeed_mps, command.rate_feedforward_body_radps).moment_body_nm;
     const Eigen::Vector3d moment = att.moment_body_nm - aero_moment;

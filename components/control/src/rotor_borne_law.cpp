@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vtol/control/air_velocity.hpp"
 #include "vtol/control/low_pass.hpp"
 #include "vtol/control/rotation.hpp"
 #include "vtol/control/thrust_vector.hpp"
@@ -34,6 +35,17 @@ Eigen::Vector3d RotorBorneLaw::actuator_force_ned(const FlightState& s, const Ei
   return mass_kg_ * (accel_ned_mps2 - Eigen::Vector3d(0.0, 0.0, gravity_mps2_)) - s.body_to_ned * s.aero.force_body_n;
 }
 
+Eigen::Vector3d RotorBorneLaw::multirotor_actuator_force_ned(const FlightState& s, const Eigen::Vector3d& velocity_setpoint_ned_mps,
+                                                             const Eigen::Vector3d& accel_ned_mps2) const {
+  const Eigen::Matrix3d level_to_ned = quaternion_from_euler_rpy(Eigen::Vector3d(0.0, 0.0, s.yaw_rad())).toRotationMatrix();
+  Eigen::Vector3d commanded_ground_velocity_ned_mps = s.velocity_ned_mps;
+  commanded_ground_velocity_ned_mps.z() = velocity_setpoint_ned_mps.z();
+  const Eigen::Vector3d air_ned_mps = air_velocity_ned_mps(commanded_ground_velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps);
+  const Eigen::Vector3d aero_ned_n =
+      level_to_ned * aero_.estimate(level_to_ned.transpose() * air_ned_mps, s.airspeed_mps, Eigen::Vector3d::Zero()).force_body_n;
+  return mass_kg_ * (accel_ned_mps2 - Eigen::Vector3d(0.0, 0.0, gravity_mps2_)) - aero_ned_n;
+}
+
 PhaseCommand RotorBorneLaw::multirotor(const FlightState& s, const MissionTarget& target, double dt_s) {
   PhaseCommand out;
   const SpeedLimits speed{target.max_horizontal_speed_mps, multirotor_.max_climb_speed_mps,
@@ -57,7 +69,7 @@ PhaseCommand RotorBorneLaw::multirotor(const FlightState& s, const MissionTarget
   // the body far (the tilt is the force's direction); at ground contact the accelerometer's
   // impulse would ask for a tilt the gear then fights. Land near level.
   const double max_tilt_rad = target.descend ? std::min(multirotor_.max_tilt_rad, landing_.max_tilt_rad) : multirotor_.max_tilt_rad;
-  const ThrustVectorCommand tv = thrust_vector_command(actuator_force_ned(s, a_sp), target.yaw_rad, s.attitude,
+  const ThrustVectorCommand tv = thrust_vector_command(multirotor_actuator_force_ned(s, v_sp, a_sp), target.yaw_rad, s.attitude,
                                                        {max_tilt_rad, min_thrust_n_, max_thrust_n_});
   out.force_body_n = Eigen::Vector3d(0.0, 0.0, -tv.thrust_n);
   out.attitude_setpoint = tv.attitude_setpoint;

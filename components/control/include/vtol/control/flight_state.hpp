@@ -21,6 +21,7 @@ struct FlightState {
   Eigen::Vector3d accel_ned_mps2 = Eigen::Vector3d::Zero();       // kinematic (gravity removed)
   double airspeed_mps = 0.0;
   Eigen::Vector2d wind_ne_mps = Eigen::Vector2d::Zero();           // horizontal estimate
+  Eigen::Vector3d air_velocity_ned_mps = Eigen::Vector3d::Zero();  // through the air (air_velocity.hpp)
   AeroWrench aero;                                                 // airframe estimate, body
 
   double yaw_rad() const { return euler_rpy_rad.z(); }

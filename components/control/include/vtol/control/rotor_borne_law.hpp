@@ -53,6 +53,16 @@ class RotorBorneLaw {
 
  private:
   Eigen::Vector3d actuator_force_ned(const FlightState& state, const Eigen::Vector3d& accel_ned_mps2) const;
+  // The same for the multirotor law, whose attitude is the force's direction: the airframe
+  // force it subtracts is taken at the level attitude of the present heading and at the
+  // commanded vertical speed, a feedforward. At the measured attitude, a pitch-up into the
+  // air adds wing lift, which tilts the wanted force further, which pitches up more: past a
+  // loop gain of one once the wing carries much of the weight (braking at 7 m/s of airspeed,
+  // the pitch setpoint swung 0.47 -> -0.03 rad within 0.1 s). At the measured vertical speed
+  // it would cancel the wing's own heave damping. What pitch and heave add to the airframe's
+  // force is a disturbance the velocity loop and its integral take, as for any multirotor.
+  Eigen::Vector3d multirotor_actuator_force_ned(const FlightState& state, const Eigen::Vector3d& velocity_setpoint_ned_mps,
+                                                const Eigen::Vector3d& accel_ned_mps2) const;
   // The setpoint's acceleration feedforward, low-passed (multirotor.feedforward_time_constant_s).
   Eigen::Vector3d smooth_feedforward(const Eigen::Vector3d& accel_ff_ned_mps2, double dt_s);
 
