@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "vtol/control/air_velocity.hpp"
+
 namespace vtol::identification {
 
 WrenchResidual::WrenchResidual(const vehicle::VehicleDescription& vehicle, const vehicle::EffectivenessModel& model,
@@ -28,13 +30,15 @@ void WrenchResidual::reset() {
 }
 
 namespace {
-// The body's velocity through the air as the estimate takes it: the GNSS velocity less the
+double airspeed_mps(const sensing::SensorSample& s) { return s.airspeed_valid ? s.airspeed_mps : s.velocity_ned_mps.norm(); }
+// The body's velocity through the air as the estimate takes it: the controller's
+// (control/air_velocity.hpp), its horizontal direction from the GNSS velocity less the
 // learned horizontal wind.
 Eigen::Vector3d velocity_body_mps(const sensing::SensorSample& s, const Eigen::Vector2d& wind_ne_mps) {
-  const Eigen::Vector3d air_ned_mps = s.velocity_ned_mps - Eigen::Vector3d(wind_ne_mps.x(), wind_ne_mps.y(), 0.0);
-  return s.attitude_body_to_ned.conjugate() * air_ned_mps;
+  const Eigen::Vector3d ground_less_wind_ned_mps = s.velocity_ned_mps - Eigen::Vector3d(wind_ne_mps.x(), wind_ne_mps.y(), 0.0);
+  const Eigen::Matrix3d body_to_ned = s.attitude_body_to_ned.toRotationMatrix();
+  return body_to_ned.transpose() * control::air_velocity_ned_mps(ground_less_wind_ned_mps, body_to_ned.col(0), airspeed_mps(s));
 }
-double airspeed_mps(const sensing::SensorSample& s) { return s.airspeed_valid ? s.airspeed_mps : s.velocity_ned_mps.norm(); }
 }  // namespace
 
 WindColumns WrenchResidual::wind_columns(const sensing::SensorSample& s, const Eigen::Vector2d& wind_ne_mps) const {
