@@ -6,7 +6,7 @@
 #                 [--sensors FILE] [--supervision FILE] [--partition MAP [--netem ARGS]] [--security DIR]
 #                 [--out DIR]
 #
-#   SCENARIO     a name under config/scenarios/ (hover_nominal, mission_nominal,
+#   SCENARIO     a name under config/scenarios/ (hover_nominal, hover_nominal_gusty, mission_nominal,
 #                hover_motor_loss, hover_tilt_lock, cruise_motor_loss, cruise_elevator_lock,
 #                cruise_aileron_lock) or a path to a scenario file
 #   --knowledge  known: the scenario tells the allocator what failed at the injection time

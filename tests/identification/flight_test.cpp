@@ -306,7 +306,7 @@ TEST_P(NominalFlight, IdentifiesNothing) {
   EXPECT_TRUE(f.result.summary.passed);
 }
 
-INSTANTIATE_TEST_SUITE_P(Nominal, NominalFlight, ::testing::Values("hover_nominal", "mission_nominal"));
+INSTANTIATE_TEST_SUITE_P(Nominal, NominalFlight, ::testing::Values("hover_nominal", "hover_nominal_gusty", "mission_nominal"));
 
 }  // namespace
 }  // namespace vtol::scenario

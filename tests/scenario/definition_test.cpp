@@ -12,9 +12,9 @@
 namespace vtol::scenario::test {
 namespace {
 
-const std::vector<std::string> kScenarios = {"hover_nominal",       "mission_nominal",      "hover_tilt_lock",
-                                             "hover_motor_loss",    "cruise_motor_loss",    "cruise_elevator_lock",
-                                             "cruise_aileron_lock"};
+const std::vector<std::string> kScenarios = {"hover_nominal",       "hover_nominal_gusty", "mission_nominal",
+                                             "hover_tilt_lock",     "hover_motor_loss",    "cruise_motor_loss",
+                                             "cruise_elevator_lock", "cruise_aileron_lock"};
 
 TEST(ScenarioDefinitions, EveryRepositoryScenarioLoadsAndAgreesWithItsSimFile) {
   for (const std::string& name : kScenarios) {

@@ -115,8 +115,9 @@ TEST_P(KnownFailure, FliesWithinItsCriteria) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenario, KnownFailure,
-                         ::testing::Values("hover_nominal", "mission_nominal", "hover_tilt_lock", "hover_motor_loss",
-                                           "cruise_motor_loss", "cruise_elevator_lock", "cruise_aileron_lock"));
+                         ::testing::Values("hover_nominal", "hover_nominal_gusty", "mission_nominal", "hover_tilt_lock",
+                                           "hover_motor_loss", "cruise_motor_loss", "cruise_elevator_lock",
+                                           "cruise_aileron_lock"));
 
 TEST(UnawareFailure, AMotorLostInHoverCrashes) {
   // The allocator keeps commanding the stopped motor and never tilts the others against
