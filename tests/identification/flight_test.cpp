@@ -267,14 +267,14 @@ TEST(WithoutFeedback, NominalMissionIdentifiesNothing) {
 }
 
 // The cruise mission (cruise leg, back-transition, hover) without a failure, across a
-// gusty crosswind: the coverage matrix's gusty cruise (tools/matrix.sh --wind), 3 m/s
+// gusty crosswind: the coverage matrix's gusty cruise (tools/matrix.sh --wind) at 3 m/s
 // across the track, turbulence, a 4 m/s side gust at 13 s.
-ScenarioSetup gusty_crosswind_cruise_without_failure() {
+ScenarioSetup gusty_crosswind_cruise_without_failure(double crosswind_mps) {
   ScenarioSetup setup = without_feedback("cruise_motor_loss");
   setup.faults.clear();
   setup.sim.faults.clear();
   sim::WindConfig& wind = setup.sim.wind;
-  wind.mean_ned_mps = Eigen::Vector3d(0.0, -3.0, 0.0);
+  wind.mean_ned_mps = Eigen::Vector3d(0.0, -crosswind_mps, 0.0);
   wind.turbulence_std_mps = Eigen::Vector3d(0.5, 0.5, 0.2);
   wind.turbulence_time_constant_s = 2.0;
   wind.gusts = {sim::DiscreteGust{13.0, 2.0, Eigen::Vector3d(0.0, 4.0, 0.0)}};
@@ -284,12 +284,17 @@ ScenarioSetup gusty_crosswind_cruise_without_failure() {
 TEST(WithoutFeedback, AGustyCrosswindCruiseIdentifiesNothing) {
   // The vehicle crabs into the wind; the airframe estimate's flow is the GNSS velocity less
   // the wind the identifier learns. Taking the GNSS velocity for the flow instead, the
-  // crab read as 9.5 deg of sideslip and a healthy rudder was named stuck before 10 s.
-  ScenarioSetup setup = gusty_crosswind_cruise_without_failure();
-  const Flown f = fly_identified(setup);
-  EXPECT_EQ(f.faults.count, 0);
-  EXPECT_FALSE(f.result.summary.crashed);
-
+  // crab reads as sideslip (9.5 deg at 3 m/s, 15.5 at 5) and a healthy rudder is named
+  // stuck. Since the flow takes its vertical part from the GNSS vertical speed (2026-12-24)
+  // the one fit the 3 m/s crab still starts is dropped, so the check that the learned wind
+  // is what keeps the identifier quiet flies 5 m/s.
+  for (const double crosswind_mps : {3.0, 5.0}) {
+    SCOPED_TRACE(crosswind_mps);
+    const Flown f = fly_identified(gusty_crosswind_cruise_without_failure(crosswind_mps));
+    EXPECT_EQ(f.faults.count, 0);
+    EXPECT_FALSE(f.result.summary.crashed);
+  }
+  ScenarioSetup setup = gusty_crosswind_cruise_without_failure(5.0);
   setup.identification.residual.wind_time_constant_s = 0.0;
   const Flown unlearned = fly_identified(setup);
   EXPECT_GE(unlearned.faults.count, 1) << "without the learned wind the crab is no false report: the test proves nothing";
