@@ -152,6 +152,37 @@ TEST(RotorBorneLaw, TheMultirotorAttitudeSetpointDoesNotChaseTheWingsLiftAtTheMe
   EXPECT_GT(euler_rpy_from_quaternion(level).y(), 0.05);
 }
 
+// Nose down into 7 m/s of air the wing pushes down; that the law does take (asking for the
+// downforce levels the wanted force, a loop that settles), so the rotors carry it.
+TEST(RotorBorneLaw, TheMultirotorThrustCarriesTheWingsDownforceAtTheMeasuredPitch) {
+  const auto& vehicle = test::repository_vehicle();
+  const ControllerConfig config = test::repository_controller_config();
+  const AirframeAeroEstimate aero(vehicle, config.aero_estimate);
+  MissionTarget target;
+  target.phase = FlightPhase::kMultirotor;
+  target.position_ned_m = Eigen::Vector3d(0, 0, -10);  // holding
+  target.max_horizontal_speed_mps = config.multirotor.max_horizontal_speed_mps;
+  auto thrust_at_pitch = [&](double pitch_rad) {
+    FlightState s;
+    s.position_ned_m = Eigen::Vector3d(0, 0, -10);
+    s.airspeed_mps = 7.0;  // a 7 m/s headwind, holding over the ground
+    s.euler_rpy_rad = Eigen::Vector3d(0, pitch_rad, 0);
+    s.attitude = quaternion_from_euler_rpy(s.euler_rpy_rad);
+    s.body_to_ned = s.attitude.toRotationMatrix();
+    RotorBorneLaw law(config, vehicle, aero);
+    return -law.multirotor(s, target, config.dt_s).force_body_n.z();
+  };
+  // The airframe's vertical force (NED, down) nose down 0.2 rad, less level's.
+  const Eigen::Vector3d flow_ned(7, 0, 0);
+  const Eigen::Quaterniond nose_down = quaternion_from_euler_rpy(Eigen::Vector3d(0, -0.2, 0));
+  const double downforce_n = (nose_down * aero.estimate(nose_down.conjugate() * flow_ned, 7.0, Eigen::Vector3d::Zero()).force_body_n).z() -
+                             aero.estimate(flow_ned, 7.0, Eigen::Vector3d::Zero()).force_body_n.z();
+  ASSERT_GT(downforce_n, 5.0);  // the case is one where the wing matters
+  // The thrust along the tilted body makes the weight, the level lift's complement and the
+  // downforce: at least the downforce more than level.
+  EXPECT_GT(thrust_at_pitch(-0.2) - thrust_at_pitch(0.0), 0.9 * downforce_n);
+}
+
 TEST(TotalEnergy, AtTrimItAsksForDragAndTheTrimPitch) {
   const auto& vehicle = test::repository_vehicle();
   TotalEnergyController tecs(test::repository_controller_config().fixed_wing, vehicle.mass_kg, vehicle.gravity_mps2, 90.0);

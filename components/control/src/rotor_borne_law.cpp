@@ -41,8 +41,14 @@ Eigen::Vector3d RotorBorneLaw::multirotor_actuator_force_ned(const FlightState& 
   Eigen::Vector3d commanded_ground_velocity_ned_mps = s.velocity_ned_mps;
   commanded_ground_velocity_ned_mps.z() = velocity_setpoint_ned_mps.z();
   const Eigen::Vector3d air_ned_mps = air_velocity_ned_mps(commanded_ground_velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps);
-  const Eigen::Vector3d aero_ned_n =
+  Eigen::Vector3d aero_ned_n =
       level_to_ned * aero_.estimate(level_to_ned.transpose() * air_ned_mps, s.airspeed_mps, Eigen::Vector3d::Zero()).force_body_n;
+  // The downforce the present attitude adds is taken too, its lift never: through the
+  // thrust-vector law a downforce asks for a steeper force, which levels the body and
+  // takes the downforce away (a stable loop); a lift would tilt the force further.
+  const Eigen::Vector3d at_attitude_ned_n =
+      s.body_to_ned * aero_.estimate(s.body_to_ned.transpose() * air_ned_mps, s.airspeed_mps, Eigen::Vector3d::Zero()).force_body_n;
+  aero_ned_n.z() += std::max(0.0, at_attitude_ned_n.z() - aero_ned_n.z());
   return mass_kg_ * (accel_ned_mps2 - Eigen::Vector3d(0.0, 0.0, gravity_mps2_)) - aero_ned_n;
 }
 

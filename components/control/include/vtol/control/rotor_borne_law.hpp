@@ -60,7 +60,9 @@ class RotorBorneLaw {
   // loop gain of one once the wing carries much of the weight (braking at 7 m/s of airspeed,
   // the pitch setpoint swung 0.47 -> -0.03 rad within 0.1 s). At the measured vertical speed
   // it would cancel the wing's own heave damping. What pitch and heave add to the airframe's
-  // force is a disturbance the velocity loop and its integral take, as for any multirotor.
+  // force is a disturbance the velocity loop and its integral take, as for any multirotor,
+  // but for the downforce of the present attitude (nose down into the air), whose loop
+  // through the law is stable: it is added.
   Eigen::Vector3d multirotor_actuator_force_ned(const FlightState& state, const Eigen::Vector3d& velocity_setpoint_ned_mps,
                                                 const Eigen::Vector3d& accel_ned_mps2) const;
   // The setpoint's acceleration feedforward, low-passed (multirotor.feedforward_time_constant_s).
