@@ -121,29 +121,40 @@ TEST(WingBorneLaw, InACrosswindTheNoseCrabsIntoTheWind) {
               0.0, 1e-9);
 }
 
+// A rotor-borne hover at 10 m, pitched, moving north over the ground in 7 m/s of air.
+FlightState pitched_in_the_air(double pitch_rad, double north_mps) {
+  FlightState s;
+  s.position_ned_m = Eigen::Vector3d(0, 0, -10);
+  s.velocity_ned_mps = Eigen::Vector3d(north_mps, 0, 0);
+  s.airspeed_mps = 7.0;
+  s.euler_rpy_rad = Eigen::Vector3d(0, pitch_rad, 0);
+  s.attitude = quaternion_from_euler_rpy(s.euler_rpy_rad);
+  s.body_to_ned = s.attitude.toRotationMatrix();
+  return s;
+}
+
+// The multirotor law's command for one step from a fresh law, holding or flying to `to`.
+PhaseCommand multirotor_step(const FlightState& s, const Eigen::Vector3d& to) {
+  const ControllerConfig config = test::repository_controller_config();
+  const AirframeAeroEstimate aero(test::repository_vehicle(), config.aero_estimate);
+  MissionTarget target;
+  target.phase = FlightPhase::kMultirotor;
+  target.position_ned_m = to;
+  target.max_horizontal_speed_mps = config.multirotor.max_horizontal_speed_mps;
+  RotorBorneLaw law(config, test::repository_vehicle(), aero);
+  return law.multirotor(s, target, config.dt_s);
+}
+
 // Braking into a 4 m/s headwind at 3 m/s over the ground: the wing lifts more the more the
 // body pitches up. The multirotor law's attitude setpoint is the wanted force's direction;
 // it must not depend on the measured pitch through the airframe estimate, or the pitch-up
 // lifts, the lift tilts the force, and the setpoint runs away.
 TEST(RotorBorneLaw, TheMultirotorAttitudeSetpointDoesNotChaseTheWingsLiftAtTheMeasuredPitch) {
-  const auto& vehicle = test::repository_vehicle();
-  const ControllerConfig config = test::repository_controller_config();
-  const AirframeAeroEstimate aero(vehicle, config.aero_estimate);
-  MissionTarget target;
-  target.phase = FlightPhase::kMultirotor;
-  target.position_ned_m = Eigen::Vector3d(2, 0, -10);
-  target.max_horizontal_speed_mps = config.multirotor.max_horizontal_speed_mps;
+  const AirframeAeroEstimate aero(test::repository_vehicle(), test::repository_controller_config().aero_estimate);
   auto setpoint_at_pitch = [&](double pitch_rad) {
-    FlightState s;
-    s.position_ned_m = Eigen::Vector3d(0, 0, -10);
-    s.velocity_ned_mps = Eigen::Vector3d(3, 0, 0);
-    s.airspeed_mps = 7.0;
-    s.euler_rpy_rad = Eigen::Vector3d(0, pitch_rad, 0);
-    s.attitude = quaternion_from_euler_rpy(s.euler_rpy_rad);
-    s.body_to_ned = s.attitude.toRotationMatrix();
+    FlightState s = pitched_in_the_air(pitch_rad, 3.0);
     s.aero = aero.estimate(s.body_to_ned.transpose() * s.velocity_ned_mps * (7.0 / 3.0), 7.0, Eigen::Vector3d::Zero());
-    RotorBorneLaw law(config, vehicle, aero);
-    return law.multirotor(s, target, config.dt_s).attitude_setpoint;
+    return multirotor_step(s, Eigen::Vector3d(2, 0, -10)).attitude_setpoint;
   };
   const Eigen::Quaterniond level = setpoint_at_pitch(0.0);
   const Eigen::Quaterniond pitched = setpoint_at_pitch(0.3);
@@ -155,22 +166,10 @@ TEST(RotorBorneLaw, TheMultirotorAttitudeSetpointDoesNotChaseTheWingsLiftAtTheMe
 // Nose down into 7 m/s of air the wing pushes down; that the law does take (asking for the
 // downforce levels the wanted force, a loop that settles), so the rotors carry it.
 TEST(RotorBorneLaw, TheMultirotorThrustCarriesTheWingsDownforceAtTheMeasuredPitch) {
-  const auto& vehicle = test::repository_vehicle();
-  const ControllerConfig config = test::repository_controller_config();
-  const AirframeAeroEstimate aero(vehicle, config.aero_estimate);
-  MissionTarget target;
-  target.phase = FlightPhase::kMultirotor;
-  target.position_ned_m = Eigen::Vector3d(0, 0, -10);  // holding
-  target.max_horizontal_speed_mps = config.multirotor.max_horizontal_speed_mps;
+  const AirframeAeroEstimate aero(test::repository_vehicle(), test::repository_controller_config().aero_estimate);
+  // A 7 m/s headwind, holding over the ground.
   auto thrust_at_pitch = [&](double pitch_rad) {
-    FlightState s;
-    s.position_ned_m = Eigen::Vector3d(0, 0, -10);
-    s.airspeed_mps = 7.0;  // a 7 m/s headwind, holding over the ground
-    s.euler_rpy_rad = Eigen::Vector3d(0, pitch_rad, 0);
-    s.attitude = quaternion_from_euler_rpy(s.euler_rpy_rad);
-    s.body_to_ned = s.attitude.toRotationMatrix();
-    RotorBorneLaw law(config, vehicle, aero);
-    return -law.multirotor(s, target, config.dt_s).force_body_n.z();
+    return -multirotor_step(pitched_in_the_air(pitch_rad, 0.0), Eigen::Vector3d(0, 0, -10)).force_body_n.z();
   };
   // The airframe's vertical force (NED, down) nose down 0.2 rad, less level's.
   const Eigen::Vector3d flow_ned(7, 0, 0);
