@@ -30,26 +30,24 @@ RotorBorneLaw::RotorBorneLaw(const ControllerConfig& config, const vehicle::Vehi
   max_thrust_n_ = config.multirotor.max_thrust_fraction * rotors_total_max_thrust_n(vehicle);
 }
 
-Eigen::Vector3d RotorBorneLaw::actuator_force_ned(const FlightState& s, const Eigen::Vector3d& accel_ned_mps2) const {
+Eigen::Vector3d RotorBorneLaw::actuator_force_ned(const Eigen::Vector3d& accel_ned_mps2, const Eigen::Vector3d& aero_force_ned_n) const {
   // m a = F_act + F_aero + m g  =>  F_act = m (a - g) - F_aero.
-  return mass_kg_ * (accel_ned_mps2 - Eigen::Vector3d(0.0, 0.0, gravity_mps2_)) - s.body_to_ned * s.aero.force_body_n;
+  return mass_kg_ * (accel_ned_mps2 - Eigen::Vector3d(0.0, 0.0, gravity_mps2_)) - aero_force_ned_n;
 }
 
-Eigen::Vector3d RotorBorneLaw::multirotor_actuator_force_ned(const FlightState& s, const Eigen::Vector3d& velocity_setpoint_ned_mps,
-                                                             const Eigen::Vector3d& accel_ned_mps2) const {
-  const Eigen::Matrix3d level_to_ned = quaternion_from_euler_rpy(Eigen::Vector3d(0.0, 0.0, s.yaw_rad())).toRotationMatrix();
+Eigen::Vector3d RotorBorneLaw::multirotor_aero_force_ned(const FlightState& s, const Eigen::Vector3d& velocity_setpoint_ned_mps) const {
   Eigen::Vector3d commanded_ground_velocity_ned_mps = s.velocity_ned_mps;
   commanded_ground_velocity_ned_mps.z() = velocity_setpoint_ned_mps.z();
   const Eigen::Vector3d air_ned_mps = air_velocity_ned_mps(commanded_ground_velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps);
-  Eigen::Vector3d aero_ned_n =
-      level_to_ned * aero_.estimate(level_to_ned.transpose() * air_ned_mps, s.airspeed_mps, Eigen::Vector3d::Zero()).force_body_n;
+  const auto force_at = [&](const Eigen::Matrix3d& body_to_ned) -> Eigen::Vector3d {
+    return body_to_ned * aero_.estimate(body_to_ned.transpose() * air_ned_mps, s.airspeed_mps, Eigen::Vector3d::Zero()).force_body_n;
+  };
+  Eigen::Vector3d aero_ned_n = force_at(quaternion_from_euler_rpy(Eigen::Vector3d(0.0, 0.0, s.yaw_rad())).toRotationMatrix());
   // The downforce the present attitude adds is taken too, its lift never: through the
   // thrust-vector law a downforce asks for a steeper force, which levels the body and
   // takes the downforce away (a stable loop); a lift would tilt the force further.
-  const Eigen::Vector3d at_attitude_ned_n =
-      s.body_to_ned * aero_.estimate(s.body_to_ned.transpose() * air_ned_mps, s.airspeed_mps, Eigen::Vector3d::Zero()).force_body_n;
-  aero_ned_n.z() += std::max(0.0, at_attitude_ned_n.z() - aero_ned_n.z());
-  return mass_kg_ * (accel_ned_mps2 - Eigen::Vector3d(0.0, 0.0, gravity_mps2_)) - aero_ned_n;
+  aero_ned_n.z() += std::max(0.0, force_at(s.body_to_ned).z() - aero_ned_n.z());
+  return aero_ned_n;
 }
 
 PhaseCommand RotorBorneLaw::multirotor(const FlightState& s, const MissionTarget& target, double dt_s) {
@@ -75,7 +73,7 @@ PhaseCommand RotorBorneLaw::multirotor(const FlightState& s, const MissionTarget
   // the body far (the tilt is the force's direction); at ground contact the accelerometer's
   // impulse would ask for a tilt the gear then fights. Land near level.
   const double max_tilt_rad = target.descend ? std::min(multirotor_.max_tilt_rad, landing_.max_tilt_rad) : multirotor_.max_tilt_rad;
-  const ThrustVectorCommand tv = thrust_vector_command(multirotor_actuator_force_ned(s, v_sp, a_sp), target.yaw_rad, s.attitude,
+  const ThrustVectorCommand tv = thrust_vector_command(actuator_force_ned(a_sp, multirotor_aero_force_ned(s, v_sp)), target.yaw_rad, s.attitude,
                                                        {max_tilt_rad, min_thrust_n_, max_thrust_n_});
   out.force_body_n = Eigen::Vector3d(0.0, 0.0, -tv.thrust_n);
   out.attitude_setpoint = tv.attitude_setpoint;
@@ -149,7 +147,7 @@ PhaseCommand RotorBorneLaw::transition(const FlightState& s, const MissionTarget
 
   // Actuator force in body axes: x and z to the rotors, y flown by the roll above. Rotors
   // cannot push the vehicle down, and together make at most max_thrust.
-  Eigen::Vector3d f = s.body_to_ned.transpose() * actuator_force_ned(s, a_sp);
+  Eigen::Vector3d f = s.body_to_ned.transpose() * actuator_force_ned(a_sp, s.body_to_ned * s.aero.force_body_n);
   f.y() = 0.0;
   f.z() = std::min(f.z(), 0.0);
   if (f.norm() > max_thrust_n_) f *= max_thrust_n_ / f.norm();

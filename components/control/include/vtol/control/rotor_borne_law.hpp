@@ -52,9 +52,10 @@ class RotorBorneLaw {
   void set_velocity_integral(const Eigen::Vector3d& integral_ned_mps2) { velocity_.reset(integral_ned_mps2); }
 
  private:
-  Eigen::Vector3d actuator_force_ned(const FlightState& state, const Eigen::Vector3d& accel_ned_mps2) const;
-  // The same for the multirotor law, whose attitude is the force's direction: the airframe
-  // force it subtracts is taken at the level attitude of the present heading and at the
+  // The actuators' force that makes `accel_ned_mps2` beside the airframe's own force.
+  Eigen::Vector3d actuator_force_ned(const Eigen::Vector3d& accel_ned_mps2, const Eigen::Vector3d& aero_force_ned_n) const;
+  // The airframe force the multirotor law subtracts. Its attitude is the force's direction,
+  // so the force is taken at the level attitude of the present heading and at the
   // commanded vertical speed, a feedforward. At the measured attitude, a pitch-up into the
   // air adds wing lift, which tilts the wanted force further, which pitches up more: past a
   // loop gain of one once the wing carries much of the weight (braking at 7 m/s of airspeed,
@@ -62,9 +63,9 @@ class RotorBorneLaw {
   // it would cancel the wing's own heave damping. What pitch and heave add to the airframe's
   // force is a disturbance the velocity loop and its integral take, as for any multirotor,
   // but for the downforce of the present attitude (nose down into the air), whose loop
-  // through the law is stable: it is added.
-  Eigen::Vector3d multirotor_actuator_force_ned(const FlightState& state, const Eigen::Vector3d& velocity_setpoint_ned_mps,
-                                                const Eigen::Vector3d& accel_ned_mps2) const;
+  // through the law is stable: it is added. (The transition law takes the state's estimate:
+  // its pitch is the wing trim's, not the force's direction.)
+  Eigen::Vector3d multirotor_aero_force_ned(const FlightState& state, const Eigen::Vector3d& velocity_setpoint_ned_mps) const;
   // The setpoint's acceleration feedforward, low-passed (multirotor.feedforward_time_constant_s).
   Eigen::Vector3d smooth_feedforward(const Eigen::Vector3d& accel_ff_ned_mps2, double dt_s);
 
