@@ -54,6 +54,10 @@ residual:
   wind_hypotheses: true               # an unseen gust (air velocity along body y, z that GNSS
                                       # and pitot do not show) competes with every actuator:
                                       # a change a gust explains better names nothing
+  further_fault:                      # a second actuator, named while another already is: after
+    fit_window_s: 0.3                 # a failure the vehicle flies near saturation, where the model
+    min_explained_fraction: 0.9       # is poorest, and two failures are far rarer than one (fits
+    min_confidence: 0.8               # on 0.1 s named healthy ailerons in gusty cruise, 0.79-0.87)
 
 # The same residual rotor-borne (hover, slow legs), for rotors and tilts without feedback:
 # in hover the surfaces move no air, so they are no candidates there. A lost or weakened
@@ -86,6 +90,10 @@ hover_residual:
   resume_after_dropped_fit: false     # resumed, the gusty hover's extra fits named a healthy
                                       # tilt 20 s after the right report (seeds 5 and 7)
   wind_hypotheses: true
+  further_fault:                      # as wing-borne (a 2-sample fit named a healthy tilt stuck
+    fit_window_s: 0.1                 # 0.9 s after a rotor loss in the gusty hover, explaining
+    min_explained_fraction: 0.9       # 0.79 of the change)
+    min_confidence: 0.8
   # After a report the value is refitted (a stuck tilt still slewing to where it stuck, no
   # faster than its slew limit; a rotor still spinning down) and re-reported when it moved
   # this much.

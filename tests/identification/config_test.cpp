@@ -55,6 +55,17 @@ TEST(IdentificationConfig, TheAlarmsBlockIsChecked) {
   EXPECT_NE(error_of(repository_text_with("  start_fraction: 0.5", "  start_fractoin: 0.5")).find("start_fractoin"), std::string::npos);
 }
 
+TEST(IdentificationConfig, TheFurtherFaultBarIsNoLowerThanTheFirst) {
+  const ResidualConfig& r = repository_config().residual;
+  EXPECT_GE(r.further_fault.fit_window_s, r.fit_window_s);
+  EXPECT_GE(r.further_fault.min_confidence, r.min_confidence);
+  EXPECT_NE(error_of(repository_text_with("    fit_window_s: 0.3 ", "    fit_window_s: 2.0 ")).find("residual.further_fault.fit_window_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("    min_confidence: 0.8 ", "    min_confidence: 0.1 ")).find("residual.further_fault.min_confidence"),
+            std::string::npos);
+  EXPECT_NE(error_of(repository_text_with("  further_fault:", "  further_falt:")).find("further_falt"), std::string::npos);
+}
+
 TEST(IdentificationConfig, HoverBlockIsCheckedLikeTheWingBorneOne) {
   const IdentificationConfig& c = repository_config();
   EXPECT_LT(c.hover.max_ground_speed_mps, c.residual.min_airspeed_mps) << "the two paths never overlap";

@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "support.hpp"
 
@@ -99,11 +101,18 @@ struct SideGust {
   }
 };
 
-// Flies `duration_s`; from `onset_s` on, actuator `stuck` stays at `stuck_rad`, and its
-// command runs away at `runaway_radps` (an allocator driving it to make up for it).
-Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset_s = 0.0, double stuck_rad = 0.0,
-            HeardAlarm alarm = {}, const IdentificationConfig& config = repository_config(), SideGust gust = {},
-            double runaway_radps = 0.0) {
+// An actuator physically held at `rad` from `onset_s` until `until_s`.
+struct Stuck {
+  int actuator = -1;
+  double onset_s = 0.0;
+  double rad = 0.0;
+  double until_s = std::numeric_limits<double>::infinity();
+};
+
+// Flies `duration_s` with the actuators of `stuck` held as they say; the first one's command
+// runs away from its onset at `runaway_radps` (an allocator driving it to make up for it).
+Outcome fly_stuck(double duration_s, double airspeed_mps, const std::vector<Stuck>& stuck, HeardAlarm alarm = {},
+                  const IdentificationConfig& config = repository_config(), SideGust gust = {}, double runaway_radps = 0.0) {
   SyntheticCruise plant;
   FaultIdentifier identifier(tiltrotor(), config, kDtS);
   identifier.reset(plant.trim());
@@ -113,17 +122,29 @@ Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset
   const int steps = static_cast<int>(std::lround(duration_s / kDtS));
   for (int k = 1; k <= steps; ++k) {
     ActuatorVector actual = servos.step(command);
-    if (stuck >= 0 && k * kDtS >= onset_s) actual[stuck] = stuck_rad;
+    for (const Stuck& h : stuck) {
+      if (k * kDtS >= h.onset_s && k * kDtS < h.until_s) actual[h.actuator] = h.rad;
+    }
     const sensing::SensorSample& s = plant.step(actual, airspeed_mps, gust.at(k * kDtS));
     if (alarm.heard_s >= 0.0 && std::abs(s.time_s - alarm.heard_s) < 0.5 * kDtS) identifier.on_alarm("roll_rate", true, alarm.onset_s);
     identifier.update({&s, command, plant.dynamic_pressure_pa(airspeed_mps)});
     command = plant.command(s.time_s);
-    if (stuck >= 0 && runaway_radps != 0.0 && s.time_s >= onset_s) {
-      const vehicle::ActuatorInfo& a = tiltrotor().actuators[static_cast<std::size_t>(stuck)];
-      command[stuck] = std::clamp(stuck_rad + runaway_radps * (s.time_s - onset_s), a.min, a.max);
+    if (!stuck.empty() && runaway_radps != 0.0 && s.time_s >= stuck.front().onset_s) {
+      const Stuck& h = stuck.front();
+      const vehicle::ActuatorInfo& a = tiltrotor().actuators[static_cast<std::size_t>(h.actuator)];
+      command[h.actuator] = std::clamp(h.rad + runaway_radps * (s.time_s - h.onset_s), a.min, a.max);
     }
   }
   return {identifier.faults(), identifier.diagnostics()};
+}
+
+// Flies `duration_s`; from `onset_s` on, actuator `stuck` (if any) stays at `stuck_rad`.
+Outcome fly(double duration_s, double airspeed_mps, int stuck = -1, double onset_s = 0.0, double stuck_rad = 0.0,
+            HeardAlarm alarm = {}, const IdentificationConfig& config = repository_config(), SideGust gust = {},
+            double runaway_radps = 0.0) {
+  std::vector<Stuck> held;
+  if (stuck >= 0) held.push_back({stuck, onset_s, stuck_rad});
+  return fly_stuck(duration_s, airspeed_mps, held, alarm, config, gust, runaway_radps);
 }
 
 TEST(FaultIdentifier, StuckAileronIsNamedByTheWrenchResidual) {
@@ -243,6 +264,51 @@ TEST(FaultIdentifier, AnAlarmAloneNamesNothing) {
   const Outcome o = fly(15.0, 18.0, -1, 0.0, 0.0, {10.0, 9.8});
   EXPECT_EQ(o.faults.count, 0);
   EXPECT_EQ(o.diagnostics.alarm_starts, 0);
+}
+
+}  // namespace
+}  // namespace vtol::identification::test
+
+namespace vtol::identification::test {
+namespace {
+
+// The further-fault block set to the block's own thresholds: a second actuator is named on
+// the evidence a first one needs.
+IdentificationConfig without_further_fault_bar() {
+  IdentificationConfig c = repository_config();
+  c.residual.further_fault = {c.residual.fit_window_s, c.residual.min_explained_fraction, c.residual.min_confidence};
+  return c;
+}
+
+TEST(FaultIdentifier, ASecondFailureIsNamedOnTheLongerFit) {
+  // The elevator sticks, then the left aileron: both are named, the second no sooner than
+  // the further-fault fit window after its onset.
+  const std::vector<Stuck> both = {{10, 3.0, 0.105}, {8, 6.5, 0.26}};
+  const Outcome o = fly_stuck(9.0, 18.0, both);
+  ASSERT_EQ(o.faults.count, 2);
+  EXPECT_EQ(o.faults.faults[0].actuator, 10);
+  EXPECT_EQ(o.faults.faults[1].actuator, 8);
+  EXPECT_NEAR(o.faults.faults[1].value, 0.26, 0.02);
+  const ResidualConfig& c = repository_config().residual;
+  EXPECT_GE(o.faults.faults[1].detected_time_s, 6.5 + c.further_fault.fit_window_s);
+  // The block's own fit names it sooner.
+  const Outcome bare = fly_stuck(9.0, 18.0, both, {}, without_further_fault_bar());
+  ASSERT_EQ(bare.faults.count, 2);
+  EXPECT_LT(bare.faults.faults[1].detected_time_s, o.faults.faults[1].detected_time_s);
+}
+
+TEST(FaultIdentifier, AShortDisturbanceAfterAFailureNamesNoSecondActuator) {
+  // After the elevator sticks, the left aileron is held for 0.15 s and then moves as
+  // commanded again (a wrench the model misses for a moment): a fit over the first fit
+  // window alone takes it for a stuck aileron; the further-fault fit sees it end.
+  const std::vector<Stuck> blip = {{10, 3.0, 0.105}, {8, 6.5, 0.26, 6.65}};
+  const Outcome bare = fly_stuck(8.0, 18.0, blip, {}, without_further_fault_bar());
+  ASSERT_EQ(bare.faults.count, 2);  // the case bites
+  EXPECT_EQ(bare.faults.faults[1].actuator, 8);
+  const Outcome o = fly_stuck(8.0, 18.0, blip);
+  ASSERT_EQ(o.faults.count, 1);
+  EXPECT_EQ(o.faults.faults[0].actuator, 10);
+  EXPECT_GE(o.diagnostics.further_fault_drops, 1);
 }
 
 }  // namespace

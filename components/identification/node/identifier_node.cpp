@@ -154,7 +154,8 @@ int IdentifierNode::finish() {
   host_.log().info(std::to_string(identifier_.faults().count) + " fault(s) identified, " + std::to_string(report_id_) +
                    " report(s), " + std::to_string(d.triggers) + " residual trigger(s) (" + std::to_string(d.alarm_starts) +
                    " started by an alarm), " +
-                   std::to_string(d.dropped_fits) + " dropped (" + std::to_string(d.wind_explained_fits) + " explained by wind), " + std::to_string(d.rejected_samples) + " rejected sample(s), " +
+                   std::to_string(d.dropped_fits) + " dropped (" + std::to_string(d.wind_explained_fits) + " explained by wind, " +
+                   std::to_string(d.further_fault_drops) + " a second actuator on too little evidence), " + std::to_string(d.rejected_samples) + " rejected sample(s), " +
                    std::to_string(rejected_commands_) + " rejected command(s), " + std::to_string(rejected_alarms_) +
                    " rejected alarm(s), " + std::to_string(late_alarms_) + " late alarm(s)");
   return 0;

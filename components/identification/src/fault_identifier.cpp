@@ -251,6 +251,7 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
     p.fit.start(candidates);
     p.fit_start_s = time_s;
     p.fit_by_alarm = by_alarm;
+    p.further_held = false;
     p.fitting = true;
     alarms_.use_raises();
   }
@@ -266,15 +267,18 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   // A corroborated fit is accepted on the path's own thresholds: accepted on lower ones
   // (0.6 / 0.15), a gusty hover named a healthy tilt (docs/IDENTIFICATION.md).
   const FitDecision d = p.fit.decide();
+  const bool accepted = accepts(p, d, elapsed_s);
+  p.further_held = p.further_held || (d.accepted && !accepted);
   const bool corroborated = p.fit_by_alarm || alarms_.corroborates(time_s);
   const bool out_of_time = elapsed_s + 0.5 * dt_s_ >= p.config.max_fit_window_s;
   // A change an unseen gust explains best is dropped at once: fitted on, a healthy surface
   // the controller drives against the gust takes the gust's time course and looks stuck.
-  if (!d.accepted && !out_of_time && !d.wind_explained) return;
+  if (!accepted && !out_of_time && !d.wind_explained) return;
   diagnostics_.last_decision = d;
+  diagnostics_.last_decision.accepted = accepted;
   p.fitting = false;
   diagnostics_.fitting = false;
-  if (d.accepted) {
+  if (accepted) {
     const std::uint32_t evidence = kEvidenceWrenchResidual | (corroborated ? kEvidenceDetectorAlarm : 0u);
     // Rotor-borne the fit decides within the spin-down: the efficiency is the latest
     // sample's (the follow below refits it as it settles).
@@ -291,6 +295,7 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   } else {
     ++diagnostics_.dropped_fits;
     if (d.wind_explained) ++diagnostics_.wind_explained_fits;
+    if (p.further_held) ++diagnostics_.further_fault_drops;
     if (p.config.resume_after_dropped_fit) {
       p.trigger.resume();  // no fault: listen again at once, from the residual as it is now
       return;
@@ -298,6 +303,19 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
   }
   p.hold_until_s = time_s + p.config.rearm_hold_s;
   p.trigger.restart();
+}
+
+// The block's thresholds name a first fault and refit a named one; another actuator needs
+// the further-fault bar (identification_config.hpp).
+bool FaultIdentifier::accepts(const ResidualPath& p, const FitDecision& d, double elapsed_s) const {
+  if (!d.accepted) return false;
+  for (int i = 0; i < faults_.count; ++i) {
+    if (faults_.faults[static_cast<std::size_t>(i)].actuator == d.actuator) return true;  // a value update
+  }
+  if (faults_.count == 0) return true;
+  const ResidualConfig::FurtherFault& f = p.config.further_fault;
+  return elapsed_s + 0.5 * dt_s_ >= f.fit_window_s && d.explained_fraction >= f.min_explained_fraction &&
+         d.confidence >= f.min_confidence;
 }
 
 void FaultIdentifier::learn_wind(const sensing::SensorSample& s) {

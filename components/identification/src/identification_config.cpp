@@ -14,7 +14,7 @@ ResidualConfig parse_residual(const ConfigNode& r, const std::string& block, std
   std::vector<std::string> keys = {"window_s", "force_scale_n", "moment_scale_nm", "baseline_time_constant_s",
                                    "baseline_delay_s", "trigger_threshold", "trigger_persistence_s", "fit_window_s",
                                    "max_fit_window_s", "min_explained_fraction", "min_confidence",
-                                   "lock_range_margin_rad", "loss_efficiency_margin", "rearm_hold_s", "wind_hypotheses", "resume_after_dropped_fit"};
+                                   "lock_range_margin_rad", "loss_efficiency_margin", "rearm_hold_s", "wind_hypotheses", "resume_after_dropped_fit", "further_fault"};
   keys.insert(keys.end(), extra.begin(), extra.end());
   r.allow_only(keys);
   ResidualConfig rc;
@@ -39,6 +39,14 @@ ResidualConfig parse_residual(const ConfigNode& r, const std::string& block, std
   rc.rearm_hold_s = r.get_double_in("rearm_hold_s", 0.0, 60.0);
   rc.wind_hypotheses = r.get_bool("wind_hypotheses");
   rc.resume_after_dropped_fit = r.get_bool("resume_after_dropped_fit");
+  const ConfigNode f = r["further_fault"];
+  f.allow_only({"fit_window_s", "min_explained_fraction", "min_confidence"});
+  rc.further_fault.fit_window_s = f.get_positive("fit_window_s");
+  if (rc.further_fault.fit_window_s < rc.fit_window_s || rc.further_fault.fit_window_s > rc.max_fit_window_s) {
+    f.fail("fit_window_s", "must lie between the block's fit_window_s and max_fit_window_s");
+  }
+  rc.further_fault.min_explained_fraction = f.get_double_in("min_explained_fraction", rc.min_explained_fraction, 1.0);
+  rc.further_fault.min_confidence = f.get_double_in("min_confidence", rc.min_confidence, 1.0);
   return rc;
 }
 

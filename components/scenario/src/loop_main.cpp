@@ -108,8 +108,10 @@ int main(int argc, char** argv) {
                     vtol::evidence_text(f.evidence).c_str());
       }
       const vtol::identification::IdentifierDiagnostics& d = id->diagnostics();
-      std::printf("  identifier: %d faults, %d residual triggers (%d started by an alarm), %d dropped (%d explained by wind), %llu rejected samples\n",
-                  found.count, d.triggers, d.alarm_starts, d.dropped_fits, d.wind_explained_fits, static_cast<unsigned long long>(d.rejected_samples));
+      std::printf("  identifier: %d faults, %d residual triggers (%d started by an alarm), %d dropped (%d explained by wind, %d a second "
+                  "actuator on too little evidence), %llu rejected samples\n",
+                  found.count, d.triggers, d.alarm_starts, d.dropped_fits, d.wind_explained_fits, d.further_fault_drops,
+                  static_cast<unsigned long long>(d.rejected_samples));
     }
     for (const CriterionVerdict& v : s.verdicts) {
       if (!v.passed) std::printf("  failed %s: %.3f (bound %.3f)\n", v.criterion, v.value, v.bound);

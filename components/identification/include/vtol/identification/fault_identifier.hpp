@@ -48,6 +48,7 @@ struct IdentifierDiagnostics {
   int alarm_starts = 0;             // ... of them, fits an alarm's raise started below the threshold
   int dropped_fits = 0;             // triggers no hypothesis explained
   int wind_explained_fits = 0;      // ... of them, fits an unseen wind change explained best
+  int further_fault_drops = 0;      // ... of them, fits that named a second actuator on too little evidence
   FitDecision last_decision;        // of the latest finished fit
   std::uint64_t rejected_samples = 0;
 };
@@ -95,6 +96,7 @@ class FaultIdentifier {
     bool fitting = false;
     double fit_start_s = 0.0;
     bool fit_by_alarm = false;      // the running fit was started by an alarm's raise
+    bool further_held = false;      // ... named a second actuator the further-fault bar held back
     double hold_until_s = -1.0;
   };
   // A value the rotor-borne path reported, refitted from the residual (exponential sums).
@@ -117,6 +119,7 @@ class FaultIdentifier {
   Regime regime(const sensing::SensorSample& sample);
   void update_residual_path(const IdentifierInput& input, double time_s);
   void run_path(ResidualPath& path, const IdentifierInput& input, double time_s, std::uint32_t candidates);
+  bool accepts(const ResidualPath& path, const FitDecision& decision, double elapsed_s) const;
   void follow(const ResidualPath& path, double time_s);
   bool still_moving(double value, double time_s, double threshold);
   void sleep(ResidualPath& path);

@@ -46,6 +46,14 @@ struct ResidualConfig {
   bool wind_hypotheses = false;     // an unseen gust competes with the actuators (signature_fit.hpp)
   bool resume_after_dropped_fit = false;  // re-arm at once from the residual as it is (else
                                           // rearm_hold_s and a baseline warm-up)
+  // A fit naming another actuator than those already named (a second failure) is accepted
+  // only on more evidence: after a failure the vehicle flies near saturation, where the
+  // effectiveness model is poorest, and two failures within a flight are far rarer than one.
+  struct FurtherFault {
+    double fit_window_s = 0.0;            // fitted over at least this long
+    double min_explained_fraction = 0.0;  // ... and accepted only above these
+    double min_confidence = 0.0;
+  } further_fault;
   // A fitted loss leaving more than this is no loss (feedback.rotor_loss.max_thrust_ratio:
   // what the feedback path cannot see either; a fit of a gust as "efficiency 1" is none).
   double max_loss_efficiency = 1.0;
