@@ -188,6 +188,12 @@ INSTANTIATE_TEST_SUITE_P(
         Failure{"rear_right_tilt_back_gusty_seed5",
                 {"hover_tilt_lock", "gusty_hover", "  - {actuator: tilt_rear_right, kind: lock, angle_rad: -0.2, at_time_s: 6.1}\n", 5},
                 0.035, 0.3, false},
+        // The allocator shuts the stuck tilt's rotor off 0.4 s after the onset: the angle is
+        // then unseen, and the follow must keep what it saw (it ran on to the stop, 1.73 rad,
+        // and the flight crashed at 7.1 s).
+        Failure{"front_right_tilt_forward_rotor_shut_off",
+                {"hover_tilt_lock", "", "  - {actuator: tilt_front_right, kind: lock, angle_rad: 0.7853, at_time_s: 5.0}\n", 42},
+                0.035, 0.2, true},
         Failure{"front_left_tilt_forward_seed1234",
                 {"hover_tilt_lock", "", "  - {actuator: tilt_front_left, kind: lock, angle_rad: 0.6, at_time_s: 5.2}\n", 1234},
                 0.035, 0.2, false}),

@@ -357,6 +357,18 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
   // The residual is measured against the reported value (state_ holds it): y is the
   // hypothesis' own variable, the stuck angle's or the remaining efficiency's wrench.
   if (a.kind == vehicle::ActuatorKind::kTilt) {
+    // A tilt moves nothing while its rotor is (almost) idle (the candidates' rule): its angle
+    // cannot be seen, so the follow pauses, its fit kept, and the angle stays where it was
+    // last seen (fitted on, the fit lost what it knew and the angle ran at the slew rate to
+    // the stop; reported ahead, it kept the rate of a servo that may have arrived).
+    if (state_[vehicle_.thrust_index(rotor)] < config_.rotor_loss.min_expected_thrust_n) {
+      --follow_.samples;
+      follow_.rate_radps = 0.0;
+      if (follow_.samples > 0 && std::abs(follow_.angle_rad - f->value) >= config_.hover.follow_update_rad) {
+        record(i, FaultKind::kLock, follow_.angle_rad, f->confidence, time_s, kEvidenceWrenchResidual);
+      }
+      return;
+    }
     Wrench pv, qv, y;
     tilts_.terms(rotor, state_[vehicle_.thrust_index(rotor)], state_[i], change, pv, qv, y);
     follow_.tilt.scale(1.0 - alpha);
