@@ -123,7 +123,18 @@ else
   runs=("$knowledge")
 fi
 
-# One DDS domain per run of this script, so parallel runs never meet.
+# One DDS domain per run of this script, so parallel runs never meet: the first free one
+# from a random start, claimed by a lock every process of the run holds (the tests claim the
+# same files); a random choice alone let two runs share a domain.
+if [[ -z "${VTOL_DOMAIN_ID:-}" ]]; then
+  domain_start=$RANDOM
+  for ((domain_k = 0; domain_k < 200; ++domain_k)); do
+    domain_try=$(( (domain_start + domain_k) % 200 + 20 ))
+    exec {domain_lock_fd}>>"/tmp/vtol-dds-domain-$domain_try.lock" || continue
+    if flock -n "$domain_lock_fd"; then VTOL_DOMAIN_ID=$domain_try; break; fi
+    exec {domain_lock_fd}>&-
+  done
+fi
 export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$(( (RANDOM % 200) + 20 ))}
 
 # Every process of the run with its own identity (deploy/component.sh reads VTOL_SECURITY).

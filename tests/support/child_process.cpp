@@ -3,12 +3,14 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace vtol::testing {
@@ -111,7 +113,21 @@ bool ChildProcess::running() { return pid_ > 0 && !wait(std::chrono::millisecond
 std::string bin_path(const std::string& name) { return std::string(VTOL_BIN_DIR) + "/" + name; }
 
 int isolate_dds_domain() {
-  static const int domain = 1 + static_cast<int>(getpid() % 230);
+  // The first free domain from pid % 230 on, claimed by a lock this process holds until it
+  // exits (deploy/run.sh claims the same files): two parallel tests whose pids differed by a
+  // multiple of 230 shared a domain, and each plant waited for the other's components.
+  static const int domain = [] {
+    const int start = static_cast<int>(getpid() % 230);
+    for (int k = 0; k < 230; ++k) {
+      const int d = 1 + (start + k) % 230;
+      const std::string lock = "/tmp/vtol-dds-domain-" + std::to_string(d) + ".lock";
+      const int fd = open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+      if (fd < 0) continue;
+      if (flock(fd, LOCK_EX | LOCK_NB) == 0) return d;  // fd left open: the claim lasts the process
+      close(fd);
+    }
+    return 1 + start;  // every domain claimed: share one rather than fail
+  }();
   setenv("VTOL_DOMAIN_ID", std::to_string(domain).c_str(), 1);
   return domain;
 }
