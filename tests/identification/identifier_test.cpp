@@ -266,12 +266,6 @@ TEST(FaultIdentifier, AnAlarmAloneNamesNothing) {
   EXPECT_EQ(o.diagnostics.alarm_starts, 0);
 }
 
-}  // namespace
-}  // namespace vtol::identification::test
-
-namespace vtol::identification::test {
-namespace {
-
 // The further-fault block set to the block's own thresholds: a second actuator is named on
 // the evidence a first one needs.
 IdentificationConfig without_further_fault_bar() {

@@ -158,6 +158,10 @@ void FaultIdentifier::sleep_residual_paths() {
   diagnostics_.change_norm = 0.0;
 }
 
+bool FaultIdentifier::rotor_idle(int rotor) const {
+  return state_[vehicle_.thrust_index(rotor)] < config_.rotor_loss.min_expected_thrust_n;
+}
+
 std::uint32_t FaultIdentifier::residual_candidates(const sensing::SensorSample& s, bool rotor_borne) const {
   std::uint32_t mask = 0;
   for (int i = 0; i < kActuatorCount; ++i) {
@@ -167,10 +171,7 @@ std::uint32_t FaultIdentifier::residual_candidates(const sensing::SensorSample& 
     // Rotor-borne the surfaces move (almost) no air: no signature to fit.
     if (rotor_borne && a.kind == vehicle::ActuatorKind::kSurface) continue;
     // A tilt moves nothing while its rotor is (almost) idle: no signature to fit.
-    if (a.kind == vehicle::ActuatorKind::kTilt &&
-        state_[vehicle_.thrust_index(a.component)] < config_.rotor_loss.min_expected_thrust_n) {
-      continue;
-    }
+    if (a.kind == vehicle::ActuatorKind::kTilt && rotor_idle(a.component)) continue;
     mask |= 1u << i;
   }
   return mask;
@@ -309,10 +310,7 @@ void FaultIdentifier::run_path(ResidualPath& p, const IdentifierInput& input, do
 // the further-fault bar (identification_config.hpp).
 bool FaultIdentifier::accepts(const ResidualPath& p, const FitDecision& d, double elapsed_s) const {
   if (!d.accepted) return false;
-  for (int i = 0; i < faults_.count; ++i) {
-    if (faults_.faults[static_cast<std::size_t>(i)].actuator == d.actuator) return true;  // a value update
-  }
-  if (faults_.count == 0) return true;
+  if (faults_.count == 0 || faults_.find(d.actuator) != nullptr) return true;  // a first fault, or a value update
   const ResidualConfig::FurtherFault& f = p.config.further_fault;
   return elapsed_s + 0.5 * dt_s_ >= f.fit_window_s && d.explained_fraction >= f.min_explained_fraction &&
          d.confidence >= f.min_confidence;
@@ -350,6 +348,17 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
   const int i = follow_.actuator;
   const vehicle::ActuatorInfo& a = vehicle_.actuators[static_cast<std::size_t>(i)];
   const int rotor = a.component;
+  // A tilt moves nothing while its rotor is (almost) idle (the candidates' rule): its angle
+  // cannot be seen, so the follow pauses, its fit kept, and the angle stays where it was
+  // last seen (fitted on, the fit lost what it knew and the angle ran at the slew rate to
+  // the stop; reported ahead, it kept the rate of a servo that may have arrived).
+  if (a.kind == vehicle::ActuatorKind::kTilt && rotor_idle(rotor)) {
+    follow_.rate_radps = 0.0;
+    if (follow_.samples > 0 && std::abs(follow_.angle_rad - f->value) >= config_.hover.follow_update_rad) {
+      record(i, FaultKind::kLock, follow_.angle_rad, f->confidence, time_s, kEvidenceWrenchResidual);
+    }
+    return;
+  }
   const Wrench change = *latest_residual_ - follow_.baseline;
   const Eigen::Matrix<double, 6, 1>& w = p.trigger.weights();
   const double alpha = 1.0 - std::exp(-dt_s_ / config_.hover.follow_time_constant_s);
@@ -357,18 +366,6 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
   // The residual is measured against the reported value (state_ holds it): y is the
   // hypothesis' own variable, the stuck angle's or the remaining efficiency's wrench.
   if (a.kind == vehicle::ActuatorKind::kTilt) {
-    // A tilt moves nothing while its rotor is (almost) idle (the candidates' rule): its angle
-    // cannot be seen, so the follow pauses, its fit kept, and the angle stays where it was
-    // last seen (fitted on, the fit lost what it knew and the angle ran at the slew rate to
-    // the stop; reported ahead, it kept the rate of a servo that may have arrived).
-    if (state_[vehicle_.thrust_index(rotor)] < config_.rotor_loss.min_expected_thrust_n) {
-      --follow_.samples;
-      follow_.rate_radps = 0.0;
-      if (follow_.samples > 0 && std::abs(follow_.angle_rad - f->value) >= config_.hover.follow_update_rad) {
-        record(i, FaultKind::kLock, follow_.angle_rad, f->confidence, time_s, kEvidenceWrenchResidual);
-      }
-      return;
-    }
     Wrench pv, qv, y;
     tilts_.terms(rotor, state_[vehicle_.thrust_index(rotor)], state_[i], change, pv, qv, y);
     follow_.tilt.scale(1.0 - alpha);

@@ -125,6 +125,8 @@ class FaultIdentifier {
   void sleep(ResidualPath& path);
   void sleep_residual_paths();
   void learn_wind(const sensing::SensorSample& sample);
+  // A rotor below feedback.rotor_loss.min_expected_thrust_n (expected): its tilt moves nothing.
+  bool rotor_idle(int rotor) const;
   std::uint32_t residual_candidates(const sensing::SensorSample& sample, bool rotor_borne) const;
 
   const vehicle::VehicleDescription& vehicle_;
