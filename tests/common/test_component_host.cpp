@@ -194,6 +194,32 @@ TEST_F(ComponentHost, APreviousStepJoinIsAwaitedExceptAtTheFirstStepAndAfterAGap
   EXPECT_EQ(component->computed, (std::vector<uint64_t>{0, 1, 3}));
 }
 
+// The partner was killed between its outputs of step 0: the plant had what it waits for and
+// moved on, but the AllocationStatus of step 0 never comes, and the partner's replacement
+// computes step 1 only after this component does. Once the replacement's writer has joined,
+// step 1 goes on without it; step 2 awaits the new writer's step 1 again.
+TEST_F(ComponentHost, APreviousStepJoinIsNotAwaitedOnceAReplacementWriterHasJoined) {
+  make(true, true);
+  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(0));
+  sensors.write(sample_of<vtol_msg_SensorData>(0));
+  ASSERT_TRUE(spin_until([&] { return computed_count() == 1; }));
+  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(1));
+  sensors.write(sample_of<vtol_msg_SensorData>(1));
+  spin_for(150ms);
+  ASSERT_EQ(computed_count(), 1u) << "the k-1 join is awaited while its writer is the same";
+  bus::Participant restarted;
+  bus::Writer<vtol_msg_AllocationStatus> replacement{restarted, "AllocationStatus"};
+  ASSERT_TRUE(spin_until([&] { return computed_count() == 2; })) << "still waiting for the dead writer's sample";
+  EXPECT_EQ(host->counters().waived, 1u);
+  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(2));
+  sensors.write(sample_of<vtol_msg_SensorData>(2));
+  spin_for(150ms);
+  EXPECT_EQ(computed_count(), 2u) << "the replacement's sample of step 1 is awaited";
+  replacement.write(sample_of<vtol_msg_AllocationStatus>(1));
+  ASSERT_TRUE(spin_until([&] { return computed_count() == 3; }));
+  EXPECT_EQ(host->counters().waived, 1u);
+}
+
 TEST_F(ComponentHost, ALockstepOnlyJoinIsNotAwaitedInRealtime) {
   make(false, true, bus::Await::kLockstepOnly);
   for (uint64_t k = 0; k < 3; ++k) {

@@ -50,11 +50,24 @@ void ComponentHost::join(const HostInput& input, int offset, Await await) {
   joins_.push_back({&input, offset, await});
 }
 
-bool ComponentHost::complete(uint64_t step) const {
+bool ComponentHost::complete(uint64_t step) {
+  std::string waived;
   for (const Join& j : joins_) {
     if (j.await == Await::kLockstepOnly && !options_.lockstep) continue;
-    if (j.offset == -1 && (!last_step_ || step != *last_step_ + 1)) continue;
-    if (!j.input->holds(step + static_cast<uint64_t>(static_cast<int64_t>(j.offset)))) return false;
+    const bool previous = j.offset == -1;
+    if (previous && (!last_step_ || step != *last_step_ + 1)) continue;
+    if (j.input->holds(step + static_cast<uint64_t>(static_cast<int64_t>(j.offset)))) continue;
+    // Looked up only for a missing sample: not paid on the common path.
+    if (previous && j.input->writers_ever_matched() > j.writers_at_last_step) {
+      waived += (waived.empty() ? "" : ", ") + j.input->endpoint().topic_name();
+      continue;
+    }
+    return false;
+  }
+  if (!waived.empty()) {
+    ++counters_.waived;
+    log_.warn("step " + std::to_string(step) + ": not waiting for " + waived + " of step " + std::to_string(step - 1) +
+              ": a writer joined since (a restarted partner), the one that owed it may be gone");
   }
   return true;
 }
@@ -89,6 +102,9 @@ void ComponentHost::compute(StepComponent& component, uint64_t step) {
   trace_.mark(step, "begin");
   component.step(ctx);
   trace_.mark(step, "end");
+  for (Join& j : joins_) {
+    if (j.offset == -1) j.writers_at_last_step = j.input->writers_ever_matched();
+  }
   ++counters_.steps;
   last_step_ = step;
   last_stamp_ns_ = ctx.stamp_ns;
@@ -205,7 +221,8 @@ int ComponentHost::run(StepComponent& component) {
   const HostCounters& c = counters_;
   log_.info("stopped after " + (last_step_ ? "step " + std::to_string(*last_step_) : std::string("no step")) + ": " +
             std::to_string(c.steps) + " computed, " + std::to_string(c.repeated) + " answered again, " +
-            std::to_string(c.skipped) + " skipped, " + std::to_string(c.acked) + " acknowledged");
+            std::to_string(c.skipped) + " skipped, " + std::to_string(c.waived) + " computed without a replaced writer's k-1 sample, " +
+            std::to_string(c.acked) + " acknowledged");
   const int code = component.finish();
   component_ = nullptr;
   return code;

@@ -53,6 +53,12 @@ ReaderStatus reader_status(dds_entity_t reader) {
   return s;
 }
 
+uint32_t writers_ever_matched(dds_entity_t reader) {
+  dds_subscription_matched_status_t matched{};
+  if (dds_get_subscription_matched_status(reader, &matched) != DDS_RETCODE_OK) return 0;
+  return matched.total_count;
+}
+
 uint32_t matched_readers(dds_entity_t writer) {
   dds_publication_matched_status_t matched{};
   if (dds_get_publication_matched_status(writer, &matched) != DDS_RETCODE_OK) return 0;

@@ -110,6 +110,7 @@ class HostInput {
   virtual bool holds(uint64_t step) const = 0;
   virtual void forget_before(uint64_t step) = 0;
   uint32_t matched_writers() const { return reader_status(endpoint().handle()).matched_writers; }
+  uint32_t writers_ever_matched() const { return bus::writers_ever_matched(endpoint().handle()); }
 };
 
 // A topic whose samples are held by step (a re-sent step replaces its sample), a few steps
@@ -225,6 +226,7 @@ struct HostCounters {
   uint64_t steps = 0;        // computed
   uint64_t repeated = 0;     // answered again
   uint64_t skipped = 0;      // dropped, a join missing, once a newer step was held
+  uint64_t waived = 0;       // computed without a k-1 join whose writer was replaced
   uint64_t acked = 0;        // StepAcks written (re-sent steps' included)
 };
 
@@ -251,7 +253,10 @@ class ComponentHost {
     return add(std::make_unique<StepInput<T>>(participant_, topic, std::move(on_sample), profile));
   }
   // Step k awaits `input`'s sample of step k + offset (offset 0 or -1). A k-1 join is not
-  // awaited for the first step computed or after a gap (its partner was never asked for).
+  // awaited for the first step computed or after a gap (its partner was never asked for), nor
+  // once a writer has joined the input since step k-1 was computed: a restarted partner's
+  // predecessor may have died between its outputs of k-1, after the plant had what it waits
+  // for, and the new one computes k only after this component does.
   void join(const HostInput& input, int offset, Await await);
   template <typename T>
   void events(const std::string& topic, std::function<void(const T&)> fn) {
@@ -278,6 +283,7 @@ class ComponentHost {
     const HostInput* input;
     int offset;
     Await await;
+    uint32_t writers_at_last_step = 0;  // k-1 joins: writers_ever_matched() when the last step was computed
   };
   // The trigger, typed access kept behind an interface.
   class Trigger {
@@ -328,7 +334,7 @@ class ComponentHost {
     inputs_.push_back(std::move(in));
     return ref;
   }
-  bool complete(uint64_t step) const;
+  bool complete(uint64_t step);
   void compute(StepComponent& component, uint64_t step);
   void advance(StepComponent& component);
   void answer_repeats(StepComponent& component);

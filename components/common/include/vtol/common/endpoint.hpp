@@ -58,6 +58,9 @@ struct ReaderStatus {
 
 ReaderStatus reader_status(dds_entity_t reader);
 uint32_t matched_readers(dds_entity_t writer);
+// Every writer `reader` has matched so far, gone ones included: it grows when a writer joins
+// (a restarted partner's), where the current count may not have dropped yet.
+uint32_t writers_ever_matched(dds_entity_t reader);
 
 // Takes every available sample of `reader` with loans, `batch` at a time, and calls
 // fn(const void* sample, const dds_sample_info_t&) for each valid one, oldest first. The
