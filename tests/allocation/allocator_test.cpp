@@ -233,48 +233,70 @@ TEST_F(AllocatorTest, WhenSaturatedAttitudeComesBeforeThrust) {
 }
 
 // Front-right motor lost in hover (its diagonal partner near 0 N), a moment about that
-// diagonal asked of alternating sign, as sensor noise asks it: one sign only the stopped
-// partner could give, so every other step saturates. In still air (0.3 m/s) the surfaces make
-// almost no wrench; the partner's tilt none while it is at 0 N. Returns the largest
-// deflection of a surface from neutral and the total variation of the partner's tilt over
-// the last 200 of 400 steps.
-std::pair<double, double> weak_actuators_under_saturation(const AllocationConfig& config) {
+// diagonal asked of alternating sign, as sensor noise or a gust asks it: one sign only the
+// stopped partner could give, so every other step saturates. In still air (0.3 m/s) the
+// surfaces make almost no wrench; the partner's tilt none while it is at 0 N. Over the last
+// 200 of 400 steps: the largest deflection of a surface from neutral, the total variation of
+// the surfaces and that of the partner's tilt.
+struct WeakActuatorMotion {
+  double surface_rad = 0.0, surface_tv_rad = 0.0, tilt_tv_rad = 0.0;
+};
+WeakActuatorMotion weak_actuators_under_saturation(const AllocationConfig& config, double airspeed_mps = 0.3) {
   const vehicle::VehicleDescription& v = test_vehicle();
   ScriptedClock clock;
-  ReferenceOperatingPoint still_air = reference_operating_points(v)[0];
-  still_air.dynamic_pressure_pa = vehicle::EffectivenessModel(v).dynamic_pressure_pa(0.3);
+  ReferenceOperatingPoint hover = reference_operating_points(v)[0];
+  hover.dynamic_pressure_pa = vehicle::EffectivenessModel(v).dynamic_pressure_pa(airspeed_mps);
   FaultSet lost;
   lost.add({v.thrust_index(0), FaultKind::kLoss, 0.0});
   Allocator allocator(v, config, clock, SolverKind::kIpopt);
-  ActuatorVector previous = still_air.command;
-  double surface_rad = 0.0, tilt_tv_rad = 0.0;
+  ActuatorVector previous = hover.command;
+  WeakActuatorMotion motion;
   for (int step = 0; step < 400; ++step) {
     const double m = step % 2 ? 0.2 : -0.2;  // Nm about the diagonal (x - y)
     Wrench desired;
     desired << 0.0, 0.0, -v.weight_n(), m, -m, 0.0;
-    const AllocationResult& r = allocator.allocate(request_at(still_air, previous, desired), lost);
+    const AllocationResult& r = allocator.allocate(request_at(hover, previous, desired), lost);
     if (step >= 200) {
-      for (int s = 0; s < kSurfaceCount; ++s) surface_rad = std::max(surface_rad, std::abs(r.command[v.surface_index(s)]));
-      tilt_tv_rad += std::abs(r.command[v.tilt_index(1)] - previous[v.tilt_index(1)]);
+      for (int s = 0; s < kSurfaceCount; ++s) {
+        const int i = v.surface_index(s);
+        motion.surface_rad = std::max(motion.surface_rad, std::abs(r.command[i]));
+        motion.surface_tv_rad += std::abs(r.command[i] - previous[i]);
+      }
+      motion.tilt_tv_rad += std::abs(r.command[v.tilt_index(1)] - previous[v.tilt_index(1)]);
     }
     previous = r.command;
   }
-  return {surface_rad, tilt_tv_rad};
+  return motion;
 }
 
 TEST_F(AllocatorTest, ActuatorsWithoutAuthorityHoldTheirTrimWhenAnAxisSaturates) {
-  const auto [surface_rad, tilt_tv_rad] = weak_actuators_under_saturation(config_);
-  EXPECT_LT(surface_rad, 1e-3);
-  EXPECT_LT(tilt_tv_rad, 0.05);
+  const WeakActuatorMotion held = weak_actuators_under_saturation(config_);
+  EXPECT_LT(held.surface_rad, 1e-3);
+  EXPECT_LT(held.tilt_tv_rad, 0.05);
   // Without the hold the saturated axis drives the surfaces to a stop.
   AllocationConfig no_hold = config_;
   no_hold.surface_authority = 0.0;
   no_hold.idle_thrust_fraction = 0.0;
-  const auto [free_surface_rad, free_tilt_tv_rad] = weak_actuators_under_saturation(no_hold);
-  EXPECT_GT(free_surface_rad, 0.1);
-  EXPECT_GT(free_tilt_tv_rad, 0.2);
-  std::printf("surfaces %.2g / %.2g rad, partner tilt TV %.2g / %.2g rad (hold / none)\n", surface_rad, free_surface_rad,
-              tilt_tv_rad, free_tilt_tv_rad);
+  const WeakActuatorMotion free = weak_actuators_under_saturation(no_hold);
+  EXPECT_GT(free.surface_rad, 0.1);
+  EXPECT_GT(free.tilt_tv_rad, 0.2);
+  std::printf("surfaces %.2g / %.2g rad, partner tilt TV %.2g / %.2g rad (hold / none)\n", held.surface_rad,
+              free.surface_rad, held.tilt_tv_rad, free.tilt_tv_rad);
+}
+
+// The same in a 6 m/s wind, where the surfaces have some authority (below the threshold): the
+// saturation may use them, but they do not follow it step to step. Measured: 2.2 rad of
+// total variation over the 200 steps (0.011 rad a step at a 0.058 rad deflection), 13.3 rad
+// without the change hold (the whole 0.064 rad deflection every step).
+TEST_F(AllocatorTest, WeakSurfacesInAWindDoNotSwingWithASaturationThatComesAndGoes) {
+  const WeakActuatorMotion held = weak_actuators_under_saturation(config_, 6.0);
+  AllocationConfig trim_hold_only = config_;
+  trim_hold_only.surface_change_hold_weight = 0.0;
+  const WeakActuatorMotion swinging = weak_actuators_under_saturation(trim_hold_only, 6.0);
+  std::printf("surfaces' TV over 200 steps %.3g rad, %.3g without the change hold (largest deflection %.3g / %.3g rad)\n",
+              held.surface_tv_rad, swinging.surface_tv_rad, held.surface_rad, swinging.surface_rad);
+  EXPECT_LT(held.surface_tv_rad, 0.25 * swinging.surface_tv_rad);
+  EXPECT_GT(swinging.surface_tv_rad, 1.0) << "the case does not swing the surfaces: it tests nothing";
 }
 
 TEST_F(AllocatorTest, OverBudgetSolveReturnsTheBestFeasiblePointAndIsCounted) {

@@ -155,10 +155,11 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
   c.lost_rotor_tilt_rad = faults.get_double_in("lost_rotor_tilt_rad", -M_PI, M_PI);
 
   const ConfigNode weak = root["weak_actuators"];
-  weak.allow_only({"surface_authority", "surface_hold_weight", "idle_thrust_fraction", "idle_tilt_hold_weight",
-                   "idle_tilt_aim"});
+  weak.allow_only({"surface_authority", "surface_hold_weight", "surface_change_hold_weight", "idle_thrust_fraction",
+                   "idle_tilt_hold_weight", "idle_tilt_aim"});
   c.surface_authority = weak.get_double_in("surface_authority", 0.0, 10.0);
   c.surface_hold_weight = weak.get_double_in("surface_hold_weight", 0.0, 1e10);
+  c.surface_change_hold_weight = weak.get_double_in("surface_change_hold_weight", 0.0, 1e10);
   c.idle_thrust_fraction = weak.get_double_in("idle_thrust_fraction", 0.0, 1.0);
   const ConfigNode idle_hold = weak["idle_tilt_hold_weight"];
   for (int p = 0; p < kFlightPhaseCount; ++p) c.idle_tilt_hold_weight[p] = idle_hold.get_double_in(kPhaseKeys[p], 0.0, 1e10);

@@ -134,21 +134,24 @@ void AllocationProblemBuilder::build(const AllocationRequest& request, const Fau
   p.b_normalised = inverse_scale.asDiagonal() * p.b * range_.asDiagonal();
   p.v_normalised = inverse_scale.cwiseProduct(request.desired_wrench_body - p.wrench_offset);
 
-  // Weak actuators hold their trim (allocation_config.hpp).
-  const auto hold = [&](int i, double shortfall, double weight) {
-    if (p.is_free(i) && shortfall > 0.0) p.trim_weight[i] += weight * shortfall * shortfall;
+  // Weak actuators hold their trim, weak surfaces also their last command (allocation_config.hpp).
+  const auto hold = [&](int i, double shortfall, double trim_weight, double change_weight) {
+    if (!p.is_free(i) || shortfall <= 0.0) return;
+    p.trim_weight[i] += trim_weight * shortfall * shortfall;
+    p.change_weight[i] += change_weight * shortfall * shortfall;
   };
   if (config_.surface_authority > 0.0) {
     for (int s = 0; s < kSurfaceCount; ++s) {
       const int i = vehicle_.surface_index(s);
-      hold(i, 1.0 - p.b_normalised.col(i).cwiseAbs().maxCoeff() / config_.surface_authority, config_.surface_hold_weight);
+      hold(i, 1.0 - p.b_normalised.col(i).cwiseAbs().maxCoeff() / config_.surface_authority, config_.surface_hold_weight,
+           config_.surface_change_hold_weight);
     }
   }
   const double idle_n = idle_thrust_n(vehicle_, config_, request.phase, faults.efficiency);
   if (idle_n > 0.0) {
     for (int r = 0; r < kRotorCount; ++r) {
       hold(vehicle_.tilt_index(r), 1.0 - u0[vehicle_.thrust_index(r)] / idle_n,
-           config_.idle_tilt_hold_weight[static_cast<int>(request.phase)]);
+           config_.idle_tilt_hold_weight[static_cast<int>(request.phase)], 0.0);
     }
   }
 }

@@ -40,8 +40,10 @@ faults:
   lost_rotor_tilt_rad: 0.0     # a lost motor's tilt is driven here, as in the paper
 
 weak_actuators:                # hold their trim (extra trim weight hold x s^2, s the shortfall below the threshold); a
-  surface_authority: 0.05      # saturated axis drove them bang-bang to a stop. A surface below this authority (largest
-  surface_hold_weight: 1.0e6   # wrench of its column over its range, fraction of the wrench scale: ~5 m/s of airspeed);
+  surface_authority: 0.2       # saturated axis drove them bang-bang to a stop. A surface below this authority (largest
+  surface_hold_weight: 1.0e6   # wrench of its column over its range, fraction of the wrench scale: ~10 m/s of airspeed;
+  surface_change_hold_weight: 1.0e7  # 0.05, ~5 m/s, let a gusty hover's 5-7 m/s free them) also holds its last command
+                               # (extra change weight x s^2): a saturation coming and going step to step swung it otherwise;
   idle_thrust_fraction: 0.05   # the tilt of a rotor below this fraction of the phase's rotor thrust trim (the partner of
   idle_tilt_hold_weight:       # a lost motor in hover: its wandering set the settling time), rotor-borne only: wing-borne
     ground: 0.0                # an idle rotor's tilt is how it comes back (a locked elevator's pitch trim; held, the

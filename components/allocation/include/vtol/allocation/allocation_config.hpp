@@ -85,6 +85,11 @@ struct AllocationConfig {
   //    trim; held, the vehicle was lost in 3 of 5 seeds).
   double surface_authority = 0.0;  // 0: off
   double surface_hold_weight = 0.0;
+  // The same shortfall on the change from the previous command (change weight +=
+  // surface_change_hold_weight s^2): a weak surface the saturation moved moves back slowly.
+  // A saturated axis that comes and goes step to step (a gust upsetting the three-rotor
+  // hover) otherwise swung it between its trim and a deflection at the control rate.
+  double surface_change_hold_weight = 0.0;
   double idle_thrust_fraction = 0.0;  // 0: off
   std::array<double, kFlightPhaseCount> idle_tilt_hold_weight{};
   // By flight phase: after a saturated step, an idle rotor's tilt trim is the tilt at which
