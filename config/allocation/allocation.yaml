@@ -40,10 +40,16 @@ faults:
   lost_rotor_tilt_rad: 0.0     # a lost motor's tilt is driven here, as in the paper
 
 weak_actuators:                # hold their trim (extra trim weight hold x s^2, s the shortfall below the threshold); a
-  surface_authority: 0.2       # saturated axis drove them bang-bang to a stop. A surface below this authority (largest
-  surface_hold_weight: 1.0e6   # wrench of its column over its range, fraction of the wrench scale: ~10 m/s of airspeed;
-  surface_change_hold_weight: 1.0e7  # 0.05, ~5 m/s, let a gusty hover's 5-7 m/s free them) also holds its last command
-                               # (extra change weight x s^2): a saturation coming and going step to step swung it otherwise;
+  surface_authority:           # saturated axis drove them bang-bang to a stop. A surface below this authority (largest
+    ground: 0.2                # wrench of its column over its range, fraction of the wrench scale; 0.05 is ~5 m/s of
+    multirotor: 0.2            # airspeed, 0.2 ~10 m/s). Rotor-borne the rotors carry the moments: at 0.05 a gusty
+    transition_to_fw: 0.05     # hover's 5-7 m/s freed the surfaces and a saturated axis swung them. In the transitions
+    fixed_wing: 0.05           # they are part of the blend (on a stop, the pitch moment of a back-transition at 7 m/s
+    transition_to_mc: 0.05     # with a tilt locked forward)
+    landing: 0.2
+  surface_hold_weight: 1.0e6
+  surface_change_hold_weight: 1.0e7  # a weak surface also holds its last command (extra change weight x s^2): what a
+                               # saturation coming and going step to step moved it to, it leaves slowly
   idle_thrust_fraction: 0.05   # the tilt of a rotor below this fraction of the phase's rotor thrust trim (the partner of
   idle_tilt_hold_weight:       # a lost motor in hover: its wandering set the settling time), rotor-borne only: wing-borne
     ground: 0.0                # an idle rotor's tilt is how it comes back (a locked elevator's pitch trim; held, the

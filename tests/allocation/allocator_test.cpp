@@ -275,7 +275,7 @@ TEST_F(AllocatorTest, ActuatorsWithoutAuthorityHoldTheirTrimWhenAnAxisSaturates)
   EXPECT_LT(held.tilt_tv_rad, 0.05);
   // Without the hold the saturated axis drives the surfaces to a stop.
   AllocationConfig no_hold = config_;
-  no_hold.surface_authority = 0.0;
+  no_hold.surface_authority.fill(0.0);
   no_hold.idle_thrust_fraction = 0.0;
   const WeakActuatorMotion free = weak_actuators_under_saturation(no_hold);
   EXPECT_GT(free.surface_rad, 0.1);

@@ -157,7 +157,8 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
   const ConfigNode weak = root["weak_actuators"];
   weak.allow_only({"surface_authority", "surface_hold_weight", "surface_change_hold_weight", "idle_thrust_fraction",
                    "idle_tilt_hold_weight", "idle_tilt_aim"});
-  c.surface_authority = weak.get_double_in("surface_authority", 0.0, 10.0);
+  const ConfigNode authority = weak["surface_authority"];
+  for (int p = 0; p < kFlightPhaseCount; ++p) c.surface_authority[p] = authority.get_double_in(kPhaseKeys[p], 0.0, 10.0);
   c.surface_hold_weight = weak.get_double_in("surface_hold_weight", 0.0, 1e10);
   c.surface_change_hold_weight = weak.get_double_in("surface_change_hold_weight", 0.0, 1e10);
   c.idle_thrust_fraction = weak.get_double_in("idle_thrust_fraction", 0.0, 1.0);

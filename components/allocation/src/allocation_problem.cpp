@@ -140,10 +140,11 @@ void AllocationProblemBuilder::build(const AllocationRequest& request, const Fau
     p.trim_weight[i] += trim_weight * shortfall * shortfall;
     p.change_weight[i] += change_weight * shortfall * shortfall;
   };
-  if (config_.surface_authority > 0.0) {
+  const double authority = config_.surface_authority[static_cast<int>(request.phase)];
+  if (authority > 0.0) {
     for (int s = 0; s < kSurfaceCount; ++s) {
       const int i = vehicle_.surface_index(s);
-      hold(i, 1.0 - p.b_normalised.col(i).cwiseAbs().maxCoeff() / config_.surface_authority, config_.surface_hold_weight,
+      hold(i, 1.0 - p.b_normalised.col(i).cwiseAbs().maxCoeff() / authority, config_.surface_hold_weight,
            config_.surface_change_hold_weight);
     }
   }

@@ -74,8 +74,10 @@ struct AllocationConfig {
   // axis (weight gamma p_j) still drives it to a stop. Two such, each with an extra trim
   // weight hold_weight s^2, s in [0, 1] its shortfall:
   //  - a surface whose authority a (the largest normalised wrench of its column over its
-  //    range, max_j |Bn_ji|: the airspeed's doing) is below surface_authority:
-  //    s = 1 - a / surface_authority;
+  //    range, max_j |Bn_ji|: the airspeed's doing) is below the phase's surface_authority:
+  //    s = 1 - a / surface_authority. Rotor-borne the rotors carry the moments and a surface's
+  //    share in a gusty hover's 5-7 m/s only swung it; in the transitions it is part of the
+  //    blend (on its stop it carries the back-transition's pitch moment at 7 m/s);
   //  - the tilt of an idle rotor, one whose thrust T (at the linearisation) is below
   //    idle_thrust_fraction of the phase's rotor thrust trim T_trim (the partner of a lost
   //    motor in hover): s = 1 - T / (idle_thrust_fraction T_trim). Relative to the trim, as
@@ -83,7 +85,7 @@ struct AllocationConfig {
   //    trim leaves idle is one whose thrust would unbalance the moments; wing-borne, an idle
   //    rotor's tilt is how it comes back (tilted back it carries a locked elevator's pitch
   //    trim; held, the vehicle was lost in 3 of 5 seeds).
-  double surface_authority = 0.0;  // 0: off
+  std::array<double, kFlightPhaseCount> surface_authority{};  // by flight phase; 0: off
   double surface_hold_weight = 0.0;
   // The same shortfall on the change from the previous command (change weight +=
   // surface_change_hold_weight s^2): a weak surface the saturation moved moves back slowly.
