@@ -50,14 +50,16 @@ void ComponentHost::join(const HostInput& input, int offset, Await await) {
   joins_.push_back({&input, offset, await});
 }
 
+bool ComponentHost::awaited_in_this_mode(const Join& j) const { return j.await == Await::kAlways || options_.lockstep; }
+
 bool ComponentHost::complete(uint64_t step) {
   std::string waived;
   for (const Join& j : joins_) {
-    if (j.await == Await::kLockstepOnly && !options_.lockstep) continue;
+    if (!awaited_in_this_mode(j)) continue;
     const bool previous = j.offset == -1;
     if (previous && (!last_step_ || step != *last_step_ + 1)) continue;
     if (j.input->holds(step + static_cast<uint64_t>(static_cast<int64_t>(j.offset)))) continue;
-    // Looked up only for a missing sample: not paid on the common path.
+    // The count now is read only for a missing sample; compute() reads it once a step.
     if (previous && j.input->writers_ever_matched() > j.writers_at_last_step) {
       waived += (waived.empty() ? "" : ", ") + j.input->endpoint().topic_name();
       continue;
@@ -102,8 +104,8 @@ void ComponentHost::compute(StepComponent& component, uint64_t step) {
   trace_.mark(step, "begin");
   component.step(ctx);
   trace_.mark(step, "end");
-  for (Join& j : joins_) {
-    if (j.offset == -1) j.writers_at_last_step = j.input->writers_ever_matched();
+  for (Join& j : joins_) {  // one status read per awaited k-1 join, for complete()'s replaced-writer test
+    if (j.offset == -1 && awaited_in_this_mode(j)) j.writers_at_last_step = j.input->writers_ever_matched();
   }
   ++counters_.steps;
   last_step_ = step;

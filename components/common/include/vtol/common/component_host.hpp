@@ -334,6 +334,7 @@ class ComponentHost {
     inputs_.push_back(std::move(in));
     return ref;
   }
+  bool awaited_in_this_mode(const Join& j) const;  // kLockstepOnly joins: in lockstep only
   bool complete(uint64_t step);
   void compute(StepComponent& component, uint64_t step);
   void advance(StepComponent& component);
