@@ -105,6 +105,11 @@ class ComponentHost : public ::testing::Test {
     return got;
   }
   size_t computed_count() const { return component->computed.size(); }
+  // Step k's joined WrenchSetpoint, then its SensorData trigger (the plant's usual order).
+  void offer_step(uint64_t step) {
+    wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(step));
+    sensors.write(sample_of<vtol_msg_SensorData>(step));
+  }
 
   // Before the participant, which takes its domain from the environment: tests run side by
   // side (ctest -j) must not hear each other's samples.
@@ -143,8 +148,7 @@ TEST_F(ComponentHost, AStepIsComputedOnceItsInputsAreInWhateverTheirOrder) {
 
 TEST_F(ComponentHost, ARepeatedStepIsAnsweredAgainNotComputedTwice) {
   make(true);
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(0));
-  sensors.write(sample_of<vtol_msg_SensorData>(0));
+  offer_step(0);
   ASSERT_TRUE(spin_until([&] { return computed_count() == 1 && acked(0); }));
   acked_steps.clear();
   sensors.write(sample_of<vtol_msg_SensorData>(0));  // the plant re-sends step 0
@@ -154,8 +158,7 @@ TEST_F(ComponentHost, ARepeatedStepIsAnsweredAgainNotComputedTwice) {
   EXPECT_EQ(host->counters().repeated, 1u);
   EXPECT_TRUE(spin_until([&] { return acked(0); })) << "a repeated step is acknowledged again";
   // An older step arriving late is neither computed nor answered.
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(5));
-  sensors.write(sample_of<vtol_msg_SensorData>(5));
+  offer_step(5);
   ASSERT_TRUE(spin_until([&] { return computed_count() == 2; }));
   sensors.write(sample_of<vtol_msg_SensorData>(3));
   spin_for(100ms);
@@ -169,8 +172,7 @@ TEST_F(ComponentHost, AStepMissingAnInputWaitsUntilANewerStepOvertakesIt) {
   spin_for(100ms);
   EXPECT_EQ(computed_count(), 0u);
   // Its partner never comes; the next step is complete: step 0 is skipped, not waited for.
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(1));
-  sensors.write(sample_of<vtol_msg_SensorData>(1));
+  offer_step(1);
   ASSERT_TRUE(spin_until([&] { return computed_count() == 1; }));
   EXPECT_EQ(component->computed.front(), 1u);
   EXPECT_EQ(host->counters().skipped, 1u);
@@ -178,18 +180,15 @@ TEST_F(ComponentHost, AStepMissingAnInputWaitsUntilANewerStepOvertakesIt) {
 
 TEST_F(ComponentHost, APreviousStepJoinIsAwaitedExceptAtTheFirstStepAndAfterAGap) {
   make(true, true);
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(0));
-  sensors.write(sample_of<vtol_msg_SensorData>(0));
+  offer_step(0);
   ASSERT_TRUE(spin_until([&] { return computed_count() == 1; })) << "the first step has no k-1 to wait for";
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(1));
-  sensors.write(sample_of<vtol_msg_SensorData>(1));
+  offer_step(1);
   spin_for(150ms);
   EXPECT_EQ(computed_count(), 1u) << "step 1 computed before the AllocationStatus of step 0";
   statuses.write(sample_of<vtol_msg_AllocationStatus>(0));
   ASSERT_TRUE(spin_until([&] { return computed_count() == 2; }));
   // Step 3 after a gap (step 2 never came): nothing of step 2 is awaited.
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(3));
-  sensors.write(sample_of<vtol_msg_SensorData>(3));
+  offer_step(3);
   ASSERT_TRUE(spin_until([&] { return computed_count() == 3; }));
   EXPECT_EQ(component->computed, (std::vector<uint64_t>{0, 1, 3}));
 }
@@ -200,19 +199,16 @@ TEST_F(ComponentHost, APreviousStepJoinIsAwaitedExceptAtTheFirstStepAndAfterAGap
 // step 1 goes on without it; step 2 awaits the new writer's step 1 again.
 TEST_F(ComponentHost, APreviousStepJoinIsNotAwaitedOnceAReplacementWriterHasJoined) {
   make(true, true);
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(0));
-  sensors.write(sample_of<vtol_msg_SensorData>(0));
+  offer_step(0);
   ASSERT_TRUE(spin_until([&] { return computed_count() == 1; }));
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(1));
-  sensors.write(sample_of<vtol_msg_SensorData>(1));
+  offer_step(1);
   spin_for(150ms);
   ASSERT_EQ(computed_count(), 1u) << "the k-1 join is awaited while its writer is the same";
   bus::Participant restarted;
   bus::Writer<vtol_msg_AllocationStatus> replacement{restarted, "AllocationStatus"};
   ASSERT_TRUE(spin_until([&] { return computed_count() == 2; })) << "still waiting for the dead writer's sample";
   EXPECT_EQ(host->counters().waived, 1u);
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(2));
-  sensors.write(sample_of<vtol_msg_SensorData>(2));
+  offer_step(2);
   spin_for(150ms);
   EXPECT_EQ(computed_count(), 2u) << "the replacement's sample of step 1 is awaited";
   replacement.write(sample_of<vtol_msg_AllocationStatus>(1));
@@ -223,8 +219,7 @@ TEST_F(ComponentHost, APreviousStepJoinIsNotAwaitedOnceAReplacementWriterHasJoin
 TEST_F(ComponentHost, ALockstepOnlyJoinIsNotAwaitedInRealtime) {
   make(false, true, bus::Await::kLockstepOnly);
   for (uint64_t k = 0; k < 3; ++k) {
-    wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(k));
-    sensors.write(sample_of<vtol_msg_SensorData>(k));
+    offer_step(k);
     ASSERT_TRUE(spin_until([&] { return computed_count() == k + 1; })) << "step " << k << " waited in realtime";
   }
   EXPECT_TRUE(acked_steps.empty() && !acked(0)) << "realtime mode acknowledges nothing";
@@ -236,13 +231,11 @@ TEST_F(ComponentHost, TheFinalStepAnnouncedBeforeItsInputsEndsTheRunOnlyOnceAnsw
   final_step.final_step = true;
   sim_steps.write(final_step);
   for (uint64_t k = 0; k < 2; ++k) {
-    wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(k));
-    sensors.write(sample_of<vtol_msg_SensorData>(k));
+    offer_step(k);
     ASSERT_TRUE(spin_until([&] { return computed_count() == k + 1; }));
   }
   EXPECT_FALSE(host->finished()) << "stopped before the final step's inputs arrived";
-  wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(2));
-  sensors.write(sample_of<vtol_msg_SensorData>(2));
+  offer_step(2);
   ASSERT_TRUE(spin_until([&] { return computed_count() == 3; }));
   EXPECT_TRUE(host->finished());
 }
@@ -309,8 +302,7 @@ TEST_F(ComponentHost, RefusedSamplesAreCountedInComponentStatusOnSimulationTime)
   // (The topic keeps the newest status only: taken after every step.)
   std::vector<vtol_msg_ComponentStatus> got;
   for (uint64_t k = 1; k <= 25; ++k) {
-    wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(k));
-    sensors.write(sample_of<vtol_msg_SensorData>(k));
+    offer_step(k);
     ASSERT_TRUE(spin_until([&] { return computed_count() == k; }));
     spin_for(5ms);
     component_status.take_each([&](const vtol_msg_ComponentStatus& s) { got.push_back(s); });
@@ -367,8 +359,7 @@ TEST_F(ComponentHost, ATracedHostRecordsEachStepsWriteWakeBeginEndAndAckInOrder)
   make(true);
   ::unsetenv("VTOL_STEP_TRACE");
   for (uint64_t k = 0; k < 3; ++k) {
-    wrenches.write(sample_of<vtol_msg_WrenchSetpoint>(k));
-    sensors.write(sample_of<vtol_msg_SensorData>(k));
+    offer_step(k);
     ASSERT_TRUE(spin_until([&] { return computed_count() == k + 1; }));
   }
   host.reset();  // the trace is written when the host ends
