@@ -60,6 +60,18 @@ TEST(AllocationConfig, ErrorsNameTheField) {
                      "ipopt_nlp.relinearised_start");
 }
 
+// A weight of the change penalty is one number for every flight phase or one per phase.
+TEST(AllocationConfig, ChangeWeightsAreOneNumberOrOnePerFlightPhase) {
+  const AllocationConfig shipped = load_allocation_config(kDefaultAllocationFile);
+  const int wing_borne = static_cast<int>(FlightPhase::kFixedWing), hover = static_cast<int>(FlightPhase::kMultirotor);
+  EXPECT_GT(shipped.change_weight[wing_borne].tilt, shipped.change_weight[hover].tilt);
+  EXPECT_EQ(shipped.change_weight[wing_borne].rotor_thrust, shipped.change_weight[hover].rotor_thrust);
+  const AllocationConfig one = parse_allocation_config(edited("    rotor_thrust: 0.1\n", "    rotor_thrust: {ground: 0.1, multirotor: 0.2, transition_to_fw: 0.3, fixed_wing: 0.4, transition_to_mc: 0.5, landing: 0.6}\n"));
+  for (int p = 0; p < kFlightPhaseCount; ++p) EXPECT_DOUBLE_EQ(one.change_weight[p].rotor_thrust, 0.1 * (p + 1));
+  expect_field_error(edited("      fixed_wing: 1.0e5 ", "      fixed_wing: -1.0 "), "cost.change_weight.tilt.fixed_wing");
+  expect_field_error(edited("      landing: 0.1\n", "      landing: 0.1\n      cruise: 0.1\n"), "cost.change_weight.tilt.cruise");
+}
+
 TEST(AllocationConfig, AnIpoptOptionIpoptDoesNotKnowIsAConfigErrorNamingIt) {
   AllocationConfig c = parse_allocation_config(edited("    min_refinement_steps: 0    #", "    mu_oracle: sideways    #"));
   testing::ScriptedClock clock;

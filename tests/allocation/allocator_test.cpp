@@ -23,15 +23,20 @@ class AllocatorTest : public ::testing::Test {
 // For each solver that solves the constrained problem: at hover, transition and cruise,
 // healthy and with each single failure, a wrench some command in the window produces is
 // produced (by the model the solver uses).
+// The change weights are the rotor-borne ones in every phase: the wing-borne tilts' (1e5)
+// prices a tilt's step like a 1e-4 wrench error, and the optimum trades the two (ipopt_nlp,
+// cruise, locked elevator: 1.1e-4).
 TEST_F(AllocatorTest, ReachableWrenchIsAchievedHealthyAndWithEachSingleFailure) {
   std::mt19937 rng(17);
+  AllocationConfig config = config_;
+  config.change_weight.fill(config_.change_weight[static_cast<int>(FlightPhase::kMultirotor)]);
   for (SolverKind kind : {SolverKind::kIpopt, SolverKind::kActiveSet, SolverKind::kIpoptNlp}) {
-    Allocator allocator(v_, config_, clock_, kind);
+    Allocator allocator(v_, config, clock_, kind);
     for (const ReferenceOperatingPoint& point : points_) {
       for (const FaultCase& fault_case : single_failure_cases(v_, point)) {
         for (int draw = 0; draw < 3; ++draw) {
           AllocationRequest request = request_at(point, point.command, Wrench::Zero());
-          const AllocationProblem p = problem_for(config_, request, fault_case.faults);
+          const AllocationProblem p = problem_for(config, request, fault_case.faults);
           const ActuatorVector target = random_command_in_window(p, rng, 0.6);
           request.desired_wrench_body = allocator.model().wrench(p.physical_command(target), p.dynamic_pressure_pa, p.efficiency);
           if (kind != SolverKind::kIpoptNlp) request.desired_wrench_body = p.linear_wrench(target);
@@ -62,7 +67,9 @@ TEST_F(AllocatorTest, LockedElevatorMomentIsCancelledByTheOtherActuators) {
   Allocator allocator(v_, config_, clock_, SolverKind::kIpopt);
   ActuatorVector previous = cruise.command;
   AllocationResult r;
-  for (int step = 0; step < 50; ++step) {
+  // The tilts carry part of the trim; wing-borne they move for a lasting need at the pace
+  // their change weight allows (the wrench is met within 75 steps, 0.3 s).
+  for (int step = 0; step < 100; ++step) {
     r = allocator.allocate(request_at(cruise, previous, desired), locked);
     previous = r.command;
   }
@@ -297,6 +304,58 @@ TEST_F(AllocatorTest, WeakSurfacesInAWindDoNotSwingWithASaturationThatComesAndGo
               held.surface_tv_rad, swinging.surface_tv_rad, held.surface_rad, swinging.surface_rad);
   EXPECT_LT(held.surface_tv_rad, 0.25 * swinging.surface_tv_rad);
   EXPECT_GT(swinging.surface_tv_rad, 1.0) << "the case does not swing the surfaces: it tests nothing";
+}
+
+// Wing-borne, after a locked elevator, the tilts carry part of the pitch trim; the moment
+// demand's step-to-step noise (the rate loop's) is then the rotors' to follow, not the
+// tilts': a tilt turns a propeller of a few newtons and makes little moment per radian.
+// With the rotor-borne weight the tilts slew at their rate to hold the force too, and the
+// rate window leaves the force unmet every other step; that shortfall must not release
+// them (unmet_moment_change_weight_cap is for moments only: for any axis, 3.2 rad here).
+struct WingBorneMotion {
+  double tilt_tv_rad = 0.0, rotor_tv_n = 0.0, worst_error = 0.0;
+};
+
+WingBorneMotion wing_borne_motion_under_moment_noise(const AllocationConfig& config) {
+  const vehicle::VehicleDescription& v = test_vehicle();
+  ScriptedClock clock;
+  const ReferenceOperatingPoint cruise = reference_operating_points(v)[2];
+  const int elevator = v.actuator_index("elevator");
+  FaultSet locked;
+  locked.add({elevator, FaultKind::kLock, 0.1 * v.actuators[elevator].max});
+  const Wrench trim = vehicle::EffectivenessModel(v).wrench(cruise.command, cruise.dynamic_pressure_pa);
+  Allocator allocator(v, config, clock, SolverKind::kIpopt);
+  ActuatorVector previous = cruise.command;
+  WingBorneMotion motion;
+  for (int step = 0; step < 400; ++step) {
+    Wrench desired = trim;
+    desired[4] += step % 2 ? 0.05 : -0.05;  // Nm of pitch, alternating
+    const AllocationResult& r = allocator.allocate(request_at(cruise, previous, desired), locked);
+    if (step >= 200) {  // the lock taken over
+      for (int k = 0; k < kRotorCount; ++k) {
+        motion.tilt_tv_rad += std::abs(r.command[v.tilt_index(k)] - previous[v.tilt_index(k)]);
+        motion.rotor_tv_n += std::abs(r.command[v.thrust_index(k)] - previous[v.thrust_index(k)]);
+      }
+      const AllocationProblem& p = allocator.last_problem();
+      motion.worst_error = std::max(motion.worst_error, normalised_error(p, r.status.achieved_wrench, desired));
+    }
+    previous = r.command;
+  }
+  return motion;
+}
+
+TEST_F(AllocatorTest, WingBorneTiltsLeaveAMomentDemandsStepNoiseToTheRotors) {
+  const WingBorneMotion held = wing_borne_motion_under_moment_noise(config_);
+  AllocationConfig light = config_;
+  const int wing_borne = static_cast<int>(FlightPhase::kFixedWing);
+  light.change_weight[wing_borne].tilt = light.change_weight[static_cast<int>(FlightPhase::kMultirotor)].tilt;
+  const WingBorneMotion chasing = wing_borne_motion_under_moment_noise(light);
+  std::printf("over 200 steps: tilts %.3g rad (%.3g with the rotor-borne weight), rotors %.3g N (%.3g), worst error %.2g (%.2g)\n",
+              held.tilt_tv_rad, chasing.tilt_tv_rad, held.rotor_tv_n, chasing.rotor_tv_n, held.worst_error,
+              chasing.worst_error);
+  EXPECT_GT(chasing.tilt_tv_rad, 0.5) << "the noise does not move the tilts: the case tests nothing";
+  EXPECT_LT(held.tilt_tv_rad, 0.05 * chasing.tilt_tv_rad);
+  EXPECT_LT(held.worst_error, config_.saturation_tolerance) << "the rotors meet the demand instead";
 }
 
 TEST_F(AllocatorTest, OverBudgetSolveReturnsTheBestFeasiblePointAndIsCounted) {

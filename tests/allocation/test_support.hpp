@@ -53,7 +53,7 @@ inline AllocationProblem problem_for(const AllocationConfig& config, const Alloc
   static const vehicle::EffectivenessModel model(v);
   AllocationProblem p;
   AllocationProblemBuilder(v, model, config)
-      .build(request, fault_effect(v, faults, config.lost_rotor_tilt_rad, config.surface_trim_rad), TiltTrimOverride(), p);
+      .build(request, fault_effect(v, faults, config.lost_rotor_tilt_rad, config.surface_trim_rad), TiltTrimOverride(), false, p);
   return p;
 }
 

@@ -153,20 +153,20 @@ FirstAlarm fly_to_first_alarm(const ScenarioSetup& setup, double onset_s) {
   return first;
 }
 
-// Named in 0.17 s and recovered before tracking degrades, these two raise no alarm of a
-// commanded-vs-measured pair; the actuator-to-motion pairs see the command the failed
-// actuator does not follow (config/detection/tiltrotor.yaml).
-TEST(DetectorsInFlight, ActuatorToMotionPairsAlarmWithinTwoSecondsOfFailuresTheyAloneSee) {
-  for (const char* scenario : {"cruise_aileron_lock", "cruise_motor_loss"}) {
-    const ScenarioSetup setup = without_feedback(scenario);
-    const double onset_s = setup.faults.front().at_time_s;
-    const FirstAlarm first = fly_to_first_alarm(setup, onset_s);
-    std::printf("%s without feedback: first alarm %s at %.2f s\n", scenario, first.pair.c_str(), first.time_s);
-    EXPECT_FALSE(first.before) << scenario << ": an alarm before the onset";
-    ASSERT_FALSE(first.pair.empty()) << scenario << ": no alarm";
-    EXPECT_LE(first.time_s - onset_s, 2.0) << scenario;
-    EXPECT_NE(first.pair.find("_cruise"), std::string::npos) << scenario << ": first alarm " << first.pair;
-  }
+// Named in 0.17 s and recovered before tracking degrades, the aileron lock raises no alarm
+// of a commanded-vs-measured pair; the actuator-to-motion pairs see the command the failed
+// actuator does not follow (config/detection/tiltrotor.yaml). The cruise motor loss, named
+// in 20 ms, raises none: its pitch_rate_cruise alarm (10.36 s, after the report) came from
+// the tilts slewing with the demand, which wing-borne they no longer do.
+TEST(DetectorsInFlight, ActuatorToMotionPairsAlarmWithinTwoSecondsOfAFailureTheyAloneSee) {
+  const ScenarioSetup setup = without_feedback("cruise_aileron_lock");
+  const double onset_s = setup.faults.front().at_time_s;
+  const FirstAlarm first = fly_to_first_alarm(setup, onset_s);
+  std::printf("cruise_aileron_lock without feedback: first alarm %s at %.2f s\n", first.pair.c_str(), first.time_s);
+  EXPECT_FALSE(first.before) << "an alarm before the onset";
+  ASSERT_FALSE(first.pair.empty()) << "no alarm";
+  EXPECT_LE(first.time_s - onset_s, 2.0);
+  EXPECT_NE(first.pair.find("_cruise"), std::string::npos) << "first alarm " << first.pair;
 }
 
 // Whether `pair` is one of the vehicle's actuator feedback pairs (sensing's names).

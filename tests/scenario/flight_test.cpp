@@ -148,13 +148,16 @@ TEST(UnawareFailure, ALockedTiltInHoverIsAbsorbedByTheFeedbackLoops) {
   EXPECT_TRUE(s.mission_complete);
 }
 
-TEST(UnawareFailure, ALockedElevatorLeavesThePitchOscillatingForGood) {
-  // The allocator keeps commanding the stuck elevator; the vehicle stays in the air and on
-  // its line but the attitude error never settles within the run (known: within ~10 s).
+TEST(UnawareFailure, ALockedElevatorIsTakenOverOnceItsCommandRunsToTheStop) {
+  // The allocator keeps commanding the stuck elevator, the pitch integrator runs its command
+  // to the stop, and the saturated pitch moment releases the wing-borne tilts
+  // (unmet_moment_change_weight_cap): they take the pitch trim and, held there, the loops
+  // settle (1.9-2.3 s over five sensor seeds). Before the tilts were held wing-borne they
+  // slewed with every step of the demand and the pitch oscillated to the end of the run.
   const ScenarioSummary s = fly("cruise_elevator_lock", FaultKnowledge::kUnaware);
   EXPECT_FALSE(s.crashed);
-  EXPECT_FALSE(s.recovery_time_s.has_value());
-  EXPECT_FALSE(s.passed);
+  EXPECT_TRUE(s.recovery_time_s.has_value());
+  EXPECT_TRUE(s.passed);
 }
 
 TEST(UnawareFailure, ALockedAileronTurnsTheVehicleOffItsLine) {

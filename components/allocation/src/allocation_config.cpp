@@ -95,6 +95,22 @@ IpoptSettings parse_ipopt(const ConfigNode& n, bool linearised) {
 const char* kPhaseKeys[kFlightPhaseCount] = {"ground",     "multirotor",       "transition_to_fw",
                                              "fixed_wing", "transition_to_mc", "landing"};
 
+// Each weight is one number for every flight phase or a map by phase.
+std::array<KindWeights, kFlightPhaseCount> parse_phase_weights(const ConfigNode& n) {
+  n.allow_only({"rotor_thrust", "tilt", "surface"});
+  std::array<KindWeights, kFlightPhaseCount> w;
+  const auto read = [&](const char* key, double KindWeights::*field) {
+    const ConfigNode by_phase = n[key];
+    if (by_phase.is_map()) by_phase.allow_only(std::vector<std::string>(kPhaseKeys, kPhaseKeys + kFlightPhaseCount));
+    for (int p = 0; p < kFlightPhaseCount; ++p)
+      w[p].*field = by_phase.is_map() ? by_phase.get_positive(kPhaseKeys[p]) : n.get_positive(key);
+  };
+  read("rotor_thrust", &KindWeights::rotor_thrust);
+  read("tilt", &KindWeights::tilt);
+  read("surface", &KindWeights::surface);
+  return w;
+}
+
 }  // namespace
 
 const char* solver_name(SolverKind kind) {
@@ -129,9 +145,10 @@ AllocationConfig parse_allocation_config(const ConfigNode& root) {
   c.solve_budget_us = root.get_double_in("solve_budget_us", 1.0, 1e6);
 
   const ConfigNode cost = root["cost"];
-  cost.allow_only({"trim_weight", "change_weight"});
+  cost.allow_only({"trim_weight", "change_weight", "unmet_moment_change_weight_cap"});
   c.trim_weight = parse_weights(cost["trim_weight"]);
-  c.change_weight = parse_weights(cost["change_weight"]);
+  c.change_weight = parse_phase_weights(cost["change_weight"]);
+  c.unmet_moment_change_weight_cap = cost.get_positive("unmet_moment_change_weight_cap");
 
   const ConfigNode tracking = root["tracking"];
   tracking.allow_only({"penalty", "axis_priority", "saturation_tolerance"});

@@ -65,19 +65,20 @@ AllocationProblemBuilder::AllocationProblemBuilder(const vehicle::VehicleDescrip
     max_[i] = a.max;
     rate_limit_[i] = a.rate_limit_per_s;
     range_[i] = a.max - a.min;
-    const KindWeights* kinds[2] = {&config.trim_weight, &config.change_weight};
-    ActuatorVector* weights[2] = {&trim_weight_, &change_weight_};
-    for (int k = 0; k < 2; ++k) {
-      (*weights[k])[i] = a.kind == vehicle::ActuatorKind::kRotorThrust ? kinds[k]->rotor_thrust
-                         : a.kind == vehicle::ActuatorKind::kTilt      ? kinds[k]->tilt
-                                                                       : kinds[k]->surface;
-    }
+    const auto of_kind = [&a](const KindWeights& w) {
+      return a.kind == vehicle::ActuatorKind::kRotorThrust ? w.rotor_thrust
+             : a.kind == vehicle::ActuatorKind::kTilt      ? w.tilt
+                                                           : w.surface;
+    };
+    trim_weight_[i] = of_kind(config.trim_weight);
+    for (int p = 0; p < kFlightPhaseCount; ++p) change_weight_[p][i] = of_kind(config.change_weight[p]);
   }
   wrench_scale_ = wrench_scale(vehicle);
 }
 
 void AllocationProblemBuilder::build(const AllocationRequest& request, const FaultEffect& faults,
-                                     const TiltTrimOverride& tilt_trims, AllocationProblem& p) const {
+                                     const TiltTrimOverride& tilt_trims, bool after_unmet_moment,
+                                     AllocationProblem& p) const {
   const OperatingPoint& op = request.operating_point;
   const double dt_s = config_.control_period_s;
   p.removed_mask = faults.removed_mask;
@@ -115,7 +116,8 @@ void AllocationProblemBuilder::build(const AllocationRequest& request, const Fau
       p.lo[i] = lo / range_[i];
       p.hi[i] = hi / range_[i];
       p.trim_weight[i] = trim_weight_[i];
-      p.change_weight[i] = change_weight_[i];
+      p.change_weight[i] = change_weight_[static_cast<int>(request.phase)][i];
+      if (after_unmet_moment) p.change_weight[i] = std::min(p.change_weight[i], config_.unmet_moment_change_weight_cap);
     } else {
       // The park command approaches its target within the rate limit; physics uses fixed_value.
       p.lo[i] = p.hi[i] = std::clamp(faults.park_command[i], lo, hi) / range_[i];

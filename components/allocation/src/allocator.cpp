@@ -64,7 +64,7 @@ const AllocationResult& Allocator::allocate(const AllocationRequest& request, co
     faults_ = faults;
     fault_effect_ = fault_effect(vehicle_, faults_, config_.lost_rotor_tilt_rad, config_.surface_trim_rad);
   }
-  builder_.build(request, fault_effect_, tilt_aims_, problem_);
+  builder_.build(request, fault_effect_, tilt_aims_, after_unmet_moment_, problem_);
 
   // Start from the previous command within this step's window: feasible, and what a
   // failed solve holds.
@@ -88,6 +88,7 @@ const AllocationResult& Allocator::allocate(const AllocationRequest& request, co
   tilt_aims_ = aim_idle_tilts(vehicle_, model_, config_, request.phase, problem_, x);
   const Wrench error = (result_.status.desired_wrench - result_.status.achieved_wrench).cwiseQuotient(problem_.wrench_scale);
   if (error.lpNorm<Eigen::Infinity>() > config_.saturation_tolerance) result_.status.outcome = SolveOutcome::kSaturated;
+  after_unmet_moment_ = error.tail<3>().lpNorm<Eigen::Infinity>() > config_.saturation_tolerance;
   return result_;
 }
 
@@ -109,7 +110,7 @@ int Allocator::relinearise(const AllocationRequest& request, const SolveBudget& 
     }
     if (distance <= config_.relinearisation_threshold) break;
     for (int r = 0; r < kRotorCount; ++r) point.rotor_thrust_n[r] = u[vehicle_.thrust_index(r)];
-    builder_.build(again, fault_effect_, tilt_aims_, relinearised_problem_);
+    builder_.build(again, fault_effect_, tilt_aims_, after_unmet_moment_, relinearised_problem_);
     ActuatorVector x_next = relinearised_problem_.clamp_to_window(x);
     const SolverReport next = solver_->resolve(relinearised_problem_, budget, x_next);
     report.iterations += next.iterations;

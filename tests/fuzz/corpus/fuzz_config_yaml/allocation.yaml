@@ -16,10 +16,20 @@ cost:
     rotor_thrust: 1.0
     tilt: 1.0
     surface: 0.5
-  change_weight:               # penalty on the change from the previous command
+  change_weight:               # penalty on the change from the previous command; each a number or one per flight phase
     rotor_thrust: 0.1
-    tilt: 0.1
+    tilt:                      # wing-borne a tilt turns a propeller of a few newtons, little wrench per radian: at 0.1
+      ground: 0.1              # the moment demand's step-to-step noise slewed the tilts at their rate limit (4.7 rad/s
+      multirotor: 0.1          # after a locked elevator, 0.4 before it). 1e5: one rate-limited step costs what a ~3 mNm
+      transition_to_fw: 0.1    # moment error does, so a tilt moves for a lasting need or in a saturation, the fast part
+      fixed_wing: 1.0e5        # of the demand goes to the rotors' thrust. Not in the transitions, whose schedule the
+      transition_to_mc: 0.1    # tilts follow, nor rotor-borne, where they carry the yaw
+      landing: 0.1
     surface: 0.1
+  unmet_moment_change_weight_cap: 0.1  # after a step that left a moment unmet no change weight is above this: the
+                               # attitude needs every actuator at its rate (held wing-borne tilts left a locked elevator's
+                               # pitch unmet for longer: 30 deg of attitude error instead of 18 in one seed). Not for an
+                               # unmet force: released by one, the tilts chased a force's step noise (a unit test)
 
 tracking:
   penalty: 1.0e5               # wrench error weight against the cost: a reachable wrench is met to ~1e-5

@@ -62,7 +62,17 @@ struct AllocationConfig {
   double control_period_s = 0.004;   // rate limits act over one step
   double solve_budget_us = 2000.0;   // deadline of one solve
   KindWeights trim_weight;           // R of Eq. 1
-  KindWeights change_weight;         // penalty on the change from the previous command
+  // Penalty on the change from the previous command, by flight phase. Wing-borne a tilt
+  // turns a propeller of a few newtons: per radian it makes little wrench, so a light
+  // penalty let the moment demand's step-to-step noise slew the tilts at their rate limit
+  // (4.7 rad/s after a locked elevator); there the tilts move only for a lasting need.
+  std::array<KindWeights, kFlightPhaseCount> change_weight{};
+  // After a step that left a moment unmet no change weight is above this cap: the attitude
+  // needs every actuator at its rate (wing-borne tilts held by their weight left a locked
+  // elevator's pitch unmet for longer: 30 deg of attitude error instead of 18). A force
+  // left unmet does not release them: the rate window cuts a force's step noise every
+  // other step, and released tilts then chased it at their rate.
+  double unmet_moment_change_weight_cap = 1e10;
   double tracking_penalty = 1e8;     // weight of the wrench error against the cost
   std::array<double, 6> axis_priority{{1, 1, 1, 100, 100, 100}};  // Fx Fy Fz Mx My Mz
   double saturation_tolerance = 1e-4;  // normalised residual above which the wrench counts as not achieved

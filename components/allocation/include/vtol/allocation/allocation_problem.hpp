@@ -93,9 +93,10 @@ class AllocationProblemBuilder {
                            const AllocationConfig& config);
 
   // Fills `problem` for one step (no allocation). The request must be finite. `tilt_trims`
-  // replaces the scheduled tilt trim of the rotors it aims (idle_tilt_aim.hpp).
+  // replaces the scheduled tilt trim of the rotors it aims (idle_tilt_aim.hpp);
+  // `after_unmet_moment` (the last step left a moment unmet) caps the change weights.
   void build(const AllocationRequest& request, const FaultEffect& faults, const TiltTrimOverride& tilt_trims,
-             AllocationProblem& problem) const;
+             bool after_unmet_moment, AllocationProblem& problem) const;
 
  private:
   const vehicle::VehicleDescription& vehicle_;
@@ -103,7 +104,8 @@ class AllocationProblemBuilder {
   const AllocationConfig& config_;
   ActuatorVector min_, max_, rate_limit_;
   ActuatorVector range_;
-  ActuatorVector trim_weight_, change_weight_;
+  ActuatorVector trim_weight_;
+  std::array<ActuatorVector, kFlightPhaseCount> change_weight_;  // by flight phase
   Wrench wrench_scale_;
 };
 

@@ -82,6 +82,7 @@ class Allocator {
   AllocationProblem problem_;
   AllocationProblem relinearised_problem_;  // the next pass's problem, swapped in when it converges
   TiltTrimOverride tilt_aims_;              // idle rotors' tilt trims from the last solved step
+  bool after_unmet_moment_ = false;         // the last solved step left a moment unmet
   AllocationResult result_;
   ActuatorVector last_command_;
 };
