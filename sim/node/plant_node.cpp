@@ -97,6 +97,9 @@ struct PlantNode::Impl {
   vtol_msg_SimStep step_msg{};
   vtol_msg_ActuatorCommand command_msg{};
   std::uint64_t step = 0;
+  // The step of the command the actuators follow (none yet, or a failsafe): published with
+  // the state it led to, so a consumer pairs a sample with what drove it in realtime too.
+  std::optional<std::uint64_t> applied_command_step;
   std::optional<double> crash_time_s;
   double next_status_time_s = 0.0;
   std::uint64_t bad_commands = 0;
@@ -126,6 +129,8 @@ void PlantNode::Impl::publish_step(bool final_step) {
   // Not physics but the plant node's own account: what the judge measures command gaps by.
   vehicle_msg.command_age_s = command_loss.command_age_s(time_s());
   plant::to_message(plant.actuator_state(), actuator_msg);
+  actuator_msg.applied_command_known = applied_command_step.has_value();
+  actuator_msg.applied_command_step = applied_command_step.value_or(0);
   bus::stamp(vehicle_msg, step, stamp_ns(), options.id);
   bus::stamp(actuator_msg, step, stamp_ns(), options.id);
   bus::stamp(step_msg, step, stamp_ns(), options.id);
@@ -157,6 +162,7 @@ void PlantNode::Impl::publish_status(vtol_msg_ComponentState state) {
 
 void PlantNode::Impl::apply(const vtol_msg_ActuatorCommand& c) {
   const CommandReport r = plant.apply_command(from_message(c));
+  if (r.accepted) applied_command_step = c.header.step;
   if (r.accepted && r.rejected_nonfinite == 0 && r.clamped == 0) return;
   if (!worth_logging(++bad_commands)) return;
   const std::string at = "step " + std::to_string(step) + ": ";
@@ -198,7 +204,10 @@ void PlantNode::Impl::apply_newest_command() {
     log.warn(at + ": no fresh ActuatorCommand for over " + seconds_text(command_loss.config().report_after_s) +
              "; holding the last one for " + seconds_text(command_loss.config().hold_s));
   }
-  if (failsafe) plant.apply_command(*failsafe);
+  if (failsafe) {
+    plant.apply_command(*failsafe);
+    applied_command_step.reset();
+  }
   if (!failsafe_before && command_loss.failsafe_active()) {
     log.warn(at + ": commands lost for " + seconds_text(command_loss.config().hold_s) + ": failsafe " +
              to_string(command_loss.config().failsafe));

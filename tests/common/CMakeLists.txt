@@ -38,3 +38,8 @@ vtol_gtest(test_common_actuator_command_check
   SOURCES test_actuator_command_check.cpp
   DEPS vtol_common_dds
   LABELS common)
+
+vtol_gtest(test_common_command_in_force
+  SOURCES test_command_in_force.cpp
+  DEPS vtol_common_types
+  LABELS common)

@@ -102,6 +102,8 @@ int main(int argc, char** argv) {
   {  // SensorData: hover with actuator feedback, cruise with airspeed.
     vtol_msg_SensorData s{};
     header(s, 1, "sensing");
+    s.applied_command_known = true;
+    s.applied_command_step = 0;
     s.attitude_q_wxyz[0] = 1.0;
     s.gnss_valid = true;
     s.actuator_count = vehicle.actuator_count();
@@ -128,6 +130,8 @@ int main(int argc, char** argv) {
       header(a, k, "plant");
       a.count = vehicle.actuator_count();
       for (int i = 0; i < 4; ++i) a.value[i] = 0.25 * vehicle.weight_n();
+      a.applied_command_known = k > 0;
+      a.applied_command_step = k > 0 ? k - 1 : 0;
       actuators += framed_sample(&a, vtol_msg_ActuatorState_desc);
     }
     write("fuzz_topic_vehicle_state", "hover", states);

@@ -52,7 +52,9 @@ class FakePlant {
     return t;
   }
 
-  void write_step(std::uint64_t step, const plant::VehicleTruth& truth, bool final_step = false) {
+  // `applied_command`: the plant's account of the command in force over the period before.
+  void write_step(std::uint64_t step, const plant::VehicleTruth& truth, bool final_step = false,
+                  std::optional<std::uint64_t> applied_command = std::nullopt) {
     vtol_msg_VehicleState vs{};
     plant::to_message(truth, vs);
     bus::stamp(vs, step, static_cast<std::int64_t>(step) * kPeriod_ns, "plant");
@@ -64,6 +66,8 @@ class FakePlant {
     }
     vtol_msg_ActuatorState as{};
     plant::to_message(a, as);
+    as.applied_command_known = applied_command.has_value();
+    as.applied_command_step = applied_command.value_or(0);
     bus::stamp(as, step, vs.header.stamp_ns, "plant");
     vtol_msg_SimStep s{};
     bus::stamp(s, step, vs.header.stamp_ns, "plant");
@@ -258,6 +262,31 @@ TEST_F(SensingNode, WithExpectCommandsStepWaitsForTheCommandOfTheStepBeforeAndCa
   const auto status = plant->last_status();
   ASSERT_TRUE(status);
   EXPECT_EQ(status->rejected_samples, 1u);
+}
+
+// In realtime the plant applies a command a period or more after k-1: the frame carries the
+// one it says it applied, and SensorData passes the account on to the identifier.
+TEST_F(SensingNode, TheFrameCarriesTheCommandThePlantSaysItAppliedNotTheNewest) {
+  auto sensing = start_sensing();
+  for (std::uint64_t k = 0; k < 3; ++k) plant->write_command(k, 12, 0.5 + static_cast<double>(k));
+  std::this_thread::sleep_for(300ms);  // the commands are held before the truth comes
+  plant->write_step(3, FakePlant::hover_truth(3), false, 1);
+  const auto frame = plant->signal_frame(3);
+  const auto data = plant->sensor_data(3);
+  ASSERT_TRUE(frame && data);
+  EXPECT_DOUBLE_EQ(frame->pairs[kFirstActuatorSignal].commanded, 1.5) << "command 1, applied; not 2, the newest";
+  EXPECT_TRUE(data->applied_command_known);
+  EXPECT_EQ(data->applied_command_step, 1u);
+  // Without the plant's account (before the first command, a failsafe): the newest up to k-1.
+  plant->write_command(3, 12, 3.5);
+  std::this_thread::sleep_for(300ms);
+  plant->write_step(4, FakePlant::hover_truth(4), true);
+  const auto last = plant->signal_frame(4);
+  const auto last_data = plant->sensor_data(4);
+  ASSERT_TRUE(last && last_data);
+  EXPECT_DOUBLE_EQ(last->pairs[kFirstActuatorSignal].commanded, 3.5);
+  EXPECT_FALSE(last_data->applied_command_known);
+  EXPECT_EQ(sensing->wait(10s), 0);
 }
 
 TEST_F(SensingNode, NonFiniteTruthIsRejectedCountedAndTheLastGoodSampleHeld) {

@@ -78,6 +78,11 @@ TEST_F(PlantProcess, HoldsHoverAltitudeOnTrimCommandsInLockstep) {
   EXPECT_EQ(states.back().header.step, 500u);
   const auto& actuators = commander.actuator_states().back();
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(actuators.value[i], trim[i], 1e-6 * trim[i]);
+  // The plant's account of what drove the actuators to step k: in lockstep command k-1.
+  for (const auto& a : commander.actuator_states()) {
+    EXPECT_EQ(a.applied_command_known, a.header.step > 0) << a.header.step;
+    if (a.header.step > 0) EXPECT_EQ(a.applied_command_step, a.header.step - 1);
+  }
 }
 
 TEST_F(PlantProcess, NanCommandIsRejectedCountedAndNeverReachesTheState) {
@@ -244,6 +249,7 @@ TEST_F(PlantProcess, RealtimeModePacesOnTheWallClockAndHoldsTrimWithoutCommands)
   ASSERT_FALSE(observer.vehicle_states().empty());
   // No command ever came: the initial hover trim is held and the vehicle stays put.
   for (const auto& s : observer.vehicle_states()) EXPECT_LT(std::abs(-s.position_ned_m[2] - 10.0), 0.02);
+  for (const auto& a : observer.actuator_states()) EXPECT_FALSE(a.applied_command_known) << "no command was applied";
 }
 
 TEST_F(PlantProcess, SigtermEndsAPlantWaitingForItsComponentsWithExitZero) {

@@ -121,8 +121,9 @@ void ComponentHost::compute(StepComponent& component, uint64_t step) {
     last_status_time_s_ = t_s;
     publish_status(vtol_msg_COMPONENT_RUNNING);
   }
-  // Keep k-1 for the next step's joins; older samples can no longer be asked for.
-  for (auto& in : inputs_) in->forget_before(step > 0 ? step - 1 : 0);
+  // Keep k-1 for the next step's joins, and a few steps more: in realtime a reader pairs a
+  // sample with the command the plant applied, a step or more before k-1 (command_in_force.hpp).
+  for (auto& in : inputs_) in->forget_before(step > kInputStepsKept ? step - kInputStepsKept : 0);
   trigger_->forget_before(step + 1);
 }
 

@@ -3,6 +3,7 @@
 
 #include "sensing_messages.hpp"
 #include "vtol/common/actuator_command_check.hpp"
+#include "vtol/common/command_in_force.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -123,18 +124,23 @@ void IdentifierNode::step(const bus::StepContext& ctx) {
     // In lockstep the release (command k) is held; in realtime the newest command serves.
     const vtol_msg_ActuatorCommand* first = commands_.at(ctx.step) ? commands_.at(ctx.step) : commands_.newest();
     if (first == nullptr) return;  // realtime, no command heard yet: start at a later step
-    identifier_.start(sample, command_vector(*first));
+    in_force_ = command_vector(*first);
+    identifier_.start(sample, in_force_);
     take_over_if_restarted(sample.time_s);
     started_ = true;
     first_step = true;
   } else {
-    const vtol_msg_ActuatorCommand* input =
-        host_.lockstep() ? commands_.at(ctx.step - 1) : commands_.newest_up_to(ctx.step - 1);
-    if (input == nullptr) {
-      host_.log().warn("no ActuatorCommand of step " + std::to_string(ctx.step - 1) + " for SensorData " + std::to_string(ctx.step));
-    } else {
-      identifier_.update(sample, command_vector(*input));
+    // The command the plant applied to reach this sample (in lockstep k-1, which the join
+    // holds; in realtime older: docs/IDENTIFICATION.md, "Where it runs").
+    const std::optional<std::uint64_t> applied = bus::applied_command_step(*sensors_.at(ctx.step));
+    const vtol_msg_ActuatorCommand* input = bus::command_in_force(commands_, applied, ctx.step);
+    if (input != nullptr) {
+      in_force_ = command_vector(*input);
+    } else if (!applied) {
+      host_.log().warn("no ActuatorCommand of step " + std::to_string(ctx.step - 1) + " for SensorData " + std::to_string(ctx.step) +
+                       ": the last one held");
     }
+    identifier_.update(sample, in_force_);
   }
   if (publish_report(ctx.step, ctx.stamp_ns) || first_step) keep_state(sample.time_s);
 }

@@ -62,6 +62,9 @@ class IdentifierNode final : public bus::StepComponent {
   uint64_t late_alarms_ = 0;
   uint64_t rejected_alarms_ = 0;
   bool started_ = false;        // actuators taken to rest at the first step
+  // The command last paired with a sample: the plant still drives with it when the one it
+  // says it applied is older than any held (realtime, the allocator a few periods late).
+  ActuatorVector in_force_ = ActuatorVector::Zero();
   unsigned published_revision_ = 0;
   uint64_t report_id_ = 0;
   uint64_t rejected_commands_ = 0;

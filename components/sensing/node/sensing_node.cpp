@@ -6,6 +6,7 @@
 #include "sensing_messages.hpp"
 #include "truth_messages.hpp"
 #include "vtol/common/actuator_command_check.hpp"
+#include "vtol/common/command_in_force.hpp"
 #include "vtol/common/control_setpoint_message.hpp"
 #include "vtol/common/signal_frame_message.hpp"
 
@@ -17,6 +18,8 @@ SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& conf
       model_(config, vehicle),
       vehicle_state_(host_.trigger<vtol_msg_VehicleState>("VehicleState")),
       actuator_state_(host_.input<vtol_msg_ActuatorState>("ActuatorState")),
+      commands_(host_.input<vtol_msg_ActuatorCommand>(
+          "ActuatorCommand", [this](const vtol_msg_ActuatorCommand& c) { return on_command(c); }, "command_every")),
       sensor_data_(participant, "SensorData"),
       signal_frame_(participant, "SignalFrame"),
       actuators_(commanded_actuators_of(vehicle)) {
@@ -30,18 +33,12 @@ SensingNode::SensingNode(bus::Participant& participant, const SensorConfig& conf
   if (expect_setpoints) host_.join(setpoints, -1, bus::Await::kLockstepOnly);
   // The command of step k-1 is the one the plant applied to reach step k: in lockstep it has
   // been written before the truth of k, so waiting for it costs no round trip.
-  auto& commands =
-      host_.input<vtol_msg_ActuatorCommand>("ActuatorCommand", [this](const vtol_msg_ActuatorCommand& c) { return on_command(c); },
-                                            "command_every");
-  if (expect_commands) host_.join(commands, -1, bus::Await::kLockstepOnly);
+  if (expect_commands) host_.join(commands_, -1, bus::Await::kLockstepOnly);
 }
 
 bool SensingNode::on_command(const vtol_msg_ActuatorCommand& c) {
   const std::optional<std::string> mismatch = actuator_count_mismatch(c, static_cast<int>(actuators_.names.size()));
-  if (!mismatch) {
-    actuators_.command.assign(c.command, c.command + c.count);
-    return true;
-  }
+  if (!mismatch) return true;
   ++rejected_commands_;
   if (rejected_commands_ <= 10) host_.log().warn(*mismatch + ": rejected, the last good one held");
   return false;  // not held: it releases no step (a stray writer's step must not stand for the allocator's)
@@ -60,8 +57,8 @@ bool SensingNode::on_setpoint(const vtol_msg_ControlSetpoint& s) {
 
 void SensingNode::step(const bus::StepContext& ctx) {
   const std::uint64_t rejected_before = model_.rejected_inputs();
-  const SensorSample& sample =
-      model_.update(plant::from_message(*vehicle_state_.at(ctx.step)), plant::from_message(*actuator_state_.at(ctx.step)));
+  const vtol_msg_ActuatorState& actuator_truth = *actuator_state_.at(ctx.step);
+  const SensorSample& sample = model_.update(plant::from_message(*vehicle_state_.at(ctx.step)), plant::from_message(actuator_truth));
   const bool rejected = model_.rejected_inputs() > rejected_before;
   if (rejected && truth_rejected_logged_++ < 10) {
     host_.log().warn("truth of step " + std::to_string(ctx.step) +
@@ -69,10 +66,14 @@ void SensingNode::step(const bus::StepContext& ctx) {
   }
   // Acknowledged even without an output: a plant with nothing valid to measure must not stall here.
   if (rejected && !have_output_) return;
+  const vtol_msg_ActuatorCommand* in_force = bus::command_in_force(commands_, bus::applied_command_step(actuator_truth), ctx.step);
+  if (in_force != nullptr) actuators_.command.assign(in_force->command, in_force->command + in_force->count);
   write_signal_frame(commanded_ ? &*commanded_ : nullptr, sample, frame_, &actuators_);
   frame_.stamp_ns = ctx.stamp_ns;  // the step's stamp, exactly
   const std::string& id = host_.options().id;
   to_message(sample, last_data_);
+  last_data_.applied_command_known = actuator_truth.applied_command_known;
+  last_data_.applied_command_step = actuator_truth.applied_command_step;
   bus::stamp(last_data_, ctx.step, ctx.stamp_ns, id);
   to_message(frame_, ctx.step, id, last_frame_);
   sensor_data_.write(last_data_);

@@ -6,7 +6,9 @@
 // A step is computed once, when the plant's truth of that step is complete and, with
 // `expect_setpoints`, the controller's setpoint of the step before has arrived (not needed
 // at the first step); with `expect_commands` also the allocator's ActuatorCommand of the step
-// before, which the frame carries as the command in force while the sample was taken. A
+// before. The frame carries the command in force while the sample was taken: the one the
+// plant says it applied (ActuatorState.applied_command_step, which SensorData carries on;
+// in realtime a step or more before k-1), else the newest up to k-1. A
 // repeated step (the plant re-sends on a barrier timeout) re-sends the outputs and the ack
 // without touching the noise streams. If a newer truth arrives while a step waits (realtime
 // mode, a dropped sample), the waiting step is skipped and counted, so plant, sensing and
@@ -51,6 +53,7 @@ class SensingNode final : public bus::StepComponent {
   SensorModel model_;
   bus::StepInput<vtol_msg_VehicleState>& vehicle_state_;
   bus::StepInput<vtol_msg_ActuatorState>& actuator_state_;
+  bus::StepInput<vtol_msg_ActuatorCommand>& commands_;
   bus::Writer<vtol_msg_SensorData> sensor_data_;
   bus::Writer<vtol_msg_SignalFrame> signal_frame_;
 
@@ -59,7 +62,7 @@ class SensingNode final : public bus::StepComponent {
   SignalFrame frame_;  // reused step to step
   vtol_msg_SignalFrame last_frame_{};
   std::optional<ControlSetpoint> commanded_;
-  CommandedActuators actuators_;            // names, and the newest good ActuatorCommand
+  CommandedActuators actuators_;            // names, and the command in force (the plant's applied one)
   std::uint64_t rejected_setpoints_ = 0;
   std::uint64_t rejected_commands_ = 0;
   std::uint64_t truth_rejected_logged_ = 0;

@@ -113,8 +113,12 @@ class HostInput {
   uint32_t writers_ever_matched() const { return bus::writers_ever_matched(endpoint().handle()); }
 };
 
-// A topic whose samples are held by step (a re-sent step replaces its sample), a few steps
-// back, for the component to read in step(). An optional callback sees every sample as it
+// How many steps back of each input the host holds (k-1 for the joins, older for the
+// command a realtime plant applied late: command_in_force.hpp); 32 ms at 250 Hz.
+constexpr uint64_t kInputStepsKept = 8;
+
+// A topic whose samples are held by step (a re-sent step replaces its sample),
+// kInputStepsKept steps back, for the component to read in step(). An optional callback sees every sample as it
 // arrives, before any step is computed from it, and may refuse it (returns false): a
 // refused sample is not held (the component counts why).
 template <typename T>
