@@ -252,6 +252,28 @@ TEST_F(PlantProcess, RealtimeModePacesOnTheWallClockAndHoldsTrimWithoutCommands)
   for (const auto& a : observer.actuator_states()) EXPECT_FALSE(a.applied_command_known) << "no command was applied";
 }
 
+// A realtime plant applies the newest command when a period starts: command k, written on
+// hearing step k, drives the period from k+1 to k+2 at best, and the plant says so
+// (what sensing's frame and the identifier pair samples by: command_in_force.hpp).
+TEST_F(PlantProcess, InRealtimeTheStateNamesTheCommandThatDroveItAtLeastAPeriodLate) {
+  testing::LockstepCommander commander(*participant, "allocator");
+  const std::vector<double> trim = hover_trim_command();
+  auto plant = start_plant({"--scenario", "config/sim/hover.yaml", "--mode", "realtime", "--duration", "1"});
+  while (const auto step = commander.next_step(3.0)) {
+    commander.write_command(step->step, trim);
+    if (step->final_step) break;
+  }
+  EXPECT_EQ(finish(*plant), 0);
+  commander.drain_truth();
+  int known = 0;
+  for (const auto& a : commander.actuator_states()) {
+    if (!a.applied_command_known) continue;
+    ++known;
+    EXPECT_GE(a.header.step, a.applied_command_step + 2) << "state " << a.header.step << " names command " << a.applied_command_step;
+  }
+  EXPECT_GT(known, 100) << "the plant never said which command it applied";
+}
+
 TEST_F(PlantProcess, SigtermEndsAPlantWaitingForItsComponentsWithExitZero) {
   auto plant = start_plant({"--scenario", "config/sim/hover.yaml", "--lockstep", "sensing,controller,allocator"});
   plant->signal(SIGTERM);
