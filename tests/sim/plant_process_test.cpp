@@ -252,10 +252,12 @@ TEST_F(PlantProcess, RealtimeModePacesOnTheWallClockAndHoldsTrimWithoutCommands)
   for (const auto& a : observer.actuator_states()) EXPECT_FALSE(a.applied_command_known) << "no command was applied";
 }
 
-// A realtime plant applies the newest command when a period starts: command k, written on
-// hearing step k, drives the period from k+1 to k+2 at best, and the plant says so
-// (what sensing's frame and the identifier pair samples by: command_in_force.hpp).
-TEST_F(PlantProcess, InRealtimeTheStateNamesTheCommandThatDroveItAtLeastAPeriodLate) {
+// A realtime plant applies the newest command it holds when a period starts: command k,
+// written on hearing step k, drives the period from k+1 to k+2, or from k to k+1 where it
+// arrived before the plant stepped on (a plant running late). The state says which (what
+// sensing's frame and the identifier pair samples by: command_in_force.hpp): never a
+// command written after its period began, never an older one than the state before.
+TEST_F(PlantProcess, InRealtimeTheStateNamesTheCommandThatDroveItsPeriod) {
   testing::LockstepCommander commander(*participant, "allocator");
   const std::vector<double> trim = hover_trim_command();
   auto plant = start_plant({"--scenario", "config/sim/hover.yaml", "--mode", "realtime", "--duration", "1"});
@@ -266,12 +268,18 @@ TEST_F(PlantProcess, InRealtimeTheStateNamesTheCommandThatDroveItAtLeastAPeriodL
   EXPECT_EQ(finish(*plant), 0);
   commander.drain_truth();
   int known = 0;
+  int late = 0;
+  std::uint64_t previous = 0;
   for (const auto& a : commander.actuator_states()) {
     if (!a.applied_command_known) continue;
     ++known;
-    EXPECT_GE(a.header.step, a.applied_command_step + 2) << "state " << a.header.step << " names command " << a.applied_command_step;
+    EXPECT_LT(a.applied_command_step, a.header.step) << "state " << a.header.step << " names a later command";
+    EXPECT_GE(a.applied_command_step, previous) << "state " << a.header.step;
+    previous = a.applied_command_step;
+    if (a.header.step >= a.applied_command_step + 2) ++late;
   }
   EXPECT_GT(known, 100) << "the plant never said which command it applied";
+  EXPECT_GT(late, 0) << "every period driven by the command of its own start: a lockstep account, not a realtime one";
 }
 
 TEST_F(PlantProcess, SigtermEndsAPlantWaitingForItsComponentsWithExitZero) {

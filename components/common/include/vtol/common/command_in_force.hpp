@@ -3,8 +3,8 @@
 //
 // In lockstep the plant applies command k-1 over the period from k-1 to k. In realtime it
 // applies the newest command it holds when the period starts, so command k-1 (computed
-// from sample k-1 after the plant stepped on) is at best in force from k to k+1, and a late
-// one later still: pairing sample k with command k-1 there puts every healthy actuator a
+// from sample k-1 while the plant stepped on) is mostly in force from k to k+1, a late one
+// later still: pairing sample k with command k-1 there puts every healthy actuator a
 // period or more ahead of the real one. The plant's output stage says which command it
 // applied (ActuatorState.applied_command_step, carried on in SensorData); that one is used
 // when held, else the newest held one before it, and without an account (before the first
