@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <iterator>
 #include <map>
 
 #include "vtol/common/command_in_force.hpp"
@@ -11,13 +12,9 @@
 namespace vtol::bus {
 namespace {
 
-// The two look-ups of StepInput over a map of steps.
+// StepInput's look-up over a map of steps.
 struct HeldSteps {
   std::map<std::uint64_t, int> held;
-  const int* at(std::uint64_t step) const {
-    const auto it = held.find(step);
-    return it == held.end() ? nullptr : &it->second;
-  }
   const int* newest_up_to(std::uint64_t step) const {
     auto it = held.upper_bound(step);
     return it == held.begin() ? nullptr : &std::prev(it)->second;

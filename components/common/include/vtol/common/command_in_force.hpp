@@ -16,16 +16,13 @@
 
 namespace vtol::bus {
 
-// `Held`: anything with `const T* at(uint64_t)` and `const T* newest_up_to(uint64_t)`
-// (bus::StepInput). Null when nothing fitting is held: where the plant named a command older
-// than any held, it still drives with the one the caller paired last.
+// `Held`: anything with `const T* newest_up_to(uint64_t)` (bus::StepInput). Null when nothing
+// fitting is held: where the plant named a command older than any held, it still drives
+// with the one the caller paired last.
 template <typename Held>
 auto command_in_force(const Held& commands, std::optional<std::uint64_t> applied_step, std::uint64_t step)
-    -> decltype(commands.at(0)) {
-  if (applied_step) {
-    if (const auto* exact = commands.at(*applied_step)) return exact;
-    return commands.newest_up_to(*applied_step);
-  }
+    -> decltype(commands.newest_up_to(0)) {
+  if (applied_step) return commands.newest_up_to(*applied_step);  // the named one where held
   return step == 0 ? nullptr : commands.newest_up_to(step - 1);
 }
 

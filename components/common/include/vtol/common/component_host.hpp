@@ -118,9 +118,9 @@ class HostInput {
 constexpr uint64_t kInputStepsKept = 8;
 
 // A topic whose samples are held by step (a re-sent step replaces its sample),
-// kInputStepsKept steps back, for the component to read in step(). An optional callback sees every sample as it
-// arrives, before any step is computed from it, and may refuse it (returns false): a
-// refused sample is not held (the component counts why).
+// kInputStepsKept steps back, for the component to read in step(). An optional callback
+// sees every sample as it arrives, before any step is computed from it, and may refuse it
+// (returns false): a refused sample is not held (the component counts why).
 template <typename T>
 class StepInput final : public HostInput {
  public:
