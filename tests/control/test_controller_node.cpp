@@ -61,9 +61,13 @@ TEST_F(ControllerNode, AnswersEachStepOnceWithWrenchSetpointAndAck) {
   ChildProcess node({bin_path("vtol-controller"), "--mission", write_mission()});
   ASSERT_TRUE(node.wait_for_line("ready", 20s));
   const auto until = Clock::now() + 10s;
-  while ((sensors.matched_readers() == 0 || wrench.status().matched_writers == 0) && Clock::now() < until) {
+  // The node's StepAck writer is made once it hears the SensorData writer: a sample written
+  // before it has matched ours from its side would be lost to its volatile reader.
+  while ((sensors.matched_readers() == 0 || wrench.status().matched_writers == 0 || acks.status().matched_writers == 0) &&
+         Clock::now() < until) {
     std::this_thread::sleep_for(10ms);
   }
+  ASSERT_GT(acks.status().matched_writers, 0u) << "the node never heard the test's writers";
 
   auto answer_of = [&](uint64_t step, vtol_msg_WrenchSetpoint& out) {
     bool got_wrench = false, got_ack = false;
@@ -119,13 +123,17 @@ TEST_F(ControllerNode, WithAllocationFeedbackALockstepStepWaitsForTheAllocationB
   vtol::bus::Writer<vtol_msg_SensorData> sensors(p, "SensorData");
   vtol::bus::Writer<vtol_msg_AllocationStatus> allocation(p, "AllocationStatus");
   vtol::bus::Reader<vtol_msg_WrenchSetpoint> wrench(p, "WrenchSetpoint");
+  vtol::bus::Reader<vtol_msg_StepAck> acks(p, "StepAck");
   ChildProcess node({bin_path("vtol-controller"), "--mission", write_mission(), "--allocation-feedback"});
   ASSERT_TRUE(node.wait_for_line("ready", 20s));
   const auto until = Clock::now() + 10s;
-  while ((sensors.matched_readers() == 0 || allocation.matched_readers() == 0 || wrench.status().matched_writers == 0) &&
+  // As above: the StepAck writer says the node hears both of the test's writers.
+  while ((sensors.matched_readers() == 0 || allocation.matched_readers() == 0 || wrench.status().matched_writers == 0 ||
+          acks.status().matched_writers == 0) &&
          Clock::now() < until) {
     std::this_thread::sleep_for(10ms);
   }
+  ASSERT_GT(acks.status().matched_writers, 0u) << "the node never heard the test's writers";
   auto answered = [&](uint64_t step, std::chrono::milliseconds within) {
     bool got = false;
     const auto deadline = Clock::now() + within;
