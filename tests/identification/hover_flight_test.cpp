@@ -52,16 +52,22 @@ struct Flight {
   std::string sim;              // config/sim/<name>.yaml (wind, start), "" = the scenario's
   std::string fault;            // a sim file `faults:` entry, "" = the sim file's own
   int sensor_seed = 42;
+  int plant_seed = 0;           // the sim file's `seed:` (its wind, its plant noise), 0 = its own
 };
 
 ScenarioSetup setup_of(const Flight& f) {
   ScenarioDefinition d = load_scenario_definition(scenario_file_for(f.scenario));
-  if (!f.sim.empty() || !f.fault.empty()) {
+  if (!f.sim.empty() || !f.fault.empty() || f.plant_seed != 0) {
     std::string sim = text_of(f.sim.empty() ? fs::path(d.sim_file) : repository_root() / ("config/sim/" + f.sim + ".yaml"));
     if (!f.fault.empty()) {
       const std::size_t at = sim.find("\nfaults:");
       if (at != std::string::npos) sim.erase(at + 1);
       sim += "\nfaults:\n" + f.fault;
+    }
+    if (f.plant_seed != 0) {
+      const std::size_t at = sim.find("\nseed: ");
+      EXPECT_NE(at, std::string::npos) << "the sim file names no seed";
+      if (at != std::string::npos) sim.replace(at, sim.find('\n', at + 1) - at, "\nseed: " + std::to_string(f.plant_seed));
     }
     d.sim_file = scratch(f.scenario + "_" + std::to_string(std::hash<std::string>()(sim)) + ".yaml", sim).string();
   }
@@ -193,6 +199,12 @@ INSTANTIATE_TEST_SUITE_P(
         // and the flight crashed at 7.1 s).
         Failure{"front_right_tilt_forward_rotor_shut_off",
                 {"hover_tilt_lock", "", "  - {actuator: tilt_front_right, kind: lock, angle_rad: 0.7853, at_time_s: 5.0}\n", 42},
+                0.035, 0.2, true},
+        // The same with other seeds: the rotor is idle longer than the follow's settling time,
+        // and the servo goes on slewing unseen (a follow that took the pause for its arrival
+        // ended 7 deg short, at 0.658 rad).
+        Failure{"front_right_tilt_forward_paused_seed43",
+                {"hover_tilt_lock", "", "  - {actuator: tilt_front_right, kind: lock, angle_rad: 0.7853, at_time_s: 5.0}\n", 43, 12},
                 0.035, 0.2, true},
         Failure{"front_left_tilt_forward_seed1234",
                 {"hover_tilt_lock", "", "  - {actuator: tilt_front_left, kind: lock, angle_rad: 0.6, at_time_s: 5.2}\n", 1234},

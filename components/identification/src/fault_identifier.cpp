@@ -321,18 +321,21 @@ void FaultIdentifier::learn_wind(const sensing::SensorSample& s) {
   wind_.update(s.velocity_ned_mps, s.attitude_body_to_ned * Eigen::Vector3d::UnitX(), s.airspeed_mps, dt_s_);
 }
 
-bool FaultIdentifier::still_moving(double value, double time_s, double threshold) {
+bool FaultIdentifier::still_moving(double value, double threshold) {
   // A stuck servo slews to where it stuck and stays, a rotor spins down and stays: once the
   // followed value has moved less than the update threshold over follow_settle_s, it has
-  // arrived, and what the residual says afterwards is the recovery's model error.
-  if (follow_.reference_s < 0.0) {
-    follow_.reference_s = time_s;
+  // arrived, and what the residual says afterwards is the recovery's model error. The time
+  // is the time it was seen (followed samples): a pause (its rotor idle, the vehicle out of
+  // the rotor-borne regime for a moment) holds the value without its having arrived.
+  const double seen_s = follow_.samples * dt_s_;
+  if (follow_.reference_seen_s < 0.0) {
+    follow_.reference_seen_s = seen_s;
     follow_.reference = value;
     return true;
   }
-  if (time_s - follow_.reference_s + 0.5 * dt_s_ < config_.hover.follow_settle_s) return true;
+  if (seen_s - follow_.reference_seen_s + 0.5 * dt_s_ < config_.hover.follow_settle_s) return true;
   const bool moved = std::abs(value - follow_.reference) >= threshold;
-  follow_.reference_s = time_s;
+  follow_.reference_seen_s = seen_s;
   follow_.reference = value;
   return moved;
 }
@@ -354,7 +357,7 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
   // the stop; reported ahead, it kept the rate of a servo that may have arrived).
   if (a.kind == vehicle::ActuatorKind::kTilt && rotor_idle(rotor)) {
     follow_.rate_radps = 0.0;
-    if (follow_.samples > 0 && std::abs(follow_.angle_rad - f->value) >= config_.hover.follow_update_rad) {
+    if (follow_.samples > 0 && follow_.arrived_samples == 0 && std::abs(follow_.angle_rad - f->value) >= config_.hover.follow_update_rad) {
       record(i, FaultKind::kLock, follow_.angle_rad, f->confidence, time_s, kEvidenceWrenchResidual);
     }
     return;
@@ -375,18 +378,45 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
     if (follow_.samples == 1) follow_.angle_rad = f->value;
     const double max_step_rad = vehicle_.rotors[static_cast<std::size_t>(rotor)].tilt_rate_limit_radps * dt_s_;
     const double fitted = std::clamp(follow_.tilt.best_angle(a.min, a.max), a.min, a.max);
-    const double step_rad = std::clamp(fitted - follow_.angle_rad, -max_step_rad, max_step_rad);
-    follow_.angle_rad += step_rad;
     // The fit lags the servo by half the residual window plus the follow's time constant:
     // while it still slews, the servo is that much further (its rate, the fit's own step).
-    follow_.rate_radps += alpha * (step_rad / dt_s_ - follow_.rate_radps);
     const double lag_s = 0.5 * p.config.window_s + config_.hover.follow_time_constant_s;
+    if (follow_.arrived_samples > 0) {
+      // Arrived: the servo stands still, so every fit from here on measures the same angle;
+      // their mean is the estimate (one fit scatters by several degrees with the recovery's
+      // model error), said once it has averaged over follow_settle_s and whenever it moved.
+      // The arrived angle may be off by one lead of the slewing servo (its slew limit over
+      // the lag); a mean further off is no servo standing still (a wrong actuator named,
+      // the recovery's model error): the follow ends on what was said.
+      follow_.arrived_sum_rad += fitted;
+      const double mean_rad = follow_.arrived_sum_rad / ++follow_.arrived_samples;
+      if (follow_.arrived_samples * dt_s_ + 0.5 * dt_s_ < config_.hover.follow_settle_s) return;
+      if (std::abs(mean_rad - follow_.angle_rad) > max_step_rad / dt_s_ * lag_s) {
+        follow_ = Follow();
+        return;
+      }
+      if (std::abs(mean_rad - f->value) >= config_.hover.follow_update_rad) {
+        record(i, FaultKind::kLock, mean_rad, f->confidence, time_s, kEvidenceWrenchResidual);
+      }
+      return;
+    }
+    const double step_rad = std::clamp(fitted - follow_.angle_rad, -max_step_rad, max_step_rad);
+    follow_.angle_rad += step_rad;
+    follow_.rate_radps += alpha * (step_rad / dt_s_ - follow_.rate_radps);
     const double ahead_rad = std::clamp(follow_.angle_rad + follow_.rate_radps * lag_s, a.min, a.max);
     if (!settled) return;
     if (std::abs(ahead_rad - f->value) >= config_.hover.follow_update_rad) {
       record(i, FaultKind::kLock, ahead_rad, f->confidence, time_s, kEvidenceWrenchResidual);
     }
-    if (!still_moving(follow_.angle_rad, time_s, config_.hover.follow_update_rad)) follow_ = Follow();
+    if (still_moving(follow_.angle_rad, config_.hover.follow_update_rad)) return;
+    // Arrived: it stands where the followed angle is, not the lead ahead of it (after a
+    // pause the angle catches up at the slew rate, and the lead runs past a servo that
+    // stopped while unseen); the fits from here on are averaged until follow_duration_s.
+    if (std::abs(follow_.angle_rad - f->value) >= config_.hover.follow_update_rad) {
+      record(i, FaultKind::kLock, follow_.angle_rad, f->confidence, time_s, kEvidenceWrenchResidual);
+    }
+    follow_.arrived_samples = 1;
+    follow_.arrived_sum_rad = follow_.angle_rad;
     return;
   }
   if (a.kind != vehicle::ActuatorKind::kRotorThrust) return;
@@ -397,7 +427,7 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
   follow_.gy = (1.0 - alpha) * follow_.gy + alpha * g.cwiseProduct(w).dot(y);
   if (!settled || follow_.gg <= 0.0) return;
   double efficiency = std::clamp(follow_.gy / follow_.gg, 0.0, 1.0);
-  if (!still_moving(efficiency, time_s, config_.hover.follow_update_efficiency)) {
+  if (!still_moving(efficiency, config_.hover.follow_update_efficiency)) {
     follow_ = Follow();
     return;
   }

@@ -108,8 +108,10 @@ class FaultIdentifier {
     TiltSums tilt;                     // stuck tilt
     double angle_rad = 0.0;            // ... its followed angle
     double rate_radps = 0.0;           // ... and how fast it moves (low-passed)
-    double reference = 0.0;            // the followed value follow_settle_s ago
-    double reference_s = -1.0;
+    double reference = 0.0;            // the followed value follow_settle_s of following ago
+    double reference_seen_s = -1.0;    // ... at this much following (samples x dt)
+    int arrived_samples = 0;           // stuck tilt arrived: fits averaged since (0: still slewing)
+    double arrived_sum_rad = 0.0;
     double gg = 0.0, gy = 0.0;         // lost efficiency: y = e g
   };
   enum class Regime { kNone, kWingBorne, kRotorBorne };
@@ -121,7 +123,7 @@ class FaultIdentifier {
   void run_path(ResidualPath& path, const IdentifierInput& input, double time_s, std::uint32_t candidates);
   bool accepts(const ResidualPath& path, const FitDecision& decision, double elapsed_s) const;
   void follow(const ResidualPath& path, double time_s);
-  bool still_moving(double value, double time_s, double threshold);
+  bool still_moving(double value, double threshold);
   void sleep(ResidualPath& path);
   void sleep_residual_paths();
   void learn_wind(const sensing::SensorSample& sample);
