@@ -206,6 +206,15 @@ INSTANTIATE_TEST_SUITE_P(
         Failure{"front_right_tilt_forward_paused_seed43",
                 {"hover_tilt_lock", "", "  - {actuator: tilt_front_right, kind: lock, angle_rad: 0.7853, at_time_s: 5.0}\n", 43, 12},
                 0.035, 0.2, true},
+        // In the hover after the whole mission's back-transition: the wing carried the weight
+        // in the transitions, which the ground test took for a ground at the cruise altitude,
+        // and the path slept to the landing (nothing named, the lost rotor crashed at 102 deg).
+        Failure{"rear_left_lost_after_the_back_transition",
+                {"mission_nominal", "", "  - {actuator: rotor_rear_left, kind: loss, efficiency: 0.0, at_time_s: 70.0}\n", 42},
+                0.1, 0.06, true},
+        Failure{"front_left_tilt_after_the_back_transition",
+                {"mission_nominal", "", "  - {actuator: tilt_front_left, kind: lock, angle_rad: 0.4, at_time_s: 65.0}\n", 42},
+                0.035, 0.3, true},
         Failure{"front_left_tilt_forward_seed1234",
                 {"hover_tilt_lock", "", "  - {actuator: tilt_front_left, kind: lock, angle_rad: 0.6, at_time_s: 5.2}\n", 1234},
                 0.035, 0.2, false}),

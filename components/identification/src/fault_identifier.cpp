@@ -188,7 +188,11 @@ FaultIdentifier::Regime FaultIdentifier::regime(const sensing::SensorSample& s) 
     vertical_thrust_n += state_[vehicle_.thrust_index(r)] * std::cos(state_[vehicle_.tilt_index(r)]);
   }
   const HoverGateConfig& g = config_.hover;
-  const bool held = vertical_thrust_n < g.min_thrust_to_weight * vehicle_.weight_n() &&
+  // Standing on the ground, the vehicle does not move over it: in a transition the wing
+  // carries what the rotors do not, and that is no ground (taken for one, it set the ground
+  // level at the cruise altitude and the rotor-borne path never ran after the back-transition).
+  const bool slow = s.gnss_valid && s.velocity_ned_mps.head<2>().norm() <= g.max_ground_speed_mps;
+  const bool held = slow && vertical_thrust_n < g.min_thrust_to_weight * vehicle_.weight_n() &&
                     s.accel_body_mps2.norm() >= g.ground_min_specific_force_ratio * vehicle_.gravity_mps2;
   if (s.gnss_valid) {
     const double alpha = 1.0 - std::exp(-dt_s_ / g.height_time_constant_s);
@@ -200,7 +204,6 @@ FaultIdentifier::Regime FaultIdentifier::regime(const sensing::SensorSample& s) 
     }
   }
   const bool off_ground = !held && (!ground_seen_ || ground_down_m_ - altitude_down_m_ >= g.min_height_m);
-  const bool slow = s.gnss_valid && s.velocity_ned_mps.head<2>().norm() <= g.max_ground_speed_mps;
   return off_ground && slow ? Regime::kRotorBorne : Regime::kNone;
 }
 
