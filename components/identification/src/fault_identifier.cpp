@@ -379,7 +379,8 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
     // A stuck servo still slewing moves no faster than its slew limit: neither does the
     // followed angle (a manoeuvre's model error is no jump of the servo).
     if (follow_.samples == 1) follow_.angle_rad = f->value;
-    const double max_step_rad = vehicle_.rotors[static_cast<std::size_t>(rotor)].tilt_rate_limit_radps * dt_s_;
+    const double slew_radps = vehicle_.rotors[static_cast<std::size_t>(rotor)].tilt_rate_limit_radps;
+    const double max_step_rad = slew_radps * dt_s_;
     const double fitted = std::clamp(follow_.tilt.best_angle(a.min, a.max), a.min, a.max);
     // The fit lags the servo by half the residual window plus the follow's time constant:
     // while it still slews, the servo is that much further (its rate, the fit's own step).
@@ -394,7 +395,7 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
       follow_.arrived_sum_rad += fitted;
       const double mean_rad = follow_.arrived_sum_rad / ++follow_.arrived_samples;
       if (follow_.arrived_samples * dt_s_ + 0.5 * dt_s_ < config_.hover.follow_settle_s) return;
-      if (std::abs(mean_rad - follow_.angle_rad) > max_step_rad / dt_s_ * lag_s) {
+      if (std::abs(mean_rad - follow_.angle_rad) > slew_radps * lag_s) {
         follow_ = Follow();
         return;
       }
