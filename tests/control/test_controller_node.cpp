@@ -15,10 +15,12 @@
 
 #include "vtol/common/endpoint.hpp"
 #include "vtol/testing/child_process.hpp"
+#include "vtol/testing/eventually.hpp"
 
 using namespace std::chrono_literals;
 using vtol::testing::bin_path;
 using vtol::testing::ChildProcess;
+using vtol::testing::eventually;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -60,14 +62,11 @@ TEST_F(ControllerNode, AnswersEachStepOnceWithWrenchSetpointAndAck) {
   vtol::bus::Reader<vtol_msg_ComponentStatus> status(p, "ComponentStatus");
   ChildProcess node({bin_path("vtol-controller"), "--mission", write_mission()});
   ASSERT_TRUE(node.wait_for_line("ready", 20s));
-  const auto until = Clock::now() + 10s;
   // The node's StepAck writer is made once it hears the SensorData writer: a sample written
   // before it has matched ours from its side would be lost to its volatile reader.
-  while ((sensors.matched_readers() == 0 || wrench.status().matched_writers == 0 || acks.status().matched_writers == 0) &&
-         Clock::now() < until) {
-    std::this_thread::sleep_for(10ms);
-  }
-  ASSERT_GT(acks.status().matched_writers, 0u) << "the node never heard the test's writers";
+  ASSERT_TRUE(eventually(
+      [&] { return sensors.matched_readers() > 0 && wrench.status().matched_writers > 0 && acks.status().matched_writers > 0; }, 10s))
+      << "the node never heard the test's writers";
 
   auto answer_of = [&](uint64_t step, vtol_msg_WrenchSetpoint& out) {
     bool got_wrench = false, got_ack = false;
@@ -126,14 +125,14 @@ TEST_F(ControllerNode, WithAllocationFeedbackALockstepStepWaitsForTheAllocationB
   vtol::bus::Reader<vtol_msg_StepAck> acks(p, "StepAck");
   ChildProcess node({bin_path("vtol-controller"), "--mission", write_mission(), "--allocation-feedback"});
   ASSERT_TRUE(node.wait_for_line("ready", 20s));
-  const auto until = Clock::now() + 10s;
   // As above: the StepAck writer says the node hears both of the test's writers.
-  while ((sensors.matched_readers() == 0 || allocation.matched_readers() == 0 || wrench.status().matched_writers == 0 ||
-          acks.status().matched_writers == 0) &&
-         Clock::now() < until) {
-    std::this_thread::sleep_for(10ms);
-  }
-  ASSERT_GT(acks.status().matched_writers, 0u) << "the node never heard the test's writers";
+  ASSERT_TRUE(eventually(
+      [&] {
+        return sensors.matched_readers() > 0 && allocation.matched_readers() > 0 && wrench.status().matched_writers > 0 &&
+               acks.status().matched_writers > 0;
+      },
+      10s))
+      << "the node never heard the test's writers";
   auto answered = [&](uint64_t step, std::chrono::milliseconds within) {
     bool got = false;
     const auto deadline = Clock::now() + within;

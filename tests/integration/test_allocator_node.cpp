@@ -11,6 +11,7 @@
 
 #include "vtol/common/endpoint.hpp"
 #include "vtol/testing/child_process.hpp"
+#include "vtol/testing/eventually.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
 using namespace std::chrono_literals;
@@ -84,16 +85,16 @@ TEST_F(AllocatorNode, HoverWrenchThenFaultReportAppliedOnTheNextStep) {
   open(p);
   ChildProcess node({bin_path("vtol-allocator")});
   ASSERT_TRUE(node.wait_for_line("ready", 20s));
-  const auto until = Clock::now() + 10s;
   // The node's StepAck writer is made once it hears the test's writers: a sample written
   // before they matched from its side would be lost to its volatile readers.
   vtol::bus::Reader<vtol_msg_StepAck> acks(p, "StepAck");
-  while ((wrench_->matched_readers() == 0 || sensors_->matched_readers() == 0 || commands_->status().matched_writers == 0 ||
-          acks.status().matched_writers == 0) &&
-         Clock::now() < until) {
-    std::this_thread::sleep_for(10ms);
-  }
-  ASSERT_GT(acks.status().matched_writers, 0u) << "the node never heard the test's writers";
+  ASSERT_TRUE(vtol::testing::eventually(
+      [&] {
+        return wrench_->matched_readers() > 0 && sensors_->matched_readers() > 0 && commands_->status().matched_writers > 0 &&
+               acks.status().matched_writers > 0;
+      },
+      10s))
+      << "the node never heard the test's writers";
   vtol_msg_ActuatorCommand cmd{};
   vtol_msg_AllocationStatus status{};
   uint64_t k = 0;

@@ -17,6 +17,7 @@
 #include "vtol/common/endpoint.hpp"
 #include "vtol/common/fault_evidence.hpp"
 #include "vtol/testing/child_process.hpp"
+#include "vtol/testing/eventually.hpp"
 #include "vtol/vehicle/vehicle_description.hpp"
 
 using namespace std::chrono_literals;
@@ -43,12 +44,12 @@ class IdentifierNode : public ::testing::Test {
 
   // Discovery: every endpoint of the test matched with the node's.
   void wait_matched() {
-    const auto until = Clock::now() + 10s;
-    while ((sensors_->matched_readers() == 0 || commands_->matched_readers() == 0 || reports_->status().matched_writers == 0 ||
-            acks_->status().matched_writers == 0 || alarms_->matched_readers() == 0) &&
-           Clock::now() < until) {
-      std::this_thread::sleep_for(10ms);
-    }
+    vtol::testing::eventually(
+        [&] {
+          return sensors_->matched_readers() > 0 && commands_->matched_readers() > 0 && reports_->status().matched_writers > 0 &&
+                 acks_->status().matched_writers > 0 && alarms_->matched_readers() > 0;
+        },
+        10s);
   }
 
   // Step k: level hover; rotor 0's thrust estimate is `rotor0_feedback_n`, the others'
