@@ -6,6 +6,9 @@
 # Every key is required; an unknown key is an error (a typo must not pass silently).
 
 dt_s: 0.004                          # control step, 250 Hz
+max_sample_gap_s: 0.1                # a step takes the time since the last sample taken (in whole
+                                     # steps: a lost or overtaken sample's time still passed, for the
+                                     # mission's clock and the integrators); a longer gap counts as this
 quaternion_norm_tolerance: 0.01      # input check: |q| within 1 +- this
 max_moment_body_nm: [15.0, 15.0, 6.0]  # saturation of the commanded moment
 moment_saturation_tolerance_nm: 0.05   # unallocated moment (allocator feedback) above which a

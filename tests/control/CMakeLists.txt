@@ -5,6 +5,7 @@ vtol_gtest(vtol_control_tests
     ideal_plant.cpp
     closed_loop.cpp
     test_hover.cpp
+    test_lost_samples.cpp
     test_cruise.cpp
     test_mission.cpp
     test_attitude.cpp

@@ -33,8 +33,9 @@ ClosedLoop::ClosedLoop(const ControllerConfig& config, Mission mission, const Te
 
 const LoopSample& ClosedLoop::step() {
   SensorEstimate sample = plant_.sense();
+  sample.time_s = time_s();
   if (corrupt) corrupt(sample);
-  const ControllerOutput& out = controller_->step(sample);
+  const ControllerOutput& out = lost && lost(sample.time_s) ? controller_->output() : controller_->step(sample);
   plant_.step(out.wrench, dt_s_);
   LoopSample row;
   row.time_s = time_s() + dt_s_;

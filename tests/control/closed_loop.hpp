@@ -45,6 +45,9 @@ class ClosedLoop {
   const std::vector<LoopSample>& log() const { return log_; }
   double time_s() const { return log_.empty() ? 0.0 : log_.back().time_s; }
   std::function<void(SensorEstimate&)> corrupt;
+  // Whether the sample of a step is lost on its way (the controller never sees it; the
+  // plant flies on with the last output, as a realtime plant holds the last command).
+  std::function<bool(double time_s)> lost;
 
  private:
   double dt_s_;

@@ -195,12 +195,13 @@ NavigationConfig parse_navigation(const ConfigNode& n) {
 }  // namespace
 
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
-  root.allow_only({"dt_s", "quaternion_norm_tolerance", "max_moment_body_nm", "moment_saturation_tolerance_nm", "attitude_multirotor",
+  root.allow_only({"dt_s", "max_sample_gap_s", "quaternion_norm_tolerance", "max_moment_body_nm", "moment_saturation_tolerance_nm", "attitude_multirotor",
                              "attitude_fixed_wing", "multirotor", "landing", "transition", "fixed_wing",
                              "aero_estimate", "navigation", "attitude_estimate", "wind"});
   ControllerConfig c;
   c.source_file = root.file();
   c.dt_s = root.get_double_in("dt_s", 1e-4, 0.1);
+  c.max_sample_gap_s = root.get_double_in("max_sample_gap_s", c.dt_s, 1.0);
   c.quaternion_norm_tolerance = root.get_double_in("quaternion_norm_tolerance", 1e-6, 0.5);
   c.max_moment_body_nm = positive_vector3(root, "max_moment_body_nm");
   c.moment_saturation_tolerance_nm = root.get_positive("moment_saturation_tolerance_nm");

@@ -1,6 +1,7 @@
 // The flight controller's per-step pipeline (see flight_controller.hpp).
 #include "vtol/control/flight_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vtol/common/euler_range.hpp"
@@ -23,9 +24,9 @@ FlightController::FlightController(const ControllerConfig& config, const vehicle
       attitude_(vehicle.inertia_kgm2),
       tilt_(config.transition, vehicle) {}
 
-void FlightController::derive_state(const SensorEstimate& sample) {
+void FlightController::derive_state(const SensorEstimate& sample, double dt_s) {
   FlightState& s = state_;
-  s.attitude = attitude_estimate_.update(quaternion_from_wxyz(sample.attitude_q_wxyz), sample.gyro_body_radps, config_.dt_s);
+  s.attitude = attitude_estimate_.update(quaternion_from_wxyz(sample.attitude_q_wxyz), sample.gyro_body_radps, dt_s);
   s.body_to_ned = s.attitude.toRotationMatrix();
   s.euler_rpy_rad = euler_rpy_from_quaternion(s.attitude);
   s.rate_body_radps = sample.gyro_body_radps;
@@ -36,12 +37,12 @@ void FlightController::derive_state(const SensorEstimate& sample) {
     airspeed_mps = sample.velocity_ned_mps.norm();  // no wind assumed
     ++status_.airspeed_substituted;
   }
-  navigation_.update(sample.position_ned_m, sample.velocity_ned_mps, accel_ned_mps2, airspeed_mps, config_.dt_s);
+  navigation_.update(sample.position_ned_m, sample.velocity_ned_mps, accel_ned_mps2, airspeed_mps, dt_s);
   s.position_ned_m = navigation_.position_ned_m();
   s.velocity_ned_mps = navigation_.velocity_ned_mps();
   s.accel_ned_mps2 = navigation_.acceleration_ned_mps2();
   s.airspeed_mps = navigation_.airspeed_mps();
-  if (sample.airspeed_valid) wind_.update(s.velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps, config_.dt_s);
+  if (sample.airspeed_valid) wind_.update(s.velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps, dt_s);
   s.wind_ne_mps = wind_.wind_ne_mps();
   s.air_velocity_ned_mps = air_velocity_ned_mps(s.velocity_ned_mps, s.body_to_ned.col(0), s.airspeed_mps);
   s.aero = aero_.estimate(s.body_to_ned.transpose() * s.air_velocity_ned_mps, s.airspeed_mps, s.rate_body_radps);
@@ -105,6 +106,16 @@ void FlightController::set_unallocated_moment(const Eigen::Vector3d& unallocated
   if (unallocated_moment_body_nm.allFinite()) unallocated_moment_body_nm_ = unallocated_moment_body_nm;
 }
 
+double FlightController::step_time_s(double sample_time_s) const {
+  // Whole control steps since the last sample taken (at least one: a first sample, a clock
+  // that stands or runs back), so the mission's clock and the integrators do not fall
+  // behind the vehicle when the network loses or overtakes a sample.
+  if (status_.samples_accepted <= 1) return config_.dt_s;
+  const double steps = std::round((sample_time_s - last_sample_time_s_) / config_.dt_s);
+  const double max_steps = std::max(1.0, std::floor(config_.max_sample_gap_s / config_.dt_s + 1e-9));
+  return std::clamp(steps, 1.0, max_steps) * config_.dt_s;
+}
+
 const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
   const SampleVerdict verdict = check_sample(sample, config_.quaternion_norm_tolerance);
   if (verdict != SampleVerdict::kGood) {
@@ -116,8 +127,9 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
   }
   status_.consecutive_rejections = 0;
   ++status_.samples_accepted;
-  derive_state(sample);
-  const double dt = config_.dt_s;
+  const double dt = step_time_s(sample.time_s);
+  last_sample_time_s_ = sample.time_s;
+  derive_state(sample, dt);
 
   const MissionTarget& target = tracker_.update(state_, tilt_.tilt_rad(), tilt_.target_rad(phase_, state_.airspeed_mps), dt);
   if (target.phase != phase_ || !started_) {

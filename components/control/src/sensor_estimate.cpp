@@ -4,6 +4,7 @@ namespace vtol::control {
 
 SensorEstimate estimate_from(const sensing::SensorSample& s) {
   SensorEstimate e;
+  e.time_s = s.time_s;
   e.accel_body_mps2 = s.accel_body_mps2;
   e.gyro_body_radps = s.gyro_body_radps;
   const Eigen::Quaterniond& q = s.attitude_body_to_ned;

@@ -121,6 +121,7 @@ struct AeroEstimateConfig {
 struct ControllerConfig {
   std::string source_file;
   double dt_s;
+  double max_sample_gap_s;                  // a longer gap since the last taken sample is stepped as this
   double quaternion_norm_tolerance;         // input check: |q| within 1 +- this
   Eigen::Vector3d max_moment_body_nm;       // saturation of the commanded moment
   double moment_saturation_tolerance_nm;    // unallocated moment that freezes a rate integral

@@ -59,6 +59,8 @@ const char* to_string(FlightPhase phase);
 
 // Mirror of SensorData without the actuator feedback, which the controller does not use.
 struct SensorEstimate {
+  double time_s = 0.0;           // of the measurement: the controller steps by the time since
+                                 // the last sample it took (a lost sample is time that passed)
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();   // specific force, FRD
   Eigen::Vector3d gyro_body_radps = Eigen::Vector3d::Zero();   // FRD
   Eigen::Vector4d attitude_q_wxyz = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);  // body -> NED

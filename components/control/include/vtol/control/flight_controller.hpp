@@ -58,7 +58,8 @@ class FlightController {
   FlightController& operator=(const FlightController&) = delete;
 
   // One control step. Returns the output to publish: this step's, or the last good one
-  // when the sample is rejected (status() says why).
+  // when the sample is rejected (status() says why). The step covers the whole control
+  // steps since the last sample taken (sample.time_s), up to max_sample_gap_s.
   const ControllerOutput& step(const SensorEstimate& sample);
 
   // Optional saturation feedback: the moment the allocator could not deliver on its last
@@ -81,7 +82,8 @@ class FlightController {
   double dt_s() const { return config_.dt_s; }
 
  private:
-  void derive_state(const SensorEstimate& sample);
+  void derive_state(const SensorEstimate& sample, double dt_s);
+  double step_time_s(double sample_time_s) const;
   void on_phase_change(FlightPhase from, FlightPhase to, const MissionTarget& target);
 
   ControllerConfig config_;
@@ -98,6 +100,7 @@ class FlightController {
   FlightState state_;
   FlightPhase phase_ = FlightPhase::kGround;
   bool started_ = false;
+  double last_sample_time_s_ = 0.0;  // of the last sample taken
   std::optional<ControllerMemory> restored_memory_;  // the integrators to apply at the first step
   ControllerOutput output_;
   ControllerStatus status_;
