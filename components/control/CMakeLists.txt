@@ -16,6 +16,7 @@ vtol_library(vtol_control
     src/mission_tracker.cpp
     src/navigation_filter.cpp
     src/attitude_filter.cpp
+    src/latency_predictor.cpp
     src/rotation.cpp
     src/sensor_estimate.cpp
     src/rotor_borne_law.cpp

@@ -133,6 +133,12 @@ navigation:
   acceleration_time_constant_s: 0.2
   airspeed_time_constant_s: 0.1
 
+latency_compensation:                # the attitude loops act on the body as it will be when their command
+  max_steps: 25                      # applies: the measurement carried over this controller's commands still
+  disturbance_time_constant_s: 0.03  # in flight (SensorData.applied_command_step; none in lockstep), up to
+                                     # max_steps (100 ms), and over the disturbance the gyro shows beyond the
+                                     # demand in force, low-passed with this (latency_predictor.hpp)
+
 # Attitude: the sensor's attitude (an estimator's output, with 0.002 rad of roll and pitch and
 # 0.005 rad of heading noise per 250 Hz sample) carried along the gyro and pulled towards the
 # sensor with this time constant (vtol/control/attitude_filter.hpp). Passed through, the

@@ -6,6 +6,7 @@ vtol_gtest(vtol_control_tests
     closed_loop.cpp
     test_hover.cpp
     test_lost_samples.cpp
+    test_command_latency.cpp
     test_cruise.cpp
     test_mission.cpp
     test_attitude.cpp

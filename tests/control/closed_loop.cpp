@@ -35,8 +35,12 @@ const LoopSample& ClosedLoop::step() {
   SensorEstimate sample = plant_.sense();
   sample.time_s = time_s();
   if (corrupt) corrupt(sample);
+  sample.commands_in_flight = static_cast<int>(in_flight_.size());
   const ControllerOutput& out = lost && lost(sample.time_s) ? controller_->output() : controller_->step(sample);
-  plant_.step(out.wrench, dt_s_);
+  in_flight_.push_back(out.wrench);
+  const WrenchSetpoint applied = in_flight_.front();
+  if (static_cast<int>(in_flight_.size()) > command_delay_steps) in_flight_.pop_front();
+  plant_.step(applied, dt_s_);
   LoopSample row;
   row.time_s = time_s() + dt_s_;
   row.truth = plant_.state();
@@ -59,5 +63,18 @@ void ClosedLoop::run_for(double seconds) {
 }
 
 Mission mission_from_yaml(const std::string& text) { return parse_mission(ConfigNode::parse(text, "<test mission>")); }
+
+Mission hover_leg(const Eigen::Vector3d& from_ned_m, double hold_s, const Eigen::Vector3d& to_ned_m, double acceptance_radius_m) {
+  Mission m;
+  for (const auto& [position, hold] : {std::pair{from_ned_m, hold_s}, std::pair{to_ned_m, 600.0}}) {
+    Waypoint w;
+    w.action = WaypointAction::kHover;
+    w.position_ned_m = position;
+    w.acceptance_radius_m = acceptance_radius_m;
+    w.hold_s = hold;
+    m.waypoints.push_back(w);
+  }
+  return m;
+}
 
 }  // namespace vtol::control::test

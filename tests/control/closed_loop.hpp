@@ -4,6 +4,7 @@
 // controller configuration, as every closed-loop test uses them.
 #pragma once
 
+#include <deque>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -48,15 +49,22 @@ class ClosedLoop {
   // Whether the sample of a step is lost on its way (the controller never sees it; the
   // plant flies on with the last output, as a realtime plant holds the last command).
   std::function<bool(double time_s)> lost;
+  // Steps between the controller's output and the plant applying it, beyond the one step of
+  // lockstep (a slow link); the samples say how many outputs are in flight, as SensorData's
+  // applied_command_step does.
+  int command_delay_steps = 0;
 
  private:
   double dt_s_;
   IdealPlant plant_;
   std::unique_ptr<FlightController> controller_;
   std::vector<LoopSample> log_;
+  std::deque<WrenchSetpoint> in_flight_;  // outputs computed and not yet applied
 };
 
 // Mission from YAML text (a `mission:` block's contents).
 Mission mission_from_yaml(const std::string& text);
+// A hover hold of `hold_s` at `from`, then a hover at `to` held for good.
+Mission hover_leg(const Eigen::Vector3d& from_ned_m, double hold_s, const Eigen::Vector3d& to_ned_m, double acceptance_radius_m);
 
 }  // namespace vtol::control::test

@@ -15,15 +15,7 @@ namespace {
 constexpr double kHoldS = 3.0;
 
 // A hover hold of kHoldS on the spot, then the next hover waypoint.
-Mission hold_then_move() {
-  return mission_from_yaml(R"(
-acceptance_radius_m: 0.5
-cruise_acceptance_radius_m: 20
-waypoints:
-  - {action: hover, position_ned_m: [0, 0, -10], hold_s: 3}
-  - {action: hover, position_ned_m: [5, 0, -10], hold_s: 600}
-)");
-}
+Mission hold_then_move() { return hover_leg({0, 0, -10}, kHoldS, {5, 0, -10}, 0.5); }
 
 // Vehicle time at which the mission moved on to the second waypoint (or -1).
 double hold_end_s(const std::function<bool(double)>& lost) {
@@ -60,8 +52,7 @@ TEST(LostSamples, TheVelocityIntegralCancelsADisturbanceAtTheSameRateWithHalfThe
   const double dt = repository_controller_config().dt_s;
   const Eigen::Vector3d target(0, 0, -10);
   const auto peak_error_m = [&](const std::function<bool(double)>& lost) {
-    const Mission hover = mission_from_yaml("acceptance_radius_m: 0.5\ncruise_acceptance_radius_m: 20\nwaypoints:\n  - {action: hover, position_ned_m: [0, 0, -10], hold_s: 600}\n");
-    ClosedLoop loop(repository_controller_config(), hover, TestAeroModel{}, state_at(target));
+    ClosedLoop loop(repository_controller_config(), hover_leg(target, 600.0, target, 0.5), TestAeroModel{}, state_at(target));
     loop.lost = lost;
     loop.plant().set_disturbance_force_ned({3.0, -2.0, 0.0});
     double peak = 0.0, end = 0.0;

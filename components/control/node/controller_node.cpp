@@ -1,10 +1,12 @@
 #include "controller_node.hpp"
 
 #include "sensing_messages.hpp"
+#include "vtol/common/command_in_force.hpp"
 #include "vtol/common/control_setpoint_message.hpp"
 #include "vtol/common/message_arrays.hpp"
 #include "vtol/control/sensor_estimate.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -117,7 +119,13 @@ void ControllerNode::keep_progress(double time_s) {
 void ControllerNode::step(const bus::StepContext& ctx) {
   const double time_s = static_cast<double>(ctx.stamp_ns) * 1e-9;
   resume_if_restarted(time_s);
-  controller_->step(estimate_from(sensing::from_message(*sensors_.at(ctx.step))));
+  const vtol_msg_SensorData& data = *sensors_.at(ctx.step);
+  SensorEstimate estimate = estimate_from(sensing::from_message(data));
+  // Our commands computed before this sample and not yet in force when it was taken (the
+  // command of step k-1 is in force over the period before sample k: none in lockstep).
+  const std::optional<std::uint64_t> applied = bus::applied_command_step(data);
+  if (applied && *applied < ctx.step) estimate.commands_in_flight = static_cast<int>(std::min<std::uint64_t>(ctx.step - *applied - 1, 1000));
+  controller_->step(estimate);
   const ControllerStatus& st = controller_->status();
   if (st.samples_rejected > rejected_reported_) {
     rejected_reported_ = st.samples_rejected;

@@ -197,7 +197,7 @@ NavigationConfig parse_navigation(const ConfigNode& n) {
 ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::VehicleDescription& vehicle) {
   root.allow_only({"dt_s", "max_sample_gap_s", "quaternion_norm_tolerance", "max_moment_body_nm", "moment_saturation_tolerance_nm", "attitude_multirotor",
                              "attitude_fixed_wing", "multirotor", "landing", "transition", "fixed_wing",
-                             "aero_estimate", "navigation", "attitude_estimate", "wind"});
+                             "aero_estimate", "navigation", "attitude_estimate", "latency_compensation", "wind"});
   ControllerConfig c;
   c.source_file = root.file();
   c.dt_s = root.get_double_in("dt_s", 1e-4, 0.1);
@@ -213,6 +213,10 @@ ControllerConfig parse_controller_config(const ConfigNode& root, const vehicle::
   c.fixed_wing = parse_fixed_wing(root["fixed_wing"]);
   c.aero_estimate = parse_aero_estimate(root["aero_estimate"]);
   c.navigation = parse_navigation(root["navigation"]);
+  const ConfigNode latency = root["latency_compensation"];
+  latency.allow_only({"max_steps", "disturbance_time_constant_s"});
+  c.latency_compensation.max_steps = static_cast<int>(latency.get_int_in("max_steps", 0, 250));
+  c.latency_compensation.disturbance_time_constant_s = latency.get_double_in("disturbance_time_constant_s", 0.0, 10.0);
   const ConfigNode attitude_estimate = root["attitude_estimate"];
   attitude_estimate.allow_only({"time_constant_s"});
   c.attitude_time_constant_s = attitude_estimate.get_double_in("time_constant_s", 0.0, 5.0);

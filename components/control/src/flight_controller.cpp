@@ -22,6 +22,9 @@ FlightController::FlightController(const ControllerConfig& config, const vehicle
       rotor_borne_(config, vehicle, aero_),
       wing_borne_(config, vehicle, aero_),
       attitude_(vehicle.inertia_kgm2),
+      latency_(config.latency_compensation),
+      inertia_kgm2_(vehicle.inertia_kgm2),
+      inertia_inverse_kgm2_(vehicle.inertia_kgm2.inverse()),
       tilt_(config.transition, vehicle) {}
 
 void FlightController::derive_state(const SensorEstimate& sample, double dt_s) {
@@ -130,6 +133,7 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
   const double dt = step_time_s(sample.time_s);
   last_sample_time_s_ = sample.time_s;
   derive_state(sample, dt);
+  latency_.observe(state_.rate_body_radps, sample.commands_in_flight, dt);
 
   const MissionTarget& target = tracker_.update(state_, tilt_.tilt_rad(), tilt_.target_rad(phase_, state_.airspeed_mps), dt);
   if (target.phase != phase_ || !started_) {
@@ -176,7 +180,8 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
     const Eigen::Vector3d short_positive = (unallocated_moment_body_nm_.array() > tolerance).cast<double>();
     const Eigen::Vector3d short_negative = (unallocated_moment_body_nm_.array() < -tolerance).cast<double>();
     attitude_.set_saturation(short_positive.cwiseMax(clamped_positive_), short_negative.cwiseMax(clamped_negative_));
-    const AttitudeCommand att = attitude_.update(gains, state_.attitude, state_.rate_body_radps,
+    const PredictedAttitude ahead = latency_.predict(state_.attitude, state_.rate_body_radps, dt);
+    const AttitudeCommand att = attitude_.update(gains, ahead.attitude, ahead.rate_body_radps,
                                                  command.attitude_setpoint, command.rate_feedforward_body_radps, dt);
     // The airframe makes its own aerodynamic moment: the actuators add only the rest. It is
     // evaluated at the commanded attitude and the guidance's rate feedforward (e.g. a
@@ -197,6 +202,11 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
     clamped_positive_ = (moment.array() > config_.max_moment_body_nm.array()).cast<double>();
     clamped_negative_ = (moment.array() < -config_.max_moment_body_nm.array()).cast<double>();
     next.setpoint.body_rate_radps = att.rate_setpoint_body_radps;
+    // What this command asks of the body: the airframe's own moment is the estimate's.
+    const Eigen::Vector3d& w = ahead.rate_body_radps;
+    latency_.record(inertia_inverse_kgm2_ * (next.wrench.moment_body_nm + aero_moment - w.cross(inertia_kgm2_ * w)));
+  } else {
+    latency_.record(Eigen::Vector3d::Zero());  // on the ground nothing is asked of the attitude
   }
   next.wrench.tilt_trim_rad = tilt_.update(phase_, state_.airspeed_mps, dt);
   next.setpoint.position_ned_m = command.position_setpoint_ned_m;

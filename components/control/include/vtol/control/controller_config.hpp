@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "vtol/control/latency_predictor.hpp"
+
 #include "vtol/common/config.hpp"
 #include "vtol/control/navigation_filter.hpp"
 #include "vtol/control/wind_estimate.hpp"
@@ -133,6 +135,7 @@ struct ControllerConfig {
   FixedWingConfig fixed_wing;
   AeroEstimateConfig aero_estimate;
   NavigationConfig navigation;              // GNSS/accelerometer position and velocity filter
+  LatencyCompensationConfig latency_compensation;  // the attitude loops' prediction over commands in flight
   double attitude_time_constant_s = 0.0;    // gyro/attitude complementary filter (attitude_filter.hpp)
   WindEstimateConfig wind;                  // horizontal wind, for the heading into it
 };

@@ -61,6 +61,8 @@ const char* to_string(FlightPhase phase);
 struct SensorEstimate {
   double time_s = 0.0;           // of the measurement: the controller steps by the time since
                                  // the last sample it took (a lost sample is time that passed)
+  int commands_in_flight = 0;    // this controller's outputs computed before the sample and not
+                                 // yet in force when it was taken (0 in lockstep; latency_predictor.hpp)
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();   // specific force, FRD
   Eigen::Vector3d gyro_body_radps = Eigen::Vector3d::Zero();   // FRD
   Eigen::Vector4d attitude_q_wxyz = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);  // body -> NED

@@ -96,6 +96,9 @@ class FlightController {
   RotorBorneLaw rotor_borne_;
   WingBorneLaw wing_borne_;
   AttitudeController attitude_;
+  LatencyPredictor latency_;
+  Eigen::Matrix3d inertia_kgm2_;
+  Eigen::Matrix3d inertia_inverse_kgm2_;  // (kg m^2)^-1
   TiltSchedule tilt_;
   FlightState state_;
   FlightPhase phase_ = FlightPhase::kGround;
