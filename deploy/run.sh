@@ -125,17 +125,24 @@ fi
 
 # One DDS domain per run of this script, so parallel runs never meet: the first free one
 # from a random start, claimed by a lock every process of the run holds (the tests claim the
-# same files); a random choice alone let two runs share a domain.
+# same files); a random choice alone let two runs share a domain. Only domains whose fixed
+# ports (7400 + 250 d, up to ~100 more with participant indices) lie below the kernel's
+# ephemeral range: above it another process's socket may hold one ("address in use").
 if [[ -z "${VTOL_DOMAIN_ID:-}" ]]; then
+  read -r ephemeral_low _ < /proc/sys/net/ipv4/ip_local_port_range 2>/dev/null || ephemeral_low=32768
+  domain_high=$(( (ephemeral_low - 7500) / 250 ))
+  (( domain_high >= 21 )) || domain_high=21
+  domain_count=$(( domain_high - 20 + 1 ))
   domain_start=$RANDOM
-  for ((domain_k = 0; domain_k < 200; ++domain_k)); do
-    domain_try=$(( (domain_start + domain_k) % 200 + 20 ))
+  for ((domain_k = 0; domain_k < domain_count; ++domain_k)); do
+    domain_try=$(( (domain_start + domain_k) % domain_count + 20 ))
     exec {domain_lock_fd}>>"/tmp/vtol-dds-domain-$domain_try.lock" || continue
     if flock -n "$domain_lock_fd"; then VTOL_DOMAIN_ID=$domain_try; break; fi
     exec {domain_lock_fd}>&-
   done
+  export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$(( RANDOM % domain_count + 20 ))}
 fi
-export VTOL_DOMAIN_ID=${VTOL_DOMAIN_ID:-$(( (RANDOM % 200) + 20 ))}
+export VTOL_DOMAIN_ID
 
 # Every process of the run with its own identity (deploy/component.sh reads VTOL_SECURITY).
 if [[ -n "$security_dir" ]]; then

@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -112,14 +114,32 @@ bool ChildProcess::running() { return pid_ > 0 && !wait(std::chrono::millisecond
 
 std::string bin_path(const std::string& name) { return std::string(VTOL_BIN_DIR) + "/" + name; }
 
+namespace {
+
+// The highest domain whose fixed ports (7400 + 250 d, plus up to ~100 with participant
+// indices) lie below the kernel's ephemeral port range: there any process's unicast socket
+// may already hold one, and the participant fails ("failed to bind ANY:41151: address in
+// use", domain 135, seen once beside a parallel run). deploy/run.sh keeps the same bound.
+int highest_unshared_domain() {
+  int ephemeral_low = 32768;
+  if (FILE* f = std::fopen("/proc/sys/net/ipv4/ip_local_port_range", "r")) {
+    if (std::fscanf(f, "%d", &ephemeral_low) != 1) ephemeral_low = 32768;
+    std::fclose(f);
+  }
+  return std::clamp((ephemeral_low - 7500) / 250, 1, 232);
+}
+
+}  // namespace
+
 int isolate_dds_domain() {
-  // The first free domain from pid % 230 on, claimed by a lock this process holds until it
-  // exits (deploy/run.sh claims the same files): two parallel tests whose pids differed by a
-  // multiple of 230 shared a domain, and each plant waited for the other's components.
+  // The first free domain from pid on, claimed by a lock this process holds until it exits
+  // (deploy/run.sh claims the same files): two parallel tests whose pids differed by a
+  // multiple of the count shared a domain, and each plant waited for the other's components.
   static const int domain = [] {
-    const int start = static_cast<int>(getpid() % 230);
-    for (int k = 0; k < 230; ++k) {
-      const int d = 1 + (start + k) % 230;
+    const int count = highest_unshared_domain();
+    const int start = static_cast<int>(getpid() % count);
+    for (int k = 0; k < count; ++k) {
+      const int d = 1 + (start + k) % count;
       const std::string lock = "/tmp/vtol-dds-domain-" + std::to_string(d) + ".lock";
       const int fd = open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
       if (fd < 0) continue;
