@@ -6,6 +6,7 @@
 // gusty, over several sensor seeds. Each run prints what was identified and the nominal
 // residual's spread per axis against the configured scales.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -31,7 +32,10 @@ std::string text_of(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "vtol_identification_hover_test";
+  // One directory per process: ctest runs the cases in parallel processes, which write the
+  // same files (the same sensor seed, the same sim text), and a reader saw one truncated by
+  // another ("expected a map", seen once in CI).
+  const fs::path dir = fs::temp_directory_path() / ("vtol_identification_hover_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;
