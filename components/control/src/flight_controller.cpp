@@ -180,7 +180,8 @@ const ControllerOutput& FlightController::step(const SensorEstimate& sample) {
     const Eigen::Vector3d short_positive = (unallocated_moment_body_nm_.array() > tolerance).cast<double>();
     const Eigen::Vector3d short_negative = (unallocated_moment_body_nm_.array() < -tolerance).cast<double>();
     attitude_.set_saturation(short_positive.cwiseMax(clamped_positive_), short_negative.cwiseMax(clamped_negative_));
-    const PredictedAttitude ahead = latency_.predict(state_.attitude, state_.rate_body_radps, dt);
+    // Each command in flight acts for one control period, whatever this step covered.
+    const PredictedAttitude ahead = latency_.predict(state_.attitude, state_.rate_body_radps, config_.dt_s);
     const AttitudeCommand att = attitude_.update(gains, ahead.attitude, ahead.rate_body_radps,
                                                  command.attitude_setpoint, command.rate_feedforward_body_radps, dt);
     // The airframe makes its own aerodynamic moment: the actuators add only the rest. It is
