@@ -107,6 +107,7 @@ fixed_wing:
   balance_rate_integral_limit_rad: 0.2
   min_pitch_rad: -0.3
   max_pitch_rad: 0.3
+  max_vertical_accel_mps2: 5.0
   max_bank_rad: 0.5
   max_thrust_fraction: 0.5
   l1_period_s: 18.0

@@ -14,8 +14,9 @@ mission:
     - action: cruise
       position_ned_m: [640.0, 0.0, -50.0]
 criteria:                            # pass bounds; measured values in docs/SCENARIOS.md
-  max_attitude_error_deg: 30.0       # the pitch transient while the rotors take over the
-                                     # elevator's trim; other sensor seeds up to 27 deg
+  max_attitude_error_deg: 15.0       # the pitch transient while the rotors take over the
+                                     # elevator's trim: five sensor seeds 2.1-2.3 deg known,
+                                     # 8.2-9.1 identified (30 before the slewed pitch setpoint)
   max_altitude_loss_m: 3.0
   max_cross_track_m: 10.0           # other sensor seeds: up to 8.3 m
   max_final_position_error_m: 3.0

@@ -208,6 +208,34 @@ TEST(TotalEnergy, AtTrimItAsksForDragAndTheTrimPitch) {
   EXPECT_LT(slow.pitch_setpoint_rad, 0.02);
 }
 
+// A failed actuator's force accelerates the airframe at once; the balance reads it as too
+// much speed. The pitch setpoint follows at most a_max / V, and the balance integral does
+// not wind up while the slew holds it back.
+TEST(TotalEnergy, AnUnaskedAccelerationSlewsThePitchSetpoint) {
+  const auto& vehicle = test::repository_vehicle();
+  const FixedWingConfig config = test::repository_controller_config().fixed_wing;
+  TotalEnergyController tecs(config, vehicle.mass_kg, vehicle.gravity_mps2, 90.0);
+  EnergyInputs in;
+  in.altitude_setpoint_m = in.altitude_m = 50.0;
+  in.airspeed_setpoint_mps = in.airspeed_mps = 18.0;
+  in.drag_n = 9.0;
+  tecs.engage(in, 9.0, 0.0);
+  const double dt_s = 0.004, max_step_rad = config.max_vertical_accel_mps2 / 18.0 * dt_s;
+  in.airspeed_rate_mps2 = 5.0;
+  double previous_rad = 0.0;
+  for (int k = 0; k < 25; ++k) {
+    const double pitch_rad = tecs.update(in, dt_s).pitch_setpoint_rad;
+    EXPECT_GT(pitch_rad, previous_rad) << "nose up: trade the surplus speed for height";
+    EXPECT_LE(pitch_rad - previous_rad, max_step_rad + 1e-12) << "step " << k;
+    previous_rad = pitch_rad;
+  }
+  EXPECT_NEAR(previous_rad, 25 * max_step_rad, 1e-9) << "the slew binds for 0.1 s";
+  EXPECT_NEAR(tecs.balance_integral_rad(), 0.0, 1e-12) << "frozen while held back";
+  // Unslewed the same balance error asked for the pitch limit within the first step.
+  TotalEnergyController restarted(config, vehicle.mass_kg, vehicle.gravity_mps2, 90.0);
+  EXPECT_NEAR(restarted.update(in, dt_s).pitch_setpoint_rad, config.max_pitch_rad, 1e-12);
+}
+
 }  // namespace
 }  // namespace vtol::control
 

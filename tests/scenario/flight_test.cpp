@@ -152,8 +152,9 @@ TEST(UnawareFailure, ALockedElevatorIsTakenOverOnceItsCommandRunsToTheStop) {
   // The allocator keeps commanding the stuck elevator, the pitch integrator runs its command
   // to the stop, and the saturated pitch moment releases the wing-borne tilts
   // (unmet_moment_change_weight_cap): they take the pitch trim and, held there, the loops
-  // settle (1.9-2.3 s over five sensor seeds). Before the tilts were held wing-borne they
-  // slewed with every step of the demand and the pitch oscillated to the end of the run.
+  // settle (1.1-1.3 s and 9.7-10.3 deg over five sensor seeds; 1.9-2.3 s and 23-25 deg
+  // before the energy loop's pitch setpoint was slewed). Before the tilts were held
+  // wing-borne they slewed with every step of the demand and the pitch oscillated to the end.
   const ScenarioSummary s = fly("cruise_elevator_lock", FaultKnowledge::kUnaware);
   EXPECT_FALSE(s.crashed);
   EXPECT_TRUE(s.recovery_time_s.has_value());

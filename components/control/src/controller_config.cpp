@@ -138,8 +138,8 @@ FixedWingConfig parse_fixed_wing(const ConfigNode& n) {
   n.allow_only({"altitude_gain_per_s", "airspeed_gain_per_s", "max_climb_rate_mps", "max_sink_rate_mps",
                           "max_airspeed_rate_mps2", "energy_rate_gain", "energy_rate_integral_gain_per_s",
                           "energy_rate_integral_limit", "balance_rate_gain_rad", "balance_rate_integral_gain_per_s",
-                          "balance_rate_integral_limit_rad", "min_pitch_rad", "max_pitch_rad", "max_bank_rad",
-                          "max_thrust_fraction", "l1_period_s", "l1_damping", "side_force_time_constant_s",
+                          "balance_rate_integral_limit_rad", "min_pitch_rad", "max_pitch_rad", "max_vertical_accel_mps2",
+                          "max_bank_rad", "max_thrust_fraction", "l1_period_s", "l1_damping", "side_force_time_constant_s",
                           "max_side_force_compensation_mps2"});
   FixedWingConfig c;
   c.altitude_gain_per_s = n.get_positive("altitude_gain_per_s");
@@ -155,6 +155,7 @@ FixedWingConfig parse_fixed_wing(const ConfigNode& n) {
   c.balance_rate_integral_limit_rad = n.get_double_in("balance_rate_integral_limit_rad", 0.0, 1.0);
   c.min_pitch_rad = n.get_double_in("min_pitch_rad", -1.0, 0.0);
   c.max_pitch_rad = n.get_double_in("max_pitch_rad", 0.0, 1.0);
+  c.max_vertical_accel_mps2 = n.get_double_in("max_vertical_accel_mps2", 0.1, 50.0);
   c.max_bank_rad = n.get_double_in("max_bank_rad", 0.05, 1.2);
   c.max_thrust_fraction = n.get_double_in("max_thrust_fraction", 0.05, 1.0);
   c.l1_period_s = n.get_positive("l1_period_s");

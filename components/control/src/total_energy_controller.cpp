@@ -43,8 +43,13 @@ EnergyCommand TotalEnergyController::update(const EnergyInputs& in, double dt_s)
 
   const double balance_error = r.balance_sp - r.balance;
   const double pitch = in.trim_alpha_rad + r.gamma_sp + config_.balance_rate_gain_rad * balance_error + balance_integral_rad_;
-  out.pitch_setpoint_rad = std::clamp(pitch, config_.min_pitch_rad, config_.max_pitch_rad);
-  if (!(pitch >= config_.max_pitch_rad && balance_error > 0.0) && !(pitch <= config_.min_pitch_rad && balance_error < 0.0)) {
+  // Slewed: an acceleration the airframe did not ask for (a failed actuator's force, a gust)
+  // moves the balance at once, and an unlimited setpoint turned it into a pitch step.
+  const double max_step_rad = config_.max_vertical_accel_mps2 / std::max(in.airspeed_mps, 1.0) * dt_s;
+  double limited = std::clamp(pitch, config_.min_pitch_rad, config_.max_pitch_rad);
+  if (pitch_setpoint_rad_) limited = std::clamp(limited, *pitch_setpoint_rad_ - max_step_rad, *pitch_setpoint_rad_ + max_step_rad);
+  pitch_setpoint_rad_ = out.pitch_setpoint_rad = limited;
+  if (!(pitch >= limited + 1e-12 && balance_error > 0.0) && !(pitch <= limited - 1e-12 && balance_error < 0.0)) {
     balance_integral_rad_ = std::clamp(balance_integral_rad_ + config_.balance_rate_integral_gain_per_s * balance_error * dt_s,
                                        -config_.balance_rate_integral_limit_rad, config_.balance_rate_integral_limit_rad);
   }
@@ -58,6 +63,7 @@ void TotalEnergyController::engage(const EnergyInputs& in, double thrust_n, doub
                                 config_.energy_rate_integral_limit);
   balance_integral_rad_ = std::clamp(pitch_rad - in.trim_alpha_rad - r.gamma_sp, -config_.balance_rate_integral_limit_rad,
                                      config_.balance_rate_integral_limit_rad);
+  pitch_setpoint_rad_ = std::clamp(pitch_rad, config_.min_pitch_rad, config_.max_pitch_rad);
 }
 
 }  // namespace vtol::control

@@ -103,6 +103,9 @@ struct FixedWingConfig {
   double balance_rate_integral_limit_rad;
   double min_pitch_rad;
   double max_pitch_rad;
+  // The pitch setpoint moves at most this over the airspeed (rad/s): the normal acceleration
+  // a change of flight path at constant angle of attack asks for.
+  double max_vertical_accel_mps2;
   double max_bank_rad;
   double max_thrust_fraction;               // of the rotors' total maximum thrust
   double l1_period_s;

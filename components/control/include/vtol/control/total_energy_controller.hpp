@@ -9,9 +9,12 @@
 //   theta = alpha_trim + gamma_sp + K_B (B'_sp - B') + I_B
 // where D_est is the estimated airframe drag along the flight path and alpha_trim the
 // wing's trim angle of attack for the required lift, both from the airframe estimate. The
-// integrals absorb model error; they freeze while their output saturates. It outputs the
-// thrust magnitude along body x and the pitch setpoint, nothing lateral.
+// integrals absorb model error; they freeze while their output saturates. The pitch setpoint
+// slews at most a_max / V (config max_vertical_accel_mps2). It outputs the thrust magnitude
+// along body x and the pitch setpoint, nothing lateral.
 #pragma once
+
+#include <optional>
 
 #include "vtol/control/controller_config.hpp"
 
@@ -40,7 +43,8 @@ class TotalEnergyController {
 
   EnergyCommand update(const EnergyInputs& in, double dt_s);
   // Bumpless start: sets the integrals so that, at zero tracking error, the outputs equal
-  // the present thrust and pitch.
+  // the present thrust and pitch, and the slew starts from the present pitch. Without it
+  // (a restart) the first setpoint is unslewed.
   void engage(const EnergyInputs& in, double thrust_n, double pitch_rad);
   // The integrals themselves (a restart takes them over).
   double energy_integral() const { return energy_integral_; }
@@ -62,6 +66,7 @@ class TotalEnergyController {
   double max_thrust_n_;
   double energy_integral_ = 0.0;
   double balance_integral_rad_ = 0.0;
+  std::optional<double> pitch_setpoint_rad_;  // the last one, where the slew starts
 };
 
 }  // namespace vtol::control
