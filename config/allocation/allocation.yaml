@@ -61,11 +61,11 @@ weak_actuators:                # hold their trim (extra trim weight hold x s^2, 
   surface_change_hold_weight: 1.0e7  # a weak surface also holds its last command (extra change weight x s^2): what a
                                # saturation coming and going step to step moved it to, it leaves slowly
   idle_thrust_fraction: 0.05   # the tilt of a rotor below this fraction of the phase's rotor thrust trim (the partner of
-  idle_tilt_hold_weight:       # a lost motor in hover: its wandering set the settling time), rotor-borne only: wing-borne
-    ground: 0.0                # an idle rotor's tilt is how it comes back (a locked elevator's pitch trim; held, the
-    multirotor: 1.0e4          # vehicle was lost in 3 of 5 seeds)
-    transition_to_fw: 0.0
-    fixed_wing: 0.0
+  idle_tilt_hold_weight:       # a lost motor in hover: its wandering set the settling time; wing-borne the two rotors a
+    ground: 0.0                # locked aileron's roll trim leaves idle, whose tilts a saturated roll swung at 2.5-2.7
+    multirotor: 1.0e4          # rad/s). Not in the transitions, where an idle rotor's tilt is how it comes back (a
+    transition_to_fw: 0.0      # locked elevator's pitch trim once lost the vehicle in 3 of 5 seeds held there; wing-
+    fixed_wing: 1.0e4          # borne it no longer does since the energy loop's pitch setpoint is slewed)
     transition_to_mc: 0.0
     landing: 1.0e4
   idle_tilt_aim:               # after a saturated step, an idle rotor's tilt turns to where its thrust would cut the unmet

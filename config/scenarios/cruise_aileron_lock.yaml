@@ -20,3 +20,7 @@ criteria:                            # pass bounds; measured values in docs/SCEN
   max_final_position_error_m: 5.0
   # How long the actuator commands take to converge is measured (summary.json
   # recovery_time_s), not a pass bound: it is what the allocator makes of the failure.
+  command_quality:                   # issue 12: the tilts of the two rotors the roll trim leaves
+    tilts: {max_post_recovery_tv_per_s: 0.3}  # idle make no wrench and hold their trim: 0.05
+                                     # rad/s over five seeds (2.5-2.7 before the idle-tilt hold
+                                     # held them wing-borne too)
