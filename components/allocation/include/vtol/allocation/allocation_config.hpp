@@ -92,9 +92,9 @@ struct AllocationConfig {
   //    idle_thrust_fraction of the phase's rotor thrust trim T_trim (the partner of a lost
   //    motor in hover): s = 1 - T / (idle_thrust_fraction T_trim). Relative to the trim, as
   //    a cruise tilt at 1-2 N is no idle rotor's. By flight phase: rotor-borne, a rotor the
-  //    trim leaves idle is one whose thrust would unbalance the moments; wing-borne, an idle
-  //    rotor's tilt is how it comes back (tilted back it carries a locked elevator's pitch
-  //    trim; held, the vehicle was lost in 3 of 5 seeds).
+  //    trim leaves idle is one whose thrust would unbalance the moments; wing-borne, the two
+  //    a locked aileron's roll trim leaves idle (their tilts make no wrench, and a saturated
+  //    roll freed them); in the transitions an idle rotor's tilt is how it comes back.
   std::array<double, kFlightPhaseCount> surface_authority{};  // by flight phase; 0: off
   double surface_hold_weight = 0.0;
   // The same shortfall on the change from the previous command (change weight +=
