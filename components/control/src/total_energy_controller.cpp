@@ -49,7 +49,7 @@ EnergyCommand TotalEnergyController::update(const EnergyInputs& in, double dt_s)
   double limited = std::clamp(pitch, config_.min_pitch_rad, config_.max_pitch_rad);
   if (pitch_setpoint_rad_) limited = std::clamp(limited, *pitch_setpoint_rad_ - max_step_rad, *pitch_setpoint_rad_ + max_step_rad);
   pitch_setpoint_rad_ = out.pitch_setpoint_rad = limited;
-  if (!(pitch >= limited + 1e-12 && balance_error > 0.0) && !(pitch <= limited - 1e-12 && balance_error < 0.0)) {
+  if (!(pitch > limited && balance_error > 0.0) && !(pitch < limited && balance_error < 0.0)) {
     balance_integral_rad_ = std::clamp(balance_integral_rad_ + config_.balance_rate_integral_gain_per_s * balance_error * dt_s,
                                        -config_.balance_rate_integral_limit_rad, config_.balance_rate_integral_limit_rad);
   }
