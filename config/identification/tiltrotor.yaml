@@ -70,6 +70,11 @@ hover_residual:
   min_thrust_to_weight: 0.2           # on the ground: expected vertical rotor thrust below this
   ground_min_specific_force_ratio: 0.8  # x weight while the specific force is above this x g
                                       # (something holds the vehicle; in the air it falls)
+  contact_min_support_to_weight: 2.0  # or the specific force exceeds the expected rotor thrust
+                                      # by this x weight: a touchdown's impact (19-47 W in the
+                                      # IMU sample at 0.7 m/s; no actuator fault adds lift, and
+                                      # below residual.min_airspeed_mps the wing carries a
+                                      # weight at most)
   min_height_m: 2.0                   # above the ground level last seen (take-off, landing:
                                       # a ground contact is no actuator); any height if never
   height_time_constant_s: 0.5         # GNSS altitude low-pass (0.8 m vertical noise)

@@ -245,5 +245,30 @@ INSTANTIATE_TEST_SUITE_P(Nominal, NominalHoverWithoutFeedback,
                                   std::to_string(i.param.sensor_seed);
                          });
 
+// Landing: the gear touches while the rotors still carry most of the weight (the controller
+// spools down only once it has seen the touchdown), and the ground's push is a wrench no
+// actuator explains. The touchdown's impact marks the ground, and the rotor-borne path sleeps
+// from then on (before, it ran on the ground for the 1-5 s to the spool-down and fitted the
+// ground's push: rear-left rotor at 0.53 with confidence 1.0, dropped on its explained
+// fraction only).
+TEST(LandingWithoutFeedback, TheRotorBornePathSleepsFromTheTouchdown) {
+  const ScenarioSetup setup = setup_of(Flight{"mission_nominal", "", "", 42});
+  ClosedLoop loop(setup, {FaultKnowledge::kIdentified, false, true});
+  double touchdown_s = -1.0;
+  int awake_after_touchdown = 0;
+  while (loop.step()) {
+    const bool on_ground = loop.plant().vehicle_state().on_ground;
+    if (touchdown_s < 0.0 && on_ground && loop.time_s() > 10.0) touchdown_s = loop.time_s();
+    // The impact's own sample may fall a bounce later: within the first second.
+    if (touchdown_s >= 0.0 && loop.time_s() > touchdown_s + 1.0 && loop.identifier()->diagnostics().hover_active) {
+      ++awake_after_touchdown;
+    }
+  }
+  ASSERT_GT(touchdown_s, 0.0) << "the mission landed";
+  EXPECT_EQ(awake_after_touchdown, 0) << "the rotor-borne path ran on the ground";
+  EXPECT_EQ(loop.identifier()->faults().count, 0);
+  EXPECT_TRUE(loop.result().summary.passed);
+}
+
 }  // namespace
 }  // namespace vtol::scenario

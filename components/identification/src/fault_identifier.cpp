@@ -192,8 +192,14 @@ FaultIdentifier::Regime FaultIdentifier::regime(const sensing::SensorSample& s) 
   // carries what the rotors do not, and that is no ground (taken for one, it set the ground
   // level at the cruise altitude and the rotor-borne path never ran after the back-transition).
   const bool slow = s.gnss_valid && s.velocity_ned_mps.head<2>().norm() <= g.max_ground_speed_mps;
-  const bool held = slow && vertical_thrust_n < g.min_thrust_to_weight * vehicle_.weight_n() &&
-                    s.accel_body_mps2.norm() >= g.ground_min_specific_force_ratio * vehicle_.gravity_mps2;
+  const double specific_force_mps2 = s.accel_body_mps2.norm();
+  const bool idle_held = vertical_thrust_n < g.min_thrust_to_weight * vehicle_.weight_n() &&
+                         specific_force_mps2 >= g.ground_min_specific_force_ratio * vehicle_.gravity_mps2;
+  // A touchdown with the rotors still carrying the vehicle (the controller lands before it
+  // spools down): the gear's impact is a push far above what any rotor or the slow wing makes.
+  const bool contact = vehicle_.mass_kg * specific_force_mps2 - vertical_thrust_n >=
+                       g.contact_min_support_to_weight * vehicle_.weight_n();
+  const bool held = slow && (idle_held || contact);
   if (s.gnss_valid) {
     const double alpha = 1.0 - std::exp(-dt_s_ / g.height_time_constant_s);
     altitude_down_m_ = altitude_seen_ ? altitude_down_m_ + alpha * (s.position_ned_m.z() - altitude_down_m_) : s.position_ned_m.z();

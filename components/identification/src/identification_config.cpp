@@ -84,7 +84,8 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   if (rc.aero_fade_full_mps <= rc.aero_fade_start_mps) r.fail("aero_fade_full_mps", "must exceed aero_fade_start_mps");
   rc.wind_time_constant_s = r.get_double_in("wind_time_constant_s", 0.0, 600.0);
 
-  const std::vector<std::string> gate_keys = {"max_ground_speed_mps", "min_thrust_to_weight", "ground_min_specific_force_ratio", "min_height_m",
+  const std::vector<std::string> gate_keys = {"max_ground_speed_mps", "min_thrust_to_weight", "ground_min_specific_force_ratio",
+                                              "contact_min_support_to_weight", "min_height_m",
                                               "height_time_constant_s", "follow_time_constant_s", "follow_duration_s", "follow_settle_s",
                                               "follow_update_rad", "follow_update_efficiency"};
   c.hover_residual = parse_residual(root["hover_residual"], "hover_residual", gate_keys);
@@ -97,6 +98,7 @@ IdentificationConfig parse_identification_config(const ConfigNode& root) {
   if (g.max_ground_speed_mps >= rc.min_airspeed_mps) h.fail("max_ground_speed_mps", "must be below residual.min_airspeed_mps");
   g.min_thrust_to_weight = h.get_double_in("min_thrust_to_weight", 0.1, 2.0);
   g.ground_min_specific_force_ratio = h.get_double_in("ground_min_specific_force_ratio", 0.1, 2.0);
+  g.contact_min_support_to_weight = h.get_double_in("contact_min_support_to_weight", 1.0, 100.0);
   g.min_height_m = h.get_double_in("min_height_m", 0.0, 1000.0);
   g.height_time_constant_s = h.get_positive("height_time_constant_s");
   g.follow_time_constant_s = h.get_positive("follow_time_constant_s");

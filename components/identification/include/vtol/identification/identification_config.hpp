@@ -71,6 +71,8 @@ struct HoverGateConfig {
   double max_ground_speed_mps;      // rotor-borne: GNSS ground speed below this
   double min_thrust_to_weight;      // on the ground: expected vertical rotor thrust / weight below
   double ground_min_specific_force_ratio;  // ... and specific force / g at least this
+  double contact_min_support_to_weight;    // or (specific force x mass - expected vertical
+                                           // rotor thrust) / weight at least this: a touchdown
   double min_height_m;              // above the ground level seen on the ground (if any)
   double height_time_constant_s;    // GNSS altitude low-pass
   double follow_time_constant_s;    // a reported value refitted over this (exponential)
