@@ -71,7 +71,7 @@ hover_residual:
   ground_min_specific_force_ratio: 0.8  # x weight while the specific force is above this x g
                                       # (something holds the vehicle; in the air it falls)
   contact_min_support_to_weight: 2.0  # or the specific force exceeds the expected rotor thrust
-                                      # by this x weight: a touchdown's impact (19-47 W in the
+                                      # by this x weight: a touchdown's impact (7-18 W in the
                                       # IMU sample at 0.7 m/s; no actuator fault adds lift, and
                                       # below residual.min_airspeed_mps the wing carries a
                                       # weight at most)

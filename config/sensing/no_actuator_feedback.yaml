@@ -4,7 +4,9 @@ seed: 42
 
 imu:
   rate_hz: 250.0                      # one sample per control step
-  accel_noise_std_mps2: 0.05          # MEMS accelerometer, ~5 mg white noise at 250 Hz
+  accel_noise_std_mps2: 0.05          # MEMS accelerometer, ~5 mg white noise at 250 Hz, on the
+                                      # specific force averaged over the control period (the
+                                      # plant's truth: an IMU integrates between its samples)
   accel_bias_initial_std_mps2: 0.02   # turn-on bias after calibration, per axis
   accel_bias_walk_std_mps2: 2.0e-5
   gyro_noise_std_radps: 0.003         # ~0.17 deg/s white noise at 250 Hz

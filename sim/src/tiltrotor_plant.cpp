@@ -260,7 +260,16 @@ void TiltrotorPlant::set_disturbance(const BodyWrench& wrench) { impl_->disturba
 
 void TiltrotorPlant::step_control_period() {
   const int substeps = impl_->config.substeps_per_control_period();
-  for (int i = 0; i < substeps; ++i) step_physics();
+  plant::VehicleTruth& t = impl_->truth;
+  Eigen::Vector3d acceleration_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d specific_force_sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < substeps; ++i) {
+    step_physics();
+    acceleration_sum += t.acceleration_ned_mps2;
+    specific_force_sum += t.specific_force_body_mps2;
+  }
+  t.acceleration_ned_mps2 = acceleration_sum / substeps;
+  t.specific_force_body_mps2 = specific_force_sum / substeps;
 }
 
 void TiltrotorPlant::step_physics() {

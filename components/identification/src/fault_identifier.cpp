@@ -384,7 +384,7 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
     follow_.tilt.add(pv, qv, y, w, alpha);
     // A stuck servo still slewing moves no faster than its slew limit: neither does the
     // followed angle (a manoeuvre's model error is no jump of the servo).
-    if (follow_.samples == 1) follow_.angle_rad = f->value;
+    if (follow_.samples == 1) follow_.angle_rad = follow_.start_rad = f->value;
     const double slew_radps = vehicle_.rotors[static_cast<std::size_t>(rotor)].tilt_rate_limit_radps;
     const double max_step_rad = slew_radps * dt_s_;
     const double fitted = std::clamp(follow_.tilt.best_angle(a.min, a.max), a.min, a.max);
@@ -402,6 +402,17 @@ void FaultIdentifier::follow(const ResidualPath& p, double time_s) {
       const double mean_rad = follow_.arrived_sum_rad / ++follow_.arrived_samples;
       if (follow_.arrived_samples * dt_s_ + 0.5 * dt_s_ < config_.hover.follow_settle_s) return;
       if (std::abs(mean_rad - follow_.angle_rad) > slew_radps * lag_s) {
+        // Further on in the slew's direction: the servo had paused in the fits (the
+        // recovery's transient held them for 20-30 ms), not arrived; it is followed on from
+        // the mean. Elsewhere: no servo standing still, and the follow ends on what was said.
+        const double onward_rad = (mean_rad - follow_.angle_rad) * (follow_.angle_rad >= follow_.start_rad ? 1.0 : -1.0);
+        if (onward_rad > 0.0) {
+          follow_.angle_rad = mean_rad;
+          follow_.rate_radps = 0.0;
+          follow_.arrived_samples = 0;
+          follow_.reference_seen_s = -1.0;
+          return;
+        }
         follow_ = Follow();
         return;
       }

@@ -107,6 +107,7 @@ class FaultIdentifier {
     Wrench baseline = Wrench::Zero();  // the trigger's, from before the onset
     TiltSums tilt;                     // stuck tilt
     double angle_rad = 0.0;            // ... its followed angle
+    double start_rad = 0.0;            // ... where the follow began (the slew's direction)
     double rate_radps = 0.0;           // ... and how fast it moves (low-passed)
     double reference = 0.0;            // the followed value follow_settle_s of following ago
     double reference_seen_s = -1.0;    // ... at this much following (samples x dt)

@@ -30,7 +30,9 @@ struct VehicleTruth {
   double time_s = 0.0;
   Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_ned_mps = Eigen::Vector3d::Zero();
-  // Accelerations are over the last physics step (contact impulses included); zero in the
+  // Accelerations are over the last physics step (contact impulses included), the linear
+  // ones over the whole control period after step_control_period() (an accelerometer
+  // integrates between its samples: a gear's impact in any physics step shows); zero in the
   // initial state, before any step.
   Eigen::Vector3d acceleration_ned_mps2 = Eigen::Vector3d::Zero();  // kinematic, gravity included
   Eigen::Quaterniond attitude_body_to_ned = Eigen::Quaterniond::Identity();
