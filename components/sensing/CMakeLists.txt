@@ -11,6 +11,7 @@ target_link_libraries(vtol_plant_truth INTERFACE vtol_common_types Eigen3::Eigen
 
 vtol_library(vtol_sensing
   SOURCES
+    src/airspeed_filter.cpp
     src/sensor_config.cpp
     src/sensor_model.cpp
     src/signal_pairing.cpp

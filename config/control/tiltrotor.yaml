@@ -125,14 +125,16 @@ aero_estimate:
 
 # Position and velocity: GNSS (10 Hz, 0.5-0.8 m noise) fused with the accelerometer.
 # Without it every fix steps the attitude setpoint (0.5 m x position gain x velocity gain).
-# Acceleration and airspeed are low-passed for the laws that use them directly: the
+# Acceleration and airspeed are filtered for the laws that use them directly: the
 # accelerometer's noise (and the rotor-thrust ripple it sees) otherwise reaches the
 # total-energy pitch setpoint, and thence the moment command, at every step.
 navigation:
   position_time_constant_s: 2.0
   velocity_time_constant_s: 1.0      # critically damped with the 2 s position constant
   acceleration_time_constant_s: 0.2
-  airspeed_time_constant_s: 0.1
+  airspeed_time_constant_s: 0.5      # the pitot pulled into a prediction along the flight path
+                                     # (sensing::AirspeedFilter, as the allocator's); a 0.1 s
+                                     # low-pass before, whose pitot noise stepped the drag estimate
 
 latency_compensation:                # the attitude loops act on the body as it will be when their command
   max_steps: 25                      # applies: the measurement carried over this controller's commands still

@@ -24,3 +24,4 @@ criteria:                            # pass bounds; measured values in docs/SCEN
     tilts: {max_post_recovery_tv_per_s: 0.3}  # idle make no wrench and hold their trim: 0.05
                                      # rad/s over five seeds (2.5-2.7 before the idle-tilt hold
                                      # held them wing-borne too)
+    rotors: {max_tv_ratio: 3.0}      # 2.1-2.4 over five seeds, known and identified

@@ -22,3 +22,7 @@ criteria:                            # pass bounds; measured values in docs/SCEN
   max_final_position_error_m: 3.0
   # How long the actuator commands take to converge is measured (summary.json
   # recovery_time_s), not a pass bound: it is what the allocator makes of the failure.
+  command_quality:                   # issue 12: the rotors that carry the elevator's trim move
+    rotors: {max_tv_ratio: 3.0}      # at most 3x as much after it as before: five seeds 2.5-2.8
+                                     # known, 2.1-2.4 identified (4.2-4.6 with the raw pitot's
+                                     # dynamic pressure, before the airspeed filter)

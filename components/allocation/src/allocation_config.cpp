@@ -136,12 +136,13 @@ IpoptSettings default_ipopt_settings() {
 }
 
 AllocationConfig parse_allocation_config(const ConfigNode& root) {
-  root.allow_only({"solver", "control_period_s", "solve_budget_us", "cost", "tracking", "trim", "faults", "weak_actuators",
+  root.allow_only({"solver", "control_period_s", "airspeed_time_constant_s", "solve_budget_us", "cost", "tracking", "trim", "faults", "weak_actuators",
                    "relinearisation", "active_bound_tolerance", "active_set_max_iterations", "ipopt", "ipopt_nlp"});
   AllocationConfig c;
   c.source_file = root.file();
   c.solver = parse_solver(root);
   c.control_period_s = root.get_double_in("control_period_s", 1e-4, 0.1);
+  c.airspeed_time_constant_s = root.get_double_in("airspeed_time_constant_s", 0.0, 5.0);
   c.solve_budget_us = root.get_double_in("solve_budget_us", 1.0, 1e6);
 
   const ConfigNode cost = root["cost"];

@@ -12,11 +12,11 @@ void NavigationFilter::update(const Eigen::Vector3d& gnss_position_ned_m, const 
     position_ned_m_ = gnss_position_ned_m;
     velocity_ned_mps_ = gnss_velocity_ned_mps;
     acceleration_ned_mps2_ = accel_ned_mps2;
-    airspeed_mps_ = airspeed_mps;
+    airspeed_.update(airspeed_mps, accel_ned_mps2, velocity_ned_mps_, dt_s);
     return;
   }
   acceleration_ned_mps2_ += low_pass_gain(config_.acceleration_time_constant_s, dt_s) * (accel_ned_mps2 - acceleration_ned_mps2_);
-  airspeed_mps_ += low_pass_gain(config_.airspeed_time_constant_s, dt_s) * (airspeed_mps - airspeed_mps_);
+  airspeed_.update(airspeed_mps, accel_ned_mps2, velocity_ned_mps_, dt_s);
   const double tau_p = config_.position_time_constant_s, tau_v = config_.velocity_time_constant_s;
   Eigen::Vector3d correction = Eigen::Vector3d::Zero();
   if (tau_p > 0.0) correction += (gnss_position_ned_m - position_ned_m_) / (tau_p * tau_p);

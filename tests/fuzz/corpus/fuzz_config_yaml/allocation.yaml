@@ -9,6 +9,9 @@
 solver: ipopt                  # ipopt | ipopt_default | ipopt_nlp | active_set | pinv | least_norm
 
 control_period_s: 0.004        # rate limits act over one control step (250 Hz)
+airspeed_time_constant_s: 0.5  # the dynamic pressure's airspeed: the pitot (50 Hz, 0.3 m/s of noise) completed by the
+                               # acceleration along the flight path, as the controller's (sensing::AirspeedFilter); raw,
+                               # each pitot sample stepped a locked elevator's moment, and the rotors followed
 solve_budget_us: 2000          # deadline of one solve: over it, the best feasible point found is used
 
 cost:

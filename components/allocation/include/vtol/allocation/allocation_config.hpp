@@ -60,6 +60,7 @@ struct AllocationConfig {
   std::string source_file;
   SolverKind solver = SolverKind::kIpopt;
   double control_period_s = 0.004;   // rate limits act over one step
+  double airspeed_time_constant_s = 0.0;  // the dynamic pressure's airspeed (sensing::AirspeedFilter)
   double solve_budget_us = 2000.0;   // deadline of one solve
   KindWeights trim_weight;           // R of Eq. 1
   // Penalty on the change from the previous command, by flight phase. Wing-borne a tilt

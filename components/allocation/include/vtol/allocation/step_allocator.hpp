@@ -1,7 +1,8 @@
 // The allocator as the step graph runs it, one rule for the allocator node and the
 // in-process loop: step k's request is the controller's wrench, phase and tilt trim,
 // linearised about what sensor sample k measures (vtol/allocation/measured_operating_point.hpp)
-// and, for actuators without feedback, about where the commands sent have taken them,
+// and, for actuators without feedback, about where the commands sent have taken them, at the
+// dynamic pressure of the filtered airspeed (sensing::AirspeedFilter, as the controller's),
 // continuing from the last command; the first step (a run's start, an air start, a restart)
 // continues from allocation::startup_command instead, because the plant's initial command
 // is on no topic.
@@ -11,6 +12,7 @@
 
 #include "vtol/allocation/allocator.hpp"
 #include "vtol/allocation/measured_operating_point.hpp"
+#include "vtol/sensing/airspeed_filter.hpp"
 #include "vtol/sensing/sensor_types.hpp"
 #include "vtol/vehicle/actuator_lag.hpp"
 
@@ -43,6 +45,7 @@ class StepAllocator {
   vehicle::ActuatorLagModel lag_;  // where the commands sent have taken the actuators
   AllocationResult last_;
   bool started_ = false;
+  sensing::AirspeedFilter airspeed_;
   std::optional<ActuatorVector> resumed_from_;
 };
 

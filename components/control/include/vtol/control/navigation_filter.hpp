@@ -12,15 +12,18 @@
 // estimate smooth (its rate is the velocity estimate). The error dynamics are
 // e'' + e' / tau_v + w^2 e = 0 (critically damped for tau_v = tau_p / 2).
 // A position time constant of 0 passes the GNSS position through, likewise for velocity.
-// It also low-passes (first order) the kinematic acceleration and the airspeed for the laws
-// that act on them directly (the total-energy rates, the aero estimate, the tilt
-// schedule): raw, the accelerometer's and pitot's sample noise reaches the moment command
-// at every step, faster than the surfaces' rate limit can follow.
+// It also low-passes (first order) the kinematic acceleration, and filters the airspeed
+// (sensing::AirspeedFilter: the pitot completed by the acceleration along the velocity
+// estimate), for the laws that act on them directly (the total-energy rates, the aero
+// estimate, the tilt schedule): raw, the accelerometer's and pitot's sample noise reaches
+// the moment command at every step, faster than the surfaces' rate limit can follow.
 // Not a Kalman filter: no covariance, no bias state (an accelerometer bias b leaves a
 // position offset b tau_p^2), no GNSS latency.
 #pragma once
 
 #include <Eigen/Core>
+
+#include "vtol/sensing/airspeed_filter.hpp"
 
 namespace vtol::control {
 
@@ -42,7 +45,7 @@ struct NavigationConfig {
 
 class NavigationFilter {
  public:
-  explicit NavigationFilter(const NavigationConfig& config) : config_(config) {}
+  explicit NavigationFilter(const NavigationConfig& config) : config_(config), airspeed_(config.airspeed_time_constant_s) {}
 
   // One step; the first call starts from the measured values.
   void update(const Eigen::Vector3d& gnss_position_ned_m, const Eigen::Vector3d& gnss_velocity_ned_mps,
@@ -51,9 +54,9 @@ class NavigationFilter {
   const Eigen::Vector3d& position_ned_m() const { return position_ned_m_; }
   const Eigen::Vector3d& velocity_ned_mps() const { return velocity_ned_mps_; }
   const Eigen::Vector3d& acceleration_ned_mps2() const { return acceleration_ned_mps2_; }
-  double airspeed_mps() const { return airspeed_mps_; }
+  double airspeed_mps() const { return airspeed_.airspeed_mps(); }
   NavigationEstimate estimate() const {
-    return {position_ned_m_, velocity_ned_mps_, acceleration_ned_mps2_, airspeed_mps_};
+    return {position_ned_m_, velocity_ned_mps_, acceleration_ned_mps2_, airspeed_.airspeed_mps()};
   }
   // A restart: continue from another filter's estimate of `age_s` ago (carried along its
   // velocity) instead of from the next raw fix.
@@ -61,7 +64,7 @@ class NavigationFilter {
     position_ned_m_ = e.position_ned_m + e.velocity_ned_mps * age_s;
     velocity_ned_mps_ = e.velocity_ned_mps;
     acceleration_ned_mps2_ = e.acceleration_ned_mps2;
-    airspeed_mps_ = e.airspeed_mps;
+    airspeed_.resume(e.airspeed_mps);
     started_ = true;
   }
 
@@ -71,7 +74,7 @@ class NavigationFilter {
   Eigen::Vector3d position_ned_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_ned_mps_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d acceleration_ned_mps2_ = Eigen::Vector3d::Zero();
-  double airspeed_mps_ = 0.0;
+  sensing::AirspeedFilter airspeed_;
 };
 
 }  // namespace vtol::control
