@@ -248,7 +248,7 @@ INSTANTIATE_TEST_SUITE_P(Nominal, NominalHoverWithoutFeedback,
 // Landing: the gear touches while the rotors still carry most of the weight (the controller
 // spools down only once it has seen the touchdown), and the ground's push is a wrench no
 // actuator explains. The touchdown's impact marks the ground, and the rotor-borne path sleeps
-// from then on (before, it ran on the ground for the 1-5 s to the spool-down and fitted the
+// from then on (before, it ran on the ground for the 1.7-6.4 s to the spool-down and fitted the
 // ground's push: rear-left rotor at 0.53 with confidence 1.0, dropped on its explained
 // fraction only).
 TEST(LandingWithoutFeedback, TheRotorBornePathSleepsFromTheTouchdown) {

@@ -1,7 +1,7 @@
 // Complementary attitude filter (see attitude_filter.hpp).
 #include "vtol/control/attitude_filter.hpp"
 
-#include "vtol/control/low_pass.hpp"
+#include "vtol/common/low_pass.hpp"
 
 namespace vtol::control {
 

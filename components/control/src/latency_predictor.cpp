@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "vtol/control/low_pass.hpp"
+#include "vtol/common/low_pass.hpp"
 
 namespace vtol::control {
 

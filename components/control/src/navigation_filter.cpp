@@ -1,22 +1,21 @@
 // Complementary position/velocity filter (see navigation_filter.hpp).
 #include "vtol/control/navigation_filter.hpp"
 
-#include "vtol/control/low_pass.hpp"
+#include "vtol/common/low_pass.hpp"
 
 namespace vtol::control {
 
 void NavigationFilter::update(const Eigen::Vector3d& gnss_position_ned_m, const Eigen::Vector3d& gnss_velocity_ned_mps,
                               const Eigen::Vector3d& accel_ned_mps2, double airspeed_mps, double dt_s) {
+  airspeed_.update(airspeed_mps, accel_ned_mps2, velocity_ned_mps_, dt_s);  // starts itself on its first reading
   if (!started_) {
     started_ = true;
     position_ned_m_ = gnss_position_ned_m;
     velocity_ned_mps_ = gnss_velocity_ned_mps;
     acceleration_ned_mps2_ = accel_ned_mps2;
-    airspeed_.update(airspeed_mps, accel_ned_mps2, velocity_ned_mps_, dt_s);
     return;
   }
   acceleration_ned_mps2_ += low_pass_gain(config_.acceleration_time_constant_s, dt_s) * (accel_ned_mps2 - acceleration_ned_mps2_);
-  airspeed_.update(airspeed_mps, accel_ned_mps2, velocity_ned_mps_, dt_s);
   const double tau_p = config_.position_time_constant_s, tau_v = config_.velocity_time_constant_s;
   Eigen::Vector3d correction = Eigen::Vector3d::Zero();
   if (tau_p > 0.0) correction += (gnss_position_ned_m - position_ned_m_) / (tau_p * tau_p);

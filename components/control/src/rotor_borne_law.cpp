@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vtol/common/low_pass.hpp"
 #include "vtol/control/air_velocity.hpp"
-#include "vtol/control/low_pass.hpp"
 #include "vtol/control/rotation.hpp"
 #include "vtol/control/thrust_vector.hpp"
 

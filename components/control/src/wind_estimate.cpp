@@ -1,7 +1,7 @@
 // Horizontal wind estimate (see wind_estimate.hpp).
 #include "vtol/control/wind_estimate.hpp"
 
-#include "vtol/control/low_pass.hpp"
+#include "vtol/common/low_pass.hpp"
 
 namespace vtol::control {
 

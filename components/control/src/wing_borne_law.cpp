@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vtol/common/low_pass.hpp"
 #include "vtol/control/l1_guidance.hpp"
-#include "vtol/control/low_pass.hpp"
 #include "vtol/control/rotation.hpp"
 
 namespace vtol::control {

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "vtol/common/low_pass.hpp"
+
 namespace vtol::sensing {
 
 namespace {
@@ -18,7 +20,7 @@ double AirspeedFilter::update(double pitot_mps, const Eigen::Vector3d& accel_ned
   }
   const double speed_mps = velocity_ned_mps.norm();
   if (speed_mps >= kMinPathSpeedMps) airspeed_mps_ += accel_ned_mps2.dot(velocity_ned_mps) / speed_mps * dt_s;
-  airspeed_mps_ += dt_s / std::max(time_constant_s_, dt_s) * (pitot_mps - airspeed_mps_);
+  airspeed_mps_ += low_pass_gain(time_constant_s_, dt_s) * (pitot_mps - airspeed_mps_);
   airspeed_mps_ = std::max(airspeed_mps_, 0.0);
   return airspeed_mps_;
 }

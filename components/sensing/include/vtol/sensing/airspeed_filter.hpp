@@ -4,7 +4,7 @@
 // the pitot pulls the estimate back over `time_constant_s`:
 //
 //   V' = V + (a . v / |v|) dt          (no prediction below 1 m/s: hover, no flight path)
-//   V+ = V' + g (pitot - V'),          g = dt / max(tau, dt)
+//   V+ = V' + g (pitot - V'),          g = low_pass_gain(tau, dt) = dt / max(tau, dt)
 //
 // Why: raw, the pitot's sample noise (0.3 m/s at 50 Hz) steps the dynamic pressure, and with
 // it every moment a surface makes; where a surface is locked, the rotors answer each step
